@@ -1,0 +1,29 @@
+# Swiftlet's front door. `make` builds into build/ (CLI at build/bin/swiftlet), `make test`
+# runs every test (unit, cross builds, QEMU self-test), `make bench` the benchmarks.
+# PRESET=asan|tsan picks a sanitizer build; SWIFTLET_WERROR=1 turns warnings into errors (CI).
+
+PRESET ?= dev
+CMAKE_FLAGS := $(if $(SWIFTLET_WERROR),-DSWIFTLET_WERROR=ON,)
+
+.PHONY: all build test bench deps clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	@cmake --preset $(PRESET) $(CMAKE_FLAGS) >/dev/null
+	@cmake --build --preset $(PRESET)
+
+test: build
+	@ctest --preset $(PRESET)
+
+bench: deps
+	@cmake --preset release $(CMAKE_FLAGS) >/dev/null
+	@cmake --build --preset release
+	@build-release/bin/core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	@scripts/count-instructions.sh build-release/bin/core_step_probe
+
+clean:
+	rm -rf build build-release build-asan build-tsan

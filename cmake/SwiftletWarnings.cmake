@@ -1,0 +1,9 @@
+# Warnings for every Swiftlet target; errors when SWIFTLET_WERROR is on (CI).
+function(swiftlet_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
+    -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wimplicit-fallthrough)
+  if(SWIFTLET_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()

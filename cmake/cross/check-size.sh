@@ -1,0 +1,16 @@
+#!/bin/sh
+# Prints the flight core's code size for one target (from `size -t` over the core archive) and
+# fails when it outgrows the budget: the core must stay small enough for a 400 Hz task in
+# internal flash/IRAM next to Wi-Fi, camera and lwIP.
+# usage: check-size.sh CORE-SIZE.TXT [TEXT_BUDGET_BYTES]
+file=$1
+budget=${2:-65536}
+[ -f "$file" ] || { echo "error: $file missing (cross build did not run)" >&2; exit 1; }
+totals=$(tail -n 1 "$file")
+text=$(echo "$totals" | awk '{print $1}')
+data=$(echo "$totals" | awk '{print $2}')
+bss=$(echo "$totals" | awk '{print $3}')
+echo "core size: text=$text data=$data bss=$bss bytes (budget text <= $budget)"
+[ "$text" -le "$budget" ] || { echo "error: core text $text > budget $budget" >&2; exit 1; }
+# The core keeps its state in objects, not globals: static RAM stays near zero.
+[ "$bss" -le 1024 ] || { echo "error: core bss $bss > 1024 bytes of static RAM" >&2; exit 1; }

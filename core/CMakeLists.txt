@@ -1,0 +1,30 @@
+# The portable flight core: no OS, no heap, no exceptions, no RTTI, float maths.
+# This file is also included by the cross builds (cmake/cross/CMakeLists.txt).
+add_library(swiftlet_core STATIC
+  src/math/angle.cpp
+  src/math/euler.cpp
+  src/math/quaternion.cpp
+  src/math/vec3.cpp
+  src/control/attitude_controller.cpp
+  src/control/betaflight_style_pid.cpp
+  src/control/low_pass.cpp
+  src/control/mixer.cpp
+  src/flight/controller_settings.cpp
+  src/flight/flight_controller.cpp
+  src/flight/flight_loop.cpp
+  src/flight/flight_state.cpp
+  src/params/parameters.cpp
+  src/timing/loop_stats.cpp
+)
+target_include_directories(swiftlet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(swiftlet_core PUBLIC cxx_std_20)
+# -ffp-contract=off: no fused multiply-add contraction, so float results do not depend on
+# whether the target has an FMA instruction (host, Cortex-M4F and Xtensa agree bit for bit).
+target_compile_options(swiftlet_core PRIVATE -fno-exceptions -fno-rtti)
+target_compile_options(swiftlet_core PUBLIC -ffp-contract=off)
+
+# Test support shared by the unit tests and the self-test (truth estimator, toy plant).
+add_library(swiftlet_core_testing INTERFACE)
+target_include_directories(swiftlet_core_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+target_link_libraries(swiftlet_core_testing INTERFACE swiftlet_core)
+swiftlet_warnings(swiftlet_core)

@@ -1,0 +1,70 @@
+// core_step_probe MODE [N]: runs N calls of one workload for callgrind to count instructions
+// (scripts/count-instructions.sh). Only calls inside the measure_* functions are counted there.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "workloads.h"
+
+namespace swiftlet::bench {
+
+// noinline + external linkage so callgrind's --toggle-collect can find them by name.
+__attribute__((noinline)) float measure_control_step(ControlStepWorkload& w) {
+  return w.step().command[0];
+}
+__attribute__((noinline)) float measure_pid_float(Pid<float>& pid, const PidInput<float>& in) {
+  return pid.update(in);
+}
+__attribute__((noinline)) float measure_pid_fixed(Pid<Q16>& pid, const PidInput<Q16>& in) {
+  return pid.update(in).to_float();
+}
+__attribute__((noinline)) float measure_mixer(const Mixer& m, const MixerInput& in) {
+  return m.mix(in).motors.command[0];
+}
+
+}  // namespace swiftlet::bench
+
+int main(int argc, char** argv) {
+  using namespace swiftlet;
+  using namespace swiftlet::bench;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: core_step_probe step|step-fixed|pid-float|pid-fixed|mixer [N]\n");
+    return 2;
+  }
+  const char* mode = argv[1];
+  const long n = argc > 2 ? std::strtol(argv[2], nullptr, 10) : 10000;
+  if (n <= 0) {
+    std::fprintf(stderr, "error: N must be a positive count\n");
+    return 2;
+  }
+  float sink = 0.0f;
+  if (std::strcmp(mode, "step") == 0 || std::strcmp(mode, "step-fixed") == 0) {
+    ControlStepWorkload w(std::strcmp(mode, "step-fixed") == 0);
+    if (!w.armed()) return 1;
+    for (long i = 0; i < n; ++i) sink += measure_control_step(w);
+  } else if (std::strcmp(mode, "pid-float") == 0 || std::strcmp(mode, "pid-fixed") == 0) {
+    const std::vector<PidInput<float>> inputs = pid_inputs();
+    const std::vector<PidInput<Q16>> fixed = to_fixed(inputs);
+    Pid<float> pf;
+    Pid<Q16> pq;
+    pf.configure(default_hybrid_roll());
+    pq.configure(default_hybrid_roll());
+    const bool is_fixed = std::strcmp(mode, "pid-fixed") == 0;
+    for (long i = 0; i < n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i) % inputs.size();
+      sink += is_fixed ? measure_pid_fixed(pq, fixed[k]) : measure_pid_float(pf, inputs[k]);
+    }
+  } else if (std::strcmp(mode, "mixer") == 0) {
+    Mixer m;
+    m.configure({});
+    for (long i = 0; i < n; ++i) {
+      const float x = static_cast<float>(i % 100) * 0.01f - 0.5f;
+      sink += measure_mixer(m, {0.5f, x, -0.5f * x, 0.2f * x});
+    }
+  } else {
+    std::fprintf(stderr, "error: unknown mode '%s'\n", mode);
+    return 2;
+  }
+  std::printf("%s x%ld done (%g)\n", mode, n, static_cast<double>(sink));
+  return 0;
+}

@@ -1,0 +1,71 @@
+// FlightController: the one object that turns an IMU sample and the newest pilot command into
+// four motor commands:
+//
+//   IMU sample -> attitude estimate -> flight state (arming, failsafe) -> set-points
+//              -> cascade (angle -> rate) -> mixer -> motor outputs
+//
+// It owns the parameter table and re-derives its components' settings when the table changes.
+// It does not read hardware or clocks: the caller (FlightLoop, or a test) passes the sample,
+// the command and the tick time. No heap, no OS calls; the same object runs on the ESP32-S3
+// and in the simulator.
+#pragma once
+
+#include <cstdint>
+
+#include "swiftlet/control/attitude_controller.h"
+#include "swiftlet/control/mixer.h"
+#include "swiftlet/estimation/attitude_estimator.h"
+#include "swiftlet/flight/flight_state.h"
+#include "swiftlet/flight/flight_telemetry.h"
+#include "swiftlet/flight/pilot_command.h"
+#include "swiftlet/hal/imu_sample.h"
+#include "swiftlet/hal/motor_outputs.h"
+#include "swiftlet/params/parameters.h"
+#include "swiftlet/timing/loop_stats.h"
+
+namespace swiftlet {
+
+class FlightController {
+ public:
+  explicit FlightController(AttitudeEstimator& estimator);
+
+  // One control tick. `now_us` is the tick's start on the monotonic clock.
+  MotorOutputs step(const ImuSample& imu, const PilotCommand& command, std::uint64_t now_us);
+
+  // Reports how long the last tick's work took (the caller owns the clock).
+  void record_execution(std::uint32_t busy_us) { loop_stats_.on_execution(busy_us); }
+
+  ParameterTable& parameters() { return params_; }
+  const ParameterTable& parameters() const { return params_; }
+
+  const FlightTelemetry& telemetry() const { return telemetry_; }
+  FlightState state() const { return state_machine_.state(); }
+  const FlightStateMachine& state_machine() const { return state_machine_; }
+  const LoopStats& loop_stats() const { return loop_stats_; }
+
+ private:
+  void apply_parameters();
+  float estimator_dt(const ImuSample& imu);
+  AttitudeTarget target_for(const PilotCommand& command, float& throttle) const;
+
+  AttitudeEstimator& estimator_;
+  ParameterTable params_;
+  std::uint32_t applied_version_ = 0;
+  AttitudeController controller_;
+  Mixer mixer_;
+  FlightStateMachine state_machine_;
+  LoopStats loop_stats_;
+
+  float rate_hz_ = 400.0f;
+  float nominal_dt_ = 0.0025f;
+  float max_angle_ = 30.0f, max_rate_ = 360.0f, max_yaw_rate_ = 180.0f;
+  float iterm_throttle_ = 0.15f;
+  float min_loop_ratio_ = 0.95f;
+  std::uint64_t last_imu_us_ = 0;
+  bool mixer_saturated_ = false;
+  std::uint32_t imu_errors_ = 0;
+  std::uint32_t tick_ = 0;
+  FlightTelemetry telemetry_;
+};
+
+}  // namespace swiftlet

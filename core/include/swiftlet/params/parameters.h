@@ -1,0 +1,72 @@
+// ParameterTable: the current value of every parameter in parameter_list.h, range-checked on
+// every write. Values are stored as float (ints, bools and enums are whole numbers, exact in a
+// float up to 2^24). The table is owned by the control task; `version()` changes on every
+// successful write so consumers re-derive their settings only when something changed.
+#pragma once
+
+#include <cstdint>
+
+#include "swiftlet/params/parameter_list.h"
+
+namespace swiftlet {
+
+enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kEnum };
+
+enum class ParamId : std::uint16_t {
+#define SWIFTLET_PARAM_ID(id, ...) id,
+  SWIFTLET_PARAMETERS(SWIFTLET_PARAM_ID)
+#undef SWIFTLET_PARAM_ID
+      kCount
+};
+
+inline constexpr int kParamCount = static_cast<int>(ParamId::kCount);
+
+struct ParamDef {
+  const char* name;
+  ParamType type;
+  float default_value;
+  float min;
+  float max;
+  const char* unit;
+  const char* description;
+};
+
+enum class ParamError : std::uint8_t {
+  kOk,
+  kUnknownName,
+  kNotANumber,
+  kOutOfRange,
+  kNotWhole,  // an int, bool or enum given a fractional value
+};
+
+const char* to_string(ParamError e);
+const char* to_string(ParamType t);
+
+// Definitions in id order; index with static_cast<int>(ParamId).
+const ParamDef& param_def(ParamId id);
+const ParamDef& param_def(int index);
+
+// Index of the parameter named `name`, or -1. Linear scan over ~70 names: only the link's
+// parameter service calls it, never the control loop.
+int find_param(const char* name);
+
+class ParameterTable {
+ public:
+  ParameterTable();  // every value at its default
+
+  float get(ParamId id) const { return values_[static_cast<int>(id)]; }
+  bool get_bool(ParamId id) const { return get(id) != 0.0f; }
+  int get_int(ParamId id) const { return static_cast<int>(get(id)); }
+
+  ParamError set(ParamId id, float value);
+  ParamError set(const char* name, float value);
+  void reset_to_defaults();
+
+  std::uint32_t version() const { return version_; }
+
+ private:
+  float values_[kParamCount];
+  std::uint32_t version_ = 0;
+};
+
+}  // namespace swiftlet

@@ -1,0 +1,191 @@
+#include "selftest.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "swiftlet/control/mixer.h"
+#include "swiftlet/control/pid.h"
+#include "swiftlet/flight/flight_controller.h"
+#include "swiftlet/math/euler.h"
+#include "swiftlet/testing/toy_rotor_plant.h"
+#include "swiftlet/testing/truth_estimator.h"
+
+namespace swiftlet::selftest {
+
+namespace {
+
+Result g_result;
+
+void check(bool ok, const char* what) {
+  ++g_result.checks;
+  if (!ok) {
+    ++g_result.failures;
+    std::printf("FAIL: %s\n", what);
+  }
+}
+
+bool near(float a, float b, float tol) { return (a > b ? a - b : b - a) <= tol; }
+
+std::uint32_t fnv1a(std::uint32_t h, float v) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  for (int i = 0; i < 4; ++i) {
+    h ^= (bits >> (8 * i)) & 0xFFu;
+    h *= 16777619u;
+  }
+  return h;
+}
+
+// Deterministic pseudo-random input in [-1, 1): integer LCG, exact on every target.
+struct Lcg {
+  std::uint32_t state = 12345u;
+  float next() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) * (1.0f / 8388608.0f) - 1.0f;
+  }
+};
+
+PidSettings hybrid_roll_settings() {
+  PidSettings s;
+  s.kp = 6.0f;
+  s.ki = 0.5f;
+  s.kd = 0.05f;
+  s.integral_limit = 60.0f;
+  s.output_limit = 300.0f;
+  s.d_cutoff_hz = 40.0f;
+  s.sample_rate_hz = 400.0f;
+  s.selective = {true, 3.0f, 0.2f, 10.0f, 5.0f};
+  s.brake = {0.02f, 1, 0.0f};
+  return s;
+}
+
+void check_selective_derivative() {
+  SelectiveDerivative<float> roll;
+  roll.configure({true, 3.0f, 0.2f, 10.0f, 5.0f});
+  check(roll.factor(0.0f) == 1.0f, "S_roll(0) = 1");
+  check(near(roll.factor(20.0f), 50.0f / 79.2f, 1e-5f), "S_roll(20) = 50/79.2");
+  check(near(roll.factor(-30.0f), 50.0f / 179.2f, 1e-5f), "S_roll(-30) = 50/179.2");
+  SelectiveDerivative<float> pitch;
+  pitch.configure({true, 5.0f, 0.067f, 10.0f, 5.0f});
+  check(near(pitch.factor(30.0f), 50.0f / 59.625f, 1e-5f), "S_pitch(30) = 50/59.625");
+}
+
+void check_brake_once() {
+  FeedforwardBrake<float> b;
+  b.configure({0.1f, 1, 0.0f}, 400.0f);
+  int pulses = 0;
+  float e = 10.0f;
+  for (int i = 0; i < 50; ++i) {  // error closing steadily: one event, one pulse
+    const float next = e - 0.1f;
+    if (b.update(next, next - e) != 0.0f) ++pulses;
+    e = next;
+  }
+  check(pulses == 1, "braking fires once per convergence event");
+}
+
+void check_mixer() {
+  Mixer m;
+  m.configure({MixerGeometry::kQuadX, 0.05f, true});
+  const MixerResult hover = m.mix({0.5f, 0.0f, 0.0f, 0.0f});
+  bool equal = true;
+  for (float c : hover.motors.command) equal = equal && c == hover.motors.command[0];
+  check(equal && !hover.saturated, "level hover: four equal motors");
+  const MixerResult roll = m.mix({0.5f, 0.2f, 0.0f, 0.0f});
+  check(roll.motors.command[2] > roll.motors.command[1], "positive roll lifts the left motors");
+  const MixerResult low = m.mix({0.0f, 0.3f, 0.0f, 0.0f});
+  check(near(low.motors.command[2] - low.motors.command[1], 0.6f, 1e-5f),
+        "air mode keeps the roll differential at zero throttle");
+}
+
+// PID (float and fixed) and mixer over 2000 ticks of synthetic input; hashes every output bit.
+void control_hash_and_fixed_agreement() {
+  Pid<float> pf;
+  Pid<Q16> pq;
+  pf.configure(hybrid_roll_settings());
+  pq.configure(hybrid_roll_settings());
+  Mixer mixer;
+  mixer.configure({MixerGeometry::kQuadX, 0.05f, true});
+  Lcg rng;
+  std::uint32_t h = 2166136261u;
+  float angle = 0.0f, worst = 0.0f;
+  for (int i = 0; i < 2000; ++i) {
+    const float setpoint = (i / 400) % 2 == 0 ? 10.0f : -10.0f;
+    const float rate = 40.0f * rng.next();
+    angle += rate * 0.0025f;
+    PidInput<float> in{setpoint, angle, rate, true, true, false};
+    const float uf = pf.update(in);
+    const float uq = pq.update({Q16(setpoint), Q16(angle), Q16(rate), true, true, false}).to_float();
+    worst = worst > (uf - uq) ? worst : (uq - uf > worst ? uq - uf : worst);
+    const MixerResult mr = mixer.mix({0.4f, uf * 0.001f, 0.3f * rng.next(), 0.1f * rng.next()});
+    h = fnv1a(h, uf);
+    h = fnv1a(h, uq);
+    for (float c : mr.motors.command) h = fnv1a(h, c);
+  }
+  check(worst < 0.05f, "fixed-point PID within 0.05 deg/s of float");
+  g_result.control_hash = h;
+}
+
+void closed_loop_flight() {
+  testing::TruthEstimator estimator;
+  testing::ToyRotorPlant plant;
+  plant.attitude = quaternion_from_euler({deg_to_rad(10.0f), deg_to_rad(-5.0f), 0.0f});
+  FlightController fc(estimator);
+  PilotCommand cmd;
+  std::uint64_t t = 1000;
+  const std::uint64_t dt_us = 2500;
+  bool armed = false, failsafe_seen = false;
+  std::uint32_t h = 2166136261u;
+  for (int i = 0; i < 4000; ++i, t += dt_us) {
+    const float seconds = static_cast<float>(i) * 0.0025f;
+    if (seconds < 6.0f) cmd.received_us = t;  // link lost at 6 s
+    cmd.arm = seconds >= 1.2f;                // after the first 1 s loop-rate window
+    cmd.throttle = seconds >= 1.5f ? 0.5f : 0.0f;
+    estimator.set_attitude(plant.attitude);
+    const MotorOutputs out = fc.step(plant.sample(t), cmd, t);
+    plant.step(out, 0.0025f);
+    armed = armed || fc.state() == FlightState::kArmed;
+    failsafe_seen = failsafe_seen || fc.state() == FlightState::kFailsafe;
+    h = fnv1a(h, out.command[0]);
+    if (i == 2300) {  // 5.75 s: levelled after 4 s of flight
+      const EulerZyx e = euler_from_quaternion(plant.attitude);
+      check(near(rad_to_deg(e.roll), 0.0f, 1.0f) && near(rad_to_deg(e.pitch), 0.0f, 1.0f),
+            "closed loop levels within 1 degree");
+    }
+  }
+  check(armed, "closed loop: armed");
+  check(failsafe_seen, "closed loop: FAILSAFE on link loss");
+  check(fc.state() == FlightState::kDisarmed &&
+            fc.state_machine().last_disarm() != DisarmReason::kNone,
+        "closed loop: disarmed after failsafe");
+  g_result.closed_loop_hash = h;
+}
+
+void check_state_refusal() {
+  testing::TruthEstimator estimator;
+  estimator.set_attitude(quaternion_from_euler({deg_to_rad(40.0f), 0.0f, 0.0f}));
+  FlightController fc(estimator);
+  PilotCommand cmd;
+  std::uint64_t t = 1000;
+  for (int i = 0; i < 600; ++i, t += 2500) {
+    cmd.received_us = t;
+    cmd.arm = i >= 500;
+    fc.step(testing::ToyRotorPlant{}.sample(t), cmd, t);
+  }
+  check(fc.state() == FlightState::kDisarmed, "tilted 40 degrees: stays disarmed");
+  check(fc.state_machine().arm_refusal() == ArmRefusal::kTiltTooHigh, "refusal says tilt");
+}
+
+}  // namespace
+
+Result run() {
+  g_result = {};
+  check_selective_derivative();
+  check_brake_once();
+  check_mixer();
+  control_hash_and_fixed_agreement();
+  check_state_refusal();
+  closed_loop_flight();
+  return g_result;
+}
+
+}  // namespace swiftlet::selftest

@@ -1,0 +1,103 @@
+#include "swiftlet/control/mixer.h"
+
+#include "swiftlet/math/scalar.h"
+
+namespace swiftlet {
+
+namespace {
+// Factors per mixer.h: roll = -y, pitch = +x (unit magnitude), yaw = +1 for CCW propellers.
+constexpr MotorFactors kQuadX[kMotorCount] = {
+    {-1.0f, +1.0f, +1.0f},  // M1 front right, CCW
+    {-1.0f, -1.0f, -1.0f},  // M2 rear right, CW
+    {+1.0f, -1.0f, +1.0f},  // M3 rear left, CCW
+    {+1.0f, +1.0f, -1.0f},  // M4 front left, CW
+};
+constexpr MotorFactors kQuadPlus[kMotorCount] = {
+    {0.0f, +1.0f, +1.0f},   // M1 front, CCW
+    {-1.0f, 0.0f, -1.0f},   // M2 right, CW
+    {0.0f, -1.0f, +1.0f},   // M3 rear, CCW
+    {+1.0f, 0.0f, -1.0f},   // M4 left, CW
+};
+
+struct Spread {
+  float low;
+  float high;
+};
+
+template <typename Fn>
+Spread spread_of(Fn&& value_of) {
+  Spread s{value_of(0), value_of(0)};
+  for (int m = 1; m < kMotorCount; ++m) {
+    const float v = value_of(m);
+    s.low = min_of(s.low, v);
+    s.high = max_of(s.high, v);
+  }
+  return s;
+}
+}  // namespace
+
+const MotorFactors* motor_factors(MixerGeometry geometry) {
+  return geometry == MixerGeometry::kQuadPlus ? kQuadPlus : kQuadX;
+}
+
+void Mixer::configure(const MixerSettings& s) {
+  s_ = s;
+  s_.idle = clamp_of(s.idle, 0.0f, 0.49f);
+  factors_ = motor_factors(s.geometry);
+}
+
+MixerResult Mixer::mix(const MixerInput& in) const {
+  MixerResult r;
+  const MotorFactors* f = factors_ != nullptr ? factors_ : kQuadX;
+  const float range = 1.0f - s_.idle;
+
+  // Step 1: fit roll/pitch, then yaw, into the usable range.
+  const Spread rp = spread_of([&](int m) { return f[m].roll * in.roll + f[m].pitch * in.pitch; });
+  const float rp_width = rp.high - rp.low;
+  if (rp_width > range) {
+    r.attitude_scale = range / rp_width;  // rare (saturation only): the divide is off the usual path
+    r.saturated = true;
+  }
+  const float roll = in.roll * r.attitude_scale;
+  const float pitch = in.pitch * r.attitude_scale;
+  float attitude[kMotorCount];
+  for (int m = 0; m < kMotorCount; ++m) attitude[m] = f[m].roll * roll + f[m].pitch * pitch;
+
+  // Largest yaw scale k in [0, 1] keeping every pair of motors within range:
+  // a_i - a_j + (f_i - f_j) yaw k <= range. Divides only when yaw must be cut.
+  for (int i = 0; i < kMotorCount; ++i) {
+    for (int j = 0; j < kMotorCount; ++j) {
+      const float closing = (f[i].yaw - f[j].yaw) * in.yaw;
+      const float margin = range - (attitude[i] - attitude[j]);
+      if (closing > margin) {  // k = 1 would overflow this pair (closing > 0 here)
+        r.yaw_scale = min_of(r.yaw_scale, max_of(0.0f, margin / closing));
+        r.saturated = true;
+      }
+    }
+  }
+  const float yaw = in.yaw * r.yaw_scale;
+  for (int m = 0; m < kMotorCount; ++m) attitude[m] += f[m].yaw * yaw;
+  const Spread final_spread = spread_of([&](int m) { return attitude[m]; });
+
+  // Step 2: shift the collective so every motor lies in [idle, 1].
+  const float requested = clamp_of(in.throttle, 0.0f, 1.0f);
+  float throttle = s_.idle + requested * range;  // stick 0..1 -> idle..1
+  const float min_throttle = s_.idle - final_spread.low;
+  const float max_throttle = 1.0f - final_spread.high;
+  if (throttle < min_throttle) {
+    if (s_.air_mode) {
+      throttle = min_throttle;
+    }
+    r.saturated = r.saturated || !s_.air_mode;
+  } else if (throttle > max_throttle) {
+    throttle = max_throttle;
+    r.saturated = true;
+  }
+  r.throttle = throttle;
+  for (int m = 0; m < kMotorCount; ++m) {
+    r.motors.command[static_cast<unsigned>(m)] = clamp_of(throttle + attitude[m], s_.idle, 1.0f);
+  }
+  return r;
+}
+
+}  // namespace swiftlet

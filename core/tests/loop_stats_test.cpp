@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include "swiftlet/timing/loop_stats.h"
+
+namespace swiftlet {
+namespace {
+
+LoopStats stats_400hz() {
+  LoopStats s;
+  s.configure(400.0f, 400);
+  return s;
+}
+
+TEST(LoopStats, PerfectPeriodsGiveNominalRateAndZeroJitter) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 5000;
+  for (int i = 0; i <= 400; ++i, t += 2500) s.on_tick(t);
+  const LoopTiming& lt = s.timing();
+  EXPECT_EQ(lt.windows, 1u);
+  EXPECT_NEAR(lt.rate_hz, 400.0f, 0.01f);
+  EXPECT_EQ(lt.jitter_max_us, 0u);
+  EXPECT_EQ(lt.jitter_p99_us, 0u);
+  EXPECT_TRUE(s.rate_ok(0.95f));
+}
+
+TEST(LoopStats, NoFiguresBeforeTheFirstWindow) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 0;
+  for (int i = 0; i < 100; ++i, t += 2500) s.on_tick(t);
+  EXPECT_EQ(s.timing().windows, 0u);
+  EXPECT_FALSE(s.rate_ok(0.5f));  // arming waits for a measured rate
+}
+
+TEST(LoopStats, PercentilesFromAKnownDistribution) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 0;
+  s.on_tick(t);
+  // 400 periods: 390 exact, 6 late by 10 us, 4 late by 200 us. Sorted, ranks 391-396 are the
+  // 10 us periods and 397-400 the 200 us ones.
+  for (int i = 0; i < 400; ++i) {
+    const std::uint64_t period = i < 390 ? 2500 : (i < 396 ? 2510 : 2700);
+    t += period;
+    s.on_tick(t);
+  }
+  const LoopTiming& lt = s.timing();
+  EXPECT_EQ(lt.jitter_min_us, 0u);
+  EXPECT_EQ(lt.jitter_p50_us, 0u);
+  EXPECT_EQ(lt.jitter_p99_us, 10u);  // nearest rank ceil(0.99 * 400) = 396
+  EXPECT_EQ(lt.jitter_max_us, 200u);
+}
+
+TEST(LoopStats, P99SeparatesRareFromCommonJitter) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 0;
+  s.on_tick(t);
+  for (int i = 0; i < 400; ++i) {
+    t += i % 2 == 0 ? 2503 : 2497;  // +-3 us everywhere
+    if (i == 100) t += 900;          // one late tick
+    s.on_tick(t);
+  }
+  EXPECT_EQ(s.timing().jitter_p50_us, 3u);
+  EXPECT_EQ(s.timing().jitter_p99_us, 3u);
+  EXPECT_GE(s.timing().jitter_max_us, 900u);
+}
+
+TEST(LoopStats, HugeJitterLandsInOverflowAndMaxIsExact) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 0;
+  s.on_tick(t);
+  for (int i = 0; i < 400; ++i) {
+    t += i == 0 ? 2500 + 5000 : 2500;
+    s.on_tick(t);
+  }
+  EXPECT_EQ(s.timing().jitter_max_us, 5000u);
+}
+
+TEST(LoopStats, CountsOverruns) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 0;
+  s.on_tick(t);
+  s.on_tick(t += 2500);
+  s.on_tick(t += 4000);  // > 1.5 periods: a missed deadline
+  s.on_execution(1000);
+  s.on_execution(2600);  // work longer than the period
+  EXPECT_EQ(s.timing().overruns, 2u);
+}
+
+TEST(LoopStats, SlowLoopFailsRateCheck) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 0;
+  for (int i = 0; i <= 400; ++i, t += 2800) s.on_tick(t);  // 357 Hz
+  EXPECT_NEAR(s.timing().rate_hz, 357.14f, 0.1f);
+  EXPECT_FALSE(s.rate_ok(0.95f));
+  EXPECT_TRUE(s.rate_ok(0.85f));
+}
+
+TEST(LoopStats, BackwardsClockIsBounded) {
+  LoopStats s = stats_400hz();
+  s.on_tick(10000);
+  s.on_tick(5000);  // clock stepped back: period 0, jitter one period
+  for (int i = 1; i < 400; ++i) s.on_tick(5000 + static_cast<std::uint64_t>(i) * 2500);
+  EXPECT_EQ(s.timing().jitter_max_us, 2500u);
+}
+
+}  // namespace
+}  // namespace swiftlet

@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swiftlet/math/angle.h"
+#include "swiftlet/math/euler.h"
+#include "swiftlet/math/quaternion.h"
+#include "swiftlet/math/vec3.h"
+
+namespace swiftlet {
+namespace {
+
+TEST(Quaternion, HamiltonProductOfBasisElements) {
+  const Quaternion i{0, 1, 0, 0}, j{0, 0, 1, 0}, k{0, 0, 0, 1};
+  EXPECT_EQ(i * j, k);                          // ij = k
+  EXPECT_EQ(j * i, (Quaternion{0, 0, 0, -1}));  // ji = -k: not commutative
+  EXPECT_EQ(i * i, (Quaternion{-1, 0, 0, 0}));  // i^2 = -1
+}
+
+TEST(Quaternion, RotatesBodyVectorIntoWorld) {
+  // 90 deg yaw (about z down): body x (forward) points to world y (east).
+  const Quaternion q = from_axis_angle({0, 0, 1}, kPi / 2);
+  const Vec3 v = rotate(q, {1, 0, 0});
+  EXPECT_NEAR(v.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(v.y, 1.0f, 1e-6f);
+  EXPECT_NEAR(v.z, 0.0f, 1e-6f);
+  const Vec3 back = rotate_inverse(q, v);
+  EXPECT_NEAR(back.x, 1.0f, 1e-6f);
+  EXPECT_NEAR(back.y, 0.0f, 1e-6f);
+}
+
+TEST(Quaternion, NormalizedHasUnitNormAndZeroBecomesIdentity) {
+  const Quaternion q = normalized(Quaternion{2, 1, -1, 0.5f});
+  EXPECT_NEAR(norm_squared(q), 1.0f, 1e-6f);
+  EXPECT_EQ(normalized(Quaternion{0, 0, 0, 0}), Quaternion::identity());
+}
+
+TEST(Quaternion, TiltIsAngleBetweenBodyAndWorldZ) {
+  EXPECT_NEAR(tilt_angle(Quaternion::identity()), 0.0f, 1e-6f);
+  const Quaternion rolled = quaternion_from_euler({deg_to_rad(25), 0, deg_to_rad(70)});
+  EXPECT_NEAR(rad_to_deg(tilt_angle(rolled)), 25.0f, 1e-3f);  // yaw does not tilt
+  const Quaternion both = quaternion_from_euler({deg_to_rad(30), deg_to_rad(40), 0});
+  // cos(tilt) = cos(roll) cos(pitch) for ZYX angles.
+  EXPECT_NEAR(std::cos(tilt_angle(both)), std::cos(deg_to_rad(30)) * std::cos(deg_to_rad(40)),
+              1e-5f);
+}
+
+TEST(Euler, RoundTripsOverTheWholeRange) {
+  for (float roll = -170; roll <= 170; roll += 17) {
+    for (float pitch = -85; pitch <= 85; pitch += 17) {
+      for (float yaw = -170; yaw <= 170; yaw += 34) {
+        const EulerZyx in{deg_to_rad(roll), deg_to_rad(pitch), deg_to_rad(yaw)};
+        const EulerZyx out = euler_from_quaternion(quaternion_from_euler(in));
+        EXPECT_NEAR(out.roll, in.roll, 2e-4f) << roll << " " << pitch << " " << yaw;
+        EXPECT_NEAR(out.pitch, in.pitch, 2e-4f);
+        EXPECT_NEAR(out.yaw, in.yaw, 2e-4f);
+      }
+    }
+  }
+}
+
+TEST(Euler, ZyxSequenceMatchesComposedRotations) {
+  const EulerZyx e{deg_to_rad(10), deg_to_rad(20), deg_to_rad(30)};
+  const Quaternion composed = from_axis_angle({0, 0, 1}, e.yaw) *
+                              from_axis_angle({0, 1, 0}, e.pitch) *
+                              from_axis_angle({1, 0, 0}, e.roll);
+  const Quaternion q = quaternion_from_euler(e);
+  EXPECT_NEAR(q.w, composed.w, 1e-6f);
+  EXPECT_NEAR(q.x, composed.x, 1e-6f);
+  EXPECT_NEAR(q.y, composed.y, 1e-6f);
+  EXPECT_NEAR(q.z, composed.z, 1e-6f);
+}
+
+TEST(Euler, PitchClampsAtGimbalLock) {
+  // Slightly denormalised quaternion at pitch 90: the asin argument exceeds 1 without the clamp.
+  const Quaternion q = quaternion_from_euler({0, kPi / 2, 0}) * 1.0001f;
+  const EulerZyx e = euler_from_quaternion(q);
+  EXPECT_FALSE(std::isnan(e.pitch));
+  EXPECT_NEAR(e.pitch, kPi / 2, 1e-3f);
+}
+
+TEST(Angle, WrapPiStaysInHalfOpenInterval) {
+  EXPECT_NEAR(wrap_pi(0.5f), 0.5f, 1e-6f);
+  EXPECT_NEAR(wrap_pi(kPi + 0.5f), -kPi + 0.5f, 1e-5f);
+  EXPECT_NEAR(wrap_pi(-kPi - 0.5f), kPi - 0.5f, 1e-5f);
+  EXPECT_NEAR(wrap_pi(-kPi), kPi, 1e-6f);  // -pi maps to +pi
+  for (float a = -1000; a < 1000; a += 0.37f) {
+    const float w = wrap_pi(a);
+    EXPECT_GT(w, -kPi - 1e-6f);
+    EXPECT_LE(w, kPi + 1e-6f);
+  }
+}
+
+TEST(Angle, Wrap180) {
+  EXPECT_FLOAT_EQ(wrap_180(190.0f), -170.0f);
+  EXPECT_FLOAT_EQ(wrap_180(-190.0f), 170.0f);
+  EXPECT_FLOAT_EQ(wrap_180(-180.0f), 180.0f);
+  EXPECT_FLOAT_EQ(wrap_180(720.0f + 45.0f), 45.0f);
+}
+
+TEST(Vec3, CrossDotNorm) {
+  EXPECT_EQ(cross(Vec3{1, 0, 0}, Vec3{0, 1, 0}), (Vec3{0, 0, 1}));
+  EXPECT_FLOAT_EQ(dot(Vec3{1, 2, 3}, Vec3{4, -5, 6}), 12.0f);
+  EXPECT_FLOAT_EQ(norm(Vec3{3, 4, 12}), 13.0f);
+  EXPECT_EQ(normalized(Vec3{}), Vec3{});
+  EXPECT_NEAR(norm(normalized(Vec3{1, 1, 1})), 1.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace swiftlet

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Instructions per call of the flight core's hot paths, counted by callgrind. Unlike timings,
+# these counts repeat exactly on a shared, noisy machine (same binary, same inputs).
+# usage: scripts/count-instructions.sh [PATH/TO/core_step_probe] [N]
+set -euo pipefail
+probe=${1:-build-release/bin/core_step_probe}
+n=${2:-20000}
+command -v valgrind >/dev/null || { echo "error: valgrind not installed (scripts/install-deps.sh)" >&2; exit 1; }
+[ -x "$probe" ] || { echo "error: $probe not built (make bench builds it)" >&2; exit 1; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+count() {  # mode -> instructions per call
+  valgrind --tool=callgrind --toggle-collect='swiftlet::bench::measure_*' \
+    --callgrind-out-file="$out/$1.out" "$probe" "$1" "$n" >/dev/null 2>&1
+  local total
+  total=$(awk '/^(summary|totals):/ {print $2; exit}' "$out/$1.out")
+  awk -v t="$total" -v n="$n" 'BEGIN { printf "%.0f", t / n }'
+}
+
+echo "instructions per call (callgrind, x86-64 host, $n calls each):"
+step=$(count step)
+step_fixed=$(count step-fixed)
+pid_float=$(count pid-float)
+pid_fixed=$(count pid-fixed)
+mixer=$(count mixer)
+printf '  %-38s %8s\n' "full control step (float PID)" "$step"
+printf '  %-38s %8s\n' "full control step (fixed-point PID)" "$step_fixed"
+printf '  %-38s %8s\n' "hybrid PID, one axis, float" "$pid_float"
+printf '  %-38s %8s\n' "hybrid PID, one axis, Q15.16" "$pid_fixed"
+printf '  %-38s %8s\n' "mixer" "$mixer"
+awk -v s="$step" -v c=240e6 -v r=400 'BEGIN {
+  printf "  at 1 instruction/cycle on a 240 MHz core, one step is %.1f us = %.2f %% of a %d Hz period\n",
+         s / 240, 100 * s * r / c, r }'

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian packages Swiftlet's build, tests and benchmarks need. Idempotent and quiet
+# when everything is present; uses sudo when not run as root.
+set -euo pipefail
+
+packages=(
+  # host build and tests
+  cmake ninja-build g++ make
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  valgrind
+  # embedded cross checks of the flight core
+  gcc-xtensa-lx106 picolibc-xtensa-lx106-elf
+  gcc-arm-none-eabi picolibc-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  libstdc++-arm-none-eabi-picolibc libnewlib-arm-none-eabi
+  qemu-system-arm
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if ! command -v apt-get >/dev/null 2>&1; then
+  echo "error: missing packages (${missing[*]}) and no apt-get: install them by hand" >&2
+  exit 1
+fi
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null 2>&1 || { echo "error: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo=(sudo)
+fi
+echo "installing: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "dependencies installed"

@@ -1,0 +1,22 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(swiftlet
+  main.cpp
+  params_command.cpp
+)
+target_link_libraries(swiftlet PRIVATE swiftlet_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
+swiftlet_warnings(swiftlet)
+
+if(SWIFTLET_BUILD_TESTS)
+  add_test(NAME cli.version COMMAND swiftlet --version)
+  set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "swiftlet ${PROJECT_VERSION}")
+  add_test(NAME cli.params_json COMMAND swiftlet params --json)
+  set_tests_properties(cli.params_json PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"ctl.law\"")
+  add_test(NAME cli.params_get_unknown COMMAND swiftlet params --get no.such.param)
+  set_tests_properties(cli.params_get_unknown PROPERTIES WILL_FAIL ON)
+  # docs/parameters.md is generated from the table; fail when it is stale.
+  add_test(NAME docs.parameters_current
+           COMMAND sh -c "$<TARGET_FILE:swiftlet> params --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/parameters.md -")
+endif()
