@@ -1,6 +1,6 @@
-// Shared benchmark workloads: an armed FlightController flying the toy plant, and the PID and
-// mixer fed with realistic inputs. Used by the Google Benchmark harness and the callgrind probe
-// so both measure the same thing.
+// Shared benchmark workloads: an armed FlightController replaying a recorded closed-loop
+// flight, and the PID and mixer fed with realistic inputs. Used by the Google Benchmark harness
+// and the callgrind probe so both measure the same thing.
 #pragma once
 
 #include <cmath>
@@ -15,34 +15,54 @@
 
 namespace swiftlet::bench {
 
-// An armed, hovering vehicle; step() runs one full control tick (estimator stub, state
-// machine, cascade, mixer) and advances the plant.
+// Records 4 s of a hovering, manoeuvring flight of the toy plant, then replays the IMU samples
+// and commands into an armed FlightController: step() is one full control tick (estimator stub,
+// state machine, cascade, mixer, telemetry) and nothing else.
 class ControlStepWorkload {
  public:
+  static constexpr std::uint64_t kTickUs = 2500;
+
   explicit ControlStepWorkload(bool fixed_point = false) {
     fc_.parameters().set(ParamId::kCtlFixedPoint, fixed_point ? 1.0f : 0.0f);
-    for (int i = 0; i < 500; ++i) advance(i > 440, i > 460 ? 0.5f : 0.0f);
+    testing::ToyRotorPlant plant;
+    PilotCommand cmd;
+    for (int i = 0; i < 2100; ++i) {
+      now_ += kTickUs;
+      cmd.received_us = now_;
+      cmd.arm = i > 440;
+      cmd.throttle = i > 460 ? 0.5f : 0.0f;
+      cmd.roll = 0.3f * std::sin(static_cast<float>(i) * 0.01f);
+      cmd.pitch = 0.2f * std::cos(static_cast<float>(i) * 0.013f);
+      estimator_.set_attitude(plant.attitude);
+      const ImuSample sample = plant.sample(now_);
+      if (i >= 500) recorded_.push_back({sample, cmd, plant.attitude});
+      plant.step(fc_.step(sample, cmd, now_), 0.0025f);
+    }
   }
-  MotorOutputs step() { return advance(true, 0.5f); }
+
+  MotorOutputs step() {
+    const Tick& t = recorded_[next_];
+    next_ = next_ + 1 == recorded_.size() ? 0 : next_ + 1;
+    now_ += kTickUs;  // time keeps moving forward across replays
+    ImuSample sample = t.sample;
+    sample.timestamp_us = now_;
+    PilotCommand cmd = t.command;
+    cmd.received_us = now_;
+    estimator_.set_attitude(t.attitude);
+    return fc_.step(sample, cmd, now_);
+  }
   bool armed() const { return fc_.state() == FlightState::kArmed; }
 
  private:
-  MotorOutputs advance(bool arm, float throttle) {
-    now_ += 2500;
-    cmd_.received_us = now_;
-    cmd_.arm = arm;
-    cmd_.throttle = throttle;
-    cmd_.roll = 0.2f * std::sin(static_cast<float>(now_) * 2e-6f);
-    estimator_.set_attitude(plant_.attitude);
-    const MotorOutputs out = fc_.step(plant_.sample(now_), cmd_, now_);
-    plant_.step(out, 0.0025f);
-    return out;
-  }
-
+  struct Tick {
+    ImuSample sample;
+    PilotCommand command;
+    Quaternion attitude;
+  };
   testing::TruthEstimator estimator_;
-  testing::ToyRotorPlant plant_;
   FlightController fc_{estimator_};
-  PilotCommand cmd_;
+  std::vector<Tick> recorded_;
+  std::size_t next_ = 0;
   std::uint64_t now_ = 1000;
 };
 

@@ -63,17 +63,20 @@ MixerResult Mixer::mix(const MixerInput& in) const {
   float attitude[kMotorCount];
   for (int m = 0; m < kMotorCount; ++m) attitude[m] = f[m].roll * roll + f[m].pitch * pitch;
 
-  // Largest yaw scale k in [0, 1] keeping every pair of motors within range:
-  // a_i - a_j + (f_i - f_j) yaw k <= range. Divides only when yaw must be cut.
-  for (int i = 0; i < kMotorCount; ++i) {
-    for (int j = 0; j < kMotorCount; ++j) {
-      const float closing = (f[i].yaw - f[j].yaw) * in.yaw;
-      const float margin = range - (attitude[i] - attitude[j]);
-      if (closing > margin) {  // k = 1 would overflow this pair (closing > 0 here)
-        r.yaw_scale = min_of(r.yaw_scale, max_of(0.0f, margin / closing));
-        r.saturated = true;
+  const Spread with_yaw = spread_of([&](int m) { return attitude[m] + f[m].yaw * in.yaw; });
+  if (with_yaw.high - with_yaw.low > range) {
+    // Largest yaw scale k in [0, 1] keeping every pair of motors within range:
+    // a_i - a_j + (f_i - f_j) yaw k <= range. Divides only when yaw must be cut.
+    for (int i = 0; i < kMotorCount; ++i) {
+      for (int j = 0; j < kMotorCount; ++j) {
+        const float closing = (f[i].yaw - f[j].yaw) * in.yaw;
+        const float margin = range - (attitude[i] - attitude[j]);
+        if (closing > margin) {  // k = 1 would overflow this pair (closing > 0 here)
+          r.yaw_scale = min_of(r.yaw_scale, max_of(0.0f, margin / closing));
+        }
       }
     }
+    r.saturated = true;
   }
   const float yaw = in.yaw * r.yaw_scale;
   for (int m = 0; m < kMotorCount; ++m) attitude[m] += f[m].yaw * yaw;

@@ -82,7 +82,8 @@ MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& co
   FlightStateInputs in;
   in.now_us = now_us;
   in.command = command;
-  in.tilt_deg = rad_to_deg(tilt_angle(q));
+  // Tilt only matters to the arming check: skip its acos while flying.
+  in.tilt_deg = state_machine_.armed() ? 0.0f : rad_to_deg(tilt_angle(q));
   in.imu_healthy = imu.healthy;
   in.estimator_ready = estimator_.ready();
   in.loop_rate_ok = loop_stats_.rate_ok(min_loop_ratio_);
