@@ -5,7 +5,7 @@
 PRESET ?= dev
 CMAKE_FLAGS := $(if $(SWIFTLET_WERROR),-DSWIFTLET_WERROR=ON,)
 
-.PHONY: all build test bench deps clean
+.PHONY: all build test bench demo deps clean
 
 all: build
 
@@ -24,6 +24,11 @@ bench: deps
 	@cmake --build --preset release
 	@build-release/bin/core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	@scripts/count-instructions.sh build-release/bin/core_step_probe
+
+demo:
+	@echo "make demo needs the simulator and the ground station, which are not built yet:" >&2
+	@echo "the flight core is ready (make test). See docs/architecture.md for what comes next." >&2
+	@exit 1
 
 clean:
 	rm -rf build build-release build-asan build-tsan
