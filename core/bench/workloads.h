@@ -91,14 +91,7 @@ inline std::vector<PidInput<float>> pid_inputs() {
 
 inline std::vector<PidInput<Q16>> to_fixed(const std::vector<PidInput<float>>& in) {
   std::vector<PidInput<Q16>> v;
-  for (const PidInput<float>& f : in) {
-    PidInput<Q16> q;
-    q.setpoint = Q16(f.setpoint);
-    q.measurement = Q16(f.measurement);
-    q.measurement_rate = Q16(f.measurement_rate);
-    q.has_measurement_rate = true;
-    v.push_back(q);
-  }
+  for (const PidInput<float>& f : in) v.push_back(convert_input<Q16>(f));
   return v;
 }
 

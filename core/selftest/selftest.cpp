@@ -112,9 +112,9 @@ void control_hash_and_fixed_agreement() {
     const float setpoint = (i / 400) % 2 == 0 ? 10.0f : -10.0f;
     const float rate = 40.0f * rng.next();
     angle += rate * 0.0025f;
-    PidInput<float> in{setpoint, angle, rate, true, true, false};
+    const PidInput<float> in{setpoint, angle, rate, true, true, false};
     const float uf = pf.update(in);
-    const float uq = pq.update({Q16(setpoint), Q16(angle), Q16(rate), true, true, false}).to_float();
+    const float uq = pq.update(convert_input<Q16>(in)).to_float();
     worst = worst > (uf - uq) ? worst : (uq - uf > worst ? uq - uf : worst);
     const MixerResult mr = mixer.mix({0.4f, uf * 0.001f, 0.3f * rng.next(), 0.1f * rng.next()});
     h = fnv1a(h, uf);

@@ -237,12 +237,7 @@ TEST(Pid, FixedPointTracksFloatOnARecordedSequence) {
   float worst = 0.0f, sum_sq = 0.0f;
   const std::vector<PidInput<float>> seq = trajectory();
   for (const PidInput<float>& in : seq) {
-    PidInput<Q16> q;
-    q.setpoint = Q16(in.setpoint);
-    q.measurement = Q16(in.measurement);
-    q.measurement_rate = Q16(in.measurement_rate);
-    q.has_measurement_rate = true;
-    const float diff = pf.update(in) - pq.update(q).to_float();
+    const float diff = pf.update(in) - pq.update(convert_input<Q16>(in)).to_float();
     worst = std::max(worst, std::fabs(diff));
     sum_sq += diff * diff;
   }

@@ -47,6 +47,19 @@ struct PidInput {
   bool downstream_saturated = false;  // the mixer could not deliver last tick's command
 };
 
+// The same input in another scalar type (float -> Q16 for the fixed-point variant).
+template <typename To, typename From>
+constexpr PidInput<To> convert_input(const PidInput<From>& in) {
+  PidInput<To> out;
+  out.setpoint = To(to_float(in.setpoint));
+  out.measurement = To(to_float(in.measurement));
+  out.measurement_rate = To(to_float(in.measurement_rate));
+  out.has_measurement_rate = in.has_measurement_rate;
+  out.allow_integration = in.allow_integration;
+  out.downstream_saturated = in.downstream_saturated;
+  return out;
+}
+
 // Each term of the last update, for telemetry and tests.
 template <typename T>
 struct PidTerms {
