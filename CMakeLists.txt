@@ -21,6 +21,7 @@ if(SWIFTLET_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(tools/ahrs_eval)
 add_subdirectory(tools/swiftlet)
 
 if(SWIFTLET_BUILD_TESTS)

@@ -9,6 +9,10 @@ add_library(swiftlet_core STATIC
   src/control/betaflight_style_pid.cpp
   src/control/low_pass.cpp
   src/control/mixer.cpp
+  src/estimation/estimator_bank.cpp
+  src/estimation/inertial_lowpass_ahrs.cpp
+  src/estimation/initial_attitude.cpp
+  src/estimation/madgwick.cpp
   src/flight/controller_settings.cpp
   src/flight/flight_controller.cpp
   src/flight/flight_loop.cpp

@@ -2,10 +2,11 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(swiftlet
+  ahrs_eval_command.cpp
   main.cpp
   params_command.cpp
 )
-target_link_libraries(swiftlet PRIVATE swiftlet_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
 swiftlet_warnings(swiftlet)
 

@@ -6,5 +6,6 @@
 namespace swiftlet::cli {
 
 void add_params_command(CLI::App& app);
+void add_ahrs_eval_command(CLI::App& app);
 
 }  // namespace swiftlet::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("swiftlet ") + SWIFTLET_VERSION);
   app.require_subcommand(1);
   swiftlet::cli::add_params_command(app);
+  swiftlet::cli::add_ahrs_eval_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

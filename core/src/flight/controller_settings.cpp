@@ -118,4 +118,18 @@ FlightStateSettings flight_state_settings(const ParameterTable& p) {
   return s;
 }
 
+EstimatorBankSettings estimator_settings(const ParameterTable& p) {
+  EstimatorBankSettings s;
+  s.kind = static_cast<EstimatorKind>(p.get_int(P::kEstKind));
+  const bool mag = p.get_bool(P::kEstUseMag);
+  s.madgwick.beta = p.get(P::kEstBeta);
+  s.madgwick.use_magnetometer = mag;
+  s.inertial.sample_rate_hz = p.get(P::kCtlRateHz);
+  s.inertial.use_magnetometer = mag;
+  s.inertial.tau_acc = p.get(P::kEstTauAcc);
+  s.inertial.tau_mag = p.get(P::kEstTauMag);
+  s.inertial.bias_motion_gain = p.get(P::kEstBiasGain);
+  return s;
+}
+
 }  // namespace swiftlet

@@ -14,6 +14,8 @@ constexpr float kMinDtFactor = 0.25f;
 constexpr float kMaxDtFactor = 4.0f;
 }  // namespace
 
+FlightController::FlightController() : estimator_(estimators_) { apply_parameters(); }
+
 FlightController::FlightController(AttitudeEstimator& estimator) : estimator_(estimator) {
   apply_parameters();
 }
@@ -29,6 +31,7 @@ void FlightController::apply_parameters() {
   controller_.configure(attitude_settings(params_));
   mixer_.configure(mixer_settings(params_));
   state_machine_.configure(flight_state_settings(params_));
+  estimators_.configure(estimator_settings(params_));
   max_angle_ = params_.get(ParamId::kCtlMaxAngle);
   max_rate_ = params_.get(ParamId::kCtlMaxRate);
   max_yaw_rate_ = params_.get(ParamId::kCtlMaxYawRate);

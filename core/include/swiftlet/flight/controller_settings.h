@@ -4,6 +4,7 @@
 
 #include "swiftlet/control/attitude_controller.h"
 #include "swiftlet/control/mixer.h"
+#include "swiftlet/estimation/estimator_bank.h"
 #include "swiftlet/flight/flight_state.h"
 #include "swiftlet/params/parameters.h"
 
@@ -14,5 +15,6 @@ enum class ControlLaw : std::uint8_t { kClassical = 0, kHybrid = 1, kBetaflightS
 AttitudeControllerSettings attitude_settings(const ParameterTable& p);
 MixerSettings mixer_settings(const ParameterTable& p);
 FlightStateSettings flight_state_settings(const ParameterTable& p);
+EstimatorBankSettings estimator_settings(const ParameterTable& p);
 
 }  // namespace swiftlet

@@ -15,6 +15,7 @@
 #include "swiftlet/control/attitude_controller.h"
 #include "swiftlet/control/mixer.h"
 #include "swiftlet/estimation/attitude_estimator.h"
+#include "swiftlet/estimation/estimator_bank.h"
 #include "swiftlet/flight/flight_state.h"
 #include "swiftlet/flight/flight_telemetry.h"
 #include "swiftlet/flight/pilot_command.h"
@@ -27,6 +28,10 @@ namespace swiftlet {
 
 class FlightController {
  public:
+  // Flies its own estimators, chosen by est.kind (the firmware and the simulator).
+  FlightController();
+  // Flies an injected estimator instead (tests: a truth estimator); est.* parameters then
+  // configure only the unused bank.
   explicit FlightController(AttitudeEstimator& estimator);
 
   // One control tick. `now_us` is the tick's start on the monotonic clock.
@@ -42,12 +47,14 @@ class FlightController {
   FlightState state() const { return state_machine_.state(); }
   const FlightStateMachine& state_machine() const { return state_machine_; }
   const LoopStats& loop_stats() const { return loop_stats_; }
+  const EstimatorBank& estimators() const { return estimators_; }
 
  private:
   void apply_parameters();
   float estimator_dt(const ImuSample& imu);
   AttitudeTarget target_for(const PilotCommand& command, float& throttle) const;
 
+  EstimatorBank estimators_;
   AttitudeEstimator& estimator_;
   ParameterTable params_;
   std::uint32_t applied_version_ = 0;

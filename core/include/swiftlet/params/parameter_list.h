@@ -80,5 +80,11 @@
   X(kLandMaxRate, "land.max_rate", kFloat, 15, 1, 200, "deg/s", "gyro magnitude below which the vehicle counts as still") \
   X(kLandAccelTolerance, "land.accel_tol", kFloat, 0.15f, 0.01f, 1, "g", "|specific force - 1 g| below which the vehicle counts as still") \
   X(kLandThrottleMargin, "land.throttle_margin", kFloat, 0.2f, 0, 0.9f, "", "thrust must be this fraction below hover to call it landed") \
+  X(kEstKind, "est.kind", kEnum, 1, 0, 1, "", "attitude estimator: 0 Madgwick (2010 report), 1 inertial low-pass (VQF-style, rejects linear acceleration)") \
+  X(kEstUseMag, "est.mag", kBool, 0, 0, 1, "", "fuse the magnetometer for heading (9-axis); the MPU6050 has none") \
+  X(kEstBeta, "est.beta", kFloat, 0.1f, 0, 2, "rad/s", "Madgwick gain beta") \
+  X(kEstTauAcc, "est.tau_acc", kFloat, 3, 0.1f, 30, "s", "inertial: accelerometer low-pass time constant in the inertial frame") \
+  X(kEstTauMag, "est.tau_mag", kFloat, 9, 0.1f, 100, "s", "inertial: heading correction time constant") \
+  X(kEstBiasGain, "est.bias_gain", kFloat, 0.005f, 0, 1, "1/s", "inertial: gyro-bias correction gain while moving (at rest the bias is tracked directly)") \
   X(kLoopTelemetryHz, "loop.telemetry_hz", kFloat, 200, 1, 1000, "Hz", "rate at which the control task publishes its snapshot")
 // clang-format on

@@ -1,0 +1,100 @@
+// InertialLowPassAhrs: the improved estimator, in the style of VQF (D. Laidig, T. Seel,
+// "VQF: Highly accurate IMU orientation estimation with bias estimation and magnetic
+// disturbance rejection", Information Fusion 91, 2023), written from the paper's description:
+//
+// 1. Strapdown: integrate the bias-corrected gyro into q_gyr (body -> an almost-inertial frame I).
+// 2. Inclination: rotate the specific force into I and low-pass it there (second-order
+//    Butterworth, time constant tau_acc). In an inertial frame linear accelerations average out
+//    (velocity stays bounded) while gravity stays put, so thrust-induced acceleration, vibration
+//    and taps are filtered without delaying the attitude itself; the correction q_inc (I -> a
+//    heading-free earth frame) turns the filtered vector to vertical.
+// 3. Heading (9-axis): the magnetometer only turns the frame about the vertical (delta, first
+//    order with tau_mag), so magnetic disturbances never tilt the estimate; samples whose field
+//    norm or dip deviate from the learnt reference are rejected.
+// 4. Gyro bias: while at rest (gyro and accelerometer steady for rest_time) the bias follows the
+//    gyro reading with tau_bias_rest; in motion it is corrected slowly from the inclination
+//    correction itself (the part of the correction that persists is gyro drift).
+//
+// Output: body -> NED. One reciprocal square root per normalisation; the filter coefficients
+// are computed once for the configured sample rate.
+#pragma once
+
+#include "swiftlet/estimation/attitude_estimator.h"
+
+namespace swiftlet {
+
+struct InertialLowPassSettings {
+  float sample_rate_hz = 400.0f;  // Hz, for the filter coefficients
+  float tau_acc = 3.0f;           // s, inertial-frame accelerometer low-pass
+  float tau_mag = 9.0f;           // s, heading correction
+  bool use_magnetometer = false;
+  float rest_time = 1.5f;            // s of steadiness before rest is declared
+  float rest_gyro_threshold = 2.0f;  // deg/s: |gyro - its low-pass| and |gyro - bias|
+  float rest_accel_threshold = 0.5f;  // m/s^2: |accel - its low-pass|
+  float tau_bias_rest = 3.0f;         // s, bias tracking at rest
+  float bias_motion_gain = 0.0f;      // 1/s: drift correction from inclination corrections
+  float max_bias = 5.0f;              // deg/s, clamp of the estimated bias
+  float mag_norm_tolerance = 0.1f;    // relative
+  float mag_dip_tolerance = 10.0f;    // deg
+  float mag_reference_time = 20.0f;   // s: a steady new field becomes the reference
+};
+
+class InertialLowPassAhrs final : public AttitudeEstimator {
+ public:
+  explicit InertialLowPassAhrs(const InertialLowPassSettings& s = {});
+
+  void configure(const InertialLowPassSettings& s);
+  const InertialLowPassSettings& settings() const { return s_; }
+
+  // Restarts from a known attitude at the next sample (filters re-initialised there), e.g. when
+  // this filter takes over from another in flight or its coefficients change.
+  void start_from(const Quaternion& q) {
+    seed_ = q;
+    has_seed_ = true;
+    initialised_ = false;
+  }
+
+  void reset() override;
+  void update(const ImuSample& sample, float dt_s) override;
+  Quaternion attitude() const override;
+  bool ready() const override { return initialised_; }
+
+  Vec3 gyro_bias() const { return bias_; }  // rad/s
+  bool at_rest() const { return rest_s_ >= s_.rest_time; }
+  bool magnetic_disturbance() const { return mag_disturbed_; }
+
+ private:
+  struct Butterworth2 {  // second-order low-pass, one channel per axis (direct form II)
+    float b0 = 1, b1 = 0, b2 = 0, a1 = 0, a2 = 0;
+    Vec3 s1, s2;
+    void design(float tau_s, float sample_rate_hz);
+    void reset_to(const Vec3& steady);
+    Vec3 apply(const Vec3& x);
+  };
+
+  void initialise(const ImuSample& sample);
+  void update_rest(const ImuSample& sample, float dt_s);
+  void update_heading(const Vec3& mag, float dt_s);
+
+  InertialLowPassSettings s_;
+  bool initialised_ = false;
+  bool has_seed_ = false;
+  Quaternion seed_;
+  Quaternion q_gyr_;    // body -> I
+  Quaternion q_inc_;    // I -> heading-free earth frame
+  Quaternion heading_;  // about down: the heading-free frame -> NED (magnetic north)
+  bool heading_set_ = false;
+  Vec3 bias_;
+  Butterworth2 accel_lp_;      // specific force in I
+  Butterworth2 rest_gyro_lp_;  // body gyro, for rest detection
+  Butterworth2 rest_accel_lp_;
+  float rest_s_ = 0.0f;
+  float k_mag_ = 0.0f;         // dt / tau_mag at the configured rate
+  float k_bias_rest_ = 0.0f;
+  float mag_norm_ref_ = 0.0f, mag_dip_ref_ = 0.0f;
+  float mag_candidate_s_ = 0.0f;
+  float mag_norm_candidate_ = 0.0f, mag_dip_candidate_ = 0.0f;
+  bool mag_disturbed_ = false;
+};
+
+}  // namespace swiftlet

@@ -1,0 +1,189 @@
+#include "swiftlet/estimation/inertial_lowpass_ahrs.h"
+
+#include <cmath>
+
+#include "swiftlet/estimation/initial_attitude.h"
+#include "swiftlet/math/angle.h"
+#include "swiftlet/math/scalar.h"
+
+namespace swiftlet {
+
+namespace {
+
+// Rotation by the small angle vector theta (rad): second-order Taylor of exp, exact to
+// |theta|^4 / 384 (1e-8 at 10 rad/s and 400 Hz), so no sin/cos per sample.
+Quaternion small_rotation(const Vec3& theta) {
+  const Vec3 half = theta * 0.5f;
+  const float n2 = norm_squared(half);
+  const float s = 1.0f - n2 * (1.0f / 6.0f);
+  return {1.0f - 0.5f * n2, half.x * s, half.y * s, half.z * s};
+}
+
+Vec3 clamp_norm(const Vec3& v, float max_norm) {
+  const float n2 = norm_squared(v);
+  if (n2 <= max_norm * max_norm) return v;
+  return v * (max_norm / std::sqrt(n2));
+}
+
+}  // namespace
+
+void InertialLowPassAhrs::Butterworth2::design(float tau_s, float sample_rate_hz) {
+  // Cut-off from the time constant as VQF defines it, fc = sqrt(2) / (2 pi tau); bilinear
+  // transform with pre-warping. Configuration time only.
+  const float fc = 1.41421356f / (kTwoPi * tau_s);
+  const float k = std::tan(kPi * fc / sample_rate_hz);
+  const float norm = 1.0f / (1.0f + 1.41421356f * k + k * k);
+  b0 = k * k * norm;
+  b1 = 2.0f * b0;
+  b2 = b0;
+  a1 = 2.0f * (k * k - 1.0f) * norm;
+  a2 = (1.0f - 1.41421356f * k + k * k) * norm;
+}
+
+void InertialLowPassAhrs::Butterworth2::reset_to(const Vec3& steady) {
+  s2 = steady * (b2 - a2);
+  s1 = steady * (b1 - a1) + s2;
+}
+
+Vec3 InertialLowPassAhrs::Butterworth2::apply(const Vec3& x) {
+  const Vec3 y = x * b0 + s1;  // direct form II transposed
+  s1 = x * b1 - y * a1 + s2;
+  s2 = x * b2 - y * a2;
+  return y;
+}
+
+InertialLowPassAhrs::InertialLowPassAhrs(const InertialLowPassSettings& s) { configure(s); }
+
+void InertialLowPassAhrs::configure(const InertialLowPassSettings& s) {
+  s_ = s;
+  const float rate = s.sample_rate_hz > 0.0f ? s.sample_rate_hz : 400.0f;
+  accel_lp_.design(s.tau_acc, rate);
+  rest_gyro_lp_.design(0.5f, rate);   // rest detection looks at the last ~0.5 s
+  rest_accel_lp_.design(0.5f, rate);
+  k_mag_ = s.tau_mag > 0.0f ? 1.0f / (s.tau_mag * rate) : 1.0f;
+  k_bias_rest_ = s.tau_bias_rest > 0.0f ? 1.0f / (s.tau_bias_rest * rate) : 1.0f;
+}
+
+void InertialLowPassAhrs::reset() {
+  initialised_ = false;
+  has_seed_ = false;
+  q_gyr_ = q_inc_ = Quaternion::identity();
+  heading_ = Quaternion::identity();
+  bias_ = {};
+  rest_s_ = 0.0f;
+  mag_candidate_s_ = 0.0f;
+  mag_disturbed_ = false;
+  heading_set_ = false;
+}
+
+Quaternion InertialLowPassAhrs::attitude() const { return heading_ * q_inc_ * q_gyr_; }
+
+void InertialLowPassAhrs::initialise(const ImuSample& sample) {
+  const bool use_mag = s_.use_magnetometer && sample.has_mag;
+  // I = NED at start; a seed keeps the heading (and tilt) another filter had.
+  const bool seeded = has_seed_;
+  q_gyr_ = seeded ? normalized(seed_) : initial_attitude(sample.accel_m_s2, sample.mag_ut, use_mag);
+  has_seed_ = false;
+  heading_set_ = seeded;  // a seeded heading is corrected gradually, not snapped
+  q_inc_ = heading_ = Quaternion::identity();
+  accel_lp_.reset_to(rotate(q_gyr_, sample.accel_m_s2));
+  rest_gyro_lp_.reset_to(sample.gyro_rad_s);
+  rest_accel_lp_.reset_to(sample.accel_m_s2);
+  if (use_mag) {
+    const Vec3 m = rotate(q_gyr_, sample.mag_ut);
+    mag_norm_ref_ = norm(m);
+    mag_dip_ref_ = std::atan2(m.z, std::sqrt(m.x * m.x + m.y * m.y));
+  }
+  initialised_ = true;
+}
+
+void InertialLowPassAhrs::update(const ImuSample& sample, float dt_s) {
+  if (!initialised_) {
+    if (norm_squared(sample.accel_m_s2) > 0.0f) initialise(sample);
+    return;
+  }
+  update_rest(sample, dt_s);
+
+  // 1. Strapdown integration of the bias-corrected gyro.
+  q_gyr_ = normalized(q_gyr_ * small_rotation((sample.gyro_rad_s - bias_) * dt_s));
+
+  // 2. Inclination from the specific force low-passed in the almost-inertial frame.
+  const Vec3 accel_i = accel_lp_.apply(rotate(q_gyr_, sample.accel_m_s2));
+  const Vec3 down = normalized(-rotate(q_inc_, accel_i));  // should be (0, 0, 1)
+  const float w2 = 0.5f * (1.0f + down.z);
+  if (w2 > 1e-6f) {
+    const float w = std::sqrt(w2);
+    const float k = 0.5f / w;
+    // Shortest rotation taking `down` to (0, 0, 1): axis down x z, half-angle identities.
+    const Quaternion correction{w, down.y * k, -down.x * k, 0.0f};
+    q_inc_ = normalized(correction * q_inc_);
+    if (s_.bias_motion_gain > 0.0f && !at_rest()) {
+      // The correction this tick, seen in the body frame: persistent parts are gyro drift.
+      const Vec3 theta_earth{2.0f * correction.x, 2.0f * correction.y, 0.0f};
+      const Vec3 theta_body = rotate_inverse(q_inc_ * q_gyr_, theta_earth);
+      bias_ = clamp_norm(bias_ - theta_body * s_.bias_motion_gain, deg_to_rad(s_.max_bias));
+    }
+  }
+
+  // 3. Heading from the magnetometer, about the vertical only.
+  if (s_.use_magnetometer && sample.has_mag && norm_squared(sample.mag_ut) > 0.0f) {
+    update_heading(sample.mag_ut, dt_s);
+  }
+}
+
+void InertialLowPassAhrs::update_rest(const ImuSample& sample, float dt_s) {
+  const Vec3 gyro_lp = rest_gyro_lp_.apply(sample.gyro_rad_s);
+  const Vec3 accel_lp = rest_accel_lp_.apply(sample.accel_m_s2);
+  const float gyro_th = deg_to_rad(s_.rest_gyro_threshold);
+  const bool steady =
+      norm_squared(sample.gyro_rad_s - gyro_lp) < gyro_th * gyro_th &&
+      norm_squared(sample.gyro_rad_s - bias_) < 4.0f * gyro_th * gyro_th &&
+      norm_squared(sample.accel_m_s2 - accel_lp) <
+          s_.rest_accel_threshold * s_.rest_accel_threshold;
+  rest_s_ = steady ? rest_s_ + dt_s : 0.0f;
+  if (at_rest()) {
+    bias_ = clamp_norm(bias_ + (gyro_lp - bias_) * k_bias_rest_, deg_to_rad(s_.max_bias));
+  }
+}
+
+void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
+  const Vec3 m = rotate(attitude(), mag);  // field in NED as currently estimated
+  const float horizontal = std::sqrt(m.x * m.x + m.y * m.y);
+  const float field = norm(m);
+  const float dip = std::atan2(m.z, horizontal);
+  const float dip_tol = deg_to_rad(s_.mag_dip_tolerance);
+  const bool matches_reference =
+      abs_of(field - mag_norm_ref_) <= s_.mag_norm_tolerance * mag_norm_ref_ &&
+      abs_of(dip - mag_dip_ref_) <= dip_tol;
+  mag_disturbed_ = !matches_reference;
+  if (mag_disturbed_) {
+    // A different but steady field (new surroundings) becomes the reference after a while.
+    const bool matches_candidate =
+        mag_candidate_s_ > 0.0f &&
+        abs_of(field - mag_norm_candidate_) <= s_.mag_norm_tolerance * mag_norm_candidate_ &&
+        abs_of(dip - mag_dip_candidate_) <= dip_tol;
+    if (!matches_candidate) {
+      mag_norm_candidate_ = field;
+      mag_dip_candidate_ = dip;
+      mag_candidate_s_ = 0.0f;
+    }
+    mag_candidate_s_ += dt_s;
+    if (mag_candidate_s_ < s_.mag_reference_time) return;
+    mag_norm_ref_ = mag_norm_candidate_;
+    mag_dip_ref_ = mag_dip_candidate_;
+    mag_disturbed_ = false;
+  }
+  mag_candidate_s_ = 0.0f;
+  if (horizontal <= 0.0f) return;
+  // Heading error: the field's horizontal direction should be north (+x).
+  const float error = -std::atan2(m.y, m.x);
+  if (!heading_set_) {  // first field sample: take its heading at once (sin/cos once)
+    heading_ = from_axis_angle({0.0f, 0.0f, 1.0f}, error) * heading_;
+    heading_set_ = true;
+    return;
+  }
+  // Small step: (1, 0, 0, step/2) normalised is the rotation to second order.
+  heading_ = normalized(Quaternion{1.0f, 0.0f, 0.0f, 0.5f * error * k_mag_} * heading_);
+}
+
+}  // namespace swiftlet
