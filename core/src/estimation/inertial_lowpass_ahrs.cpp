@@ -27,29 +27,10 @@ Vec3 clamp_norm(const Vec3& v, float max_norm) {
 
 }  // namespace
 
-void InertialLowPassAhrs::Butterworth2::design(float tau_s, float sample_rate_hz) {
-  // Cut-off from the time constant as VQF defines it, fc = sqrt(2) / (2 pi tau); bilinear
-  // transform with pre-warping. Configuration time only.
-  const float fc = 1.41421356f / (kTwoPi * tau_s);
-  const float k = std::tan(kPi * fc / sample_rate_hz);
-  const float norm = 1.0f / (1.0f + 1.41421356f * k + k * k);
-  b0 = k * k * norm;
-  b1 = 2.0f * b0;
-  b2 = b0;
-  a1 = 2.0f * (k * k - 1.0f) * norm;
-  a2 = (1.0f - 1.41421356f * k + k * k) * norm;
-}
-
-void InertialLowPassAhrs::Butterworth2::reset_to(const Vec3& steady) {
-  s2 = steady * (b2 - a2);
-  s1 = steady * (b1 - a1) + s2;
-}
-
-Vec3 InertialLowPassAhrs::Butterworth2::apply(const Vec3& x) {
-  const Vec3 y = x * b0 + s1;  // direct form II transposed
-  s1 = x * b1 - y * a1 + s2;
-  s2 = x * b2 - y * a2;
-  return y;
+void InertialLowPassAhrs::LowPass2::design(float tau_s, float sample_rate_hz) {
+  const float dt = 1.0f / sample_rate_hz;  // configuration time only
+  const float stage_tau = 0.5f * tau_s;
+  alpha = dt / (stage_tau + dt);
 }
 
 InertialLowPassAhrs::InertialLowPassAhrs(const InertialLowPassSettings& s) { configure(s); }
@@ -58,6 +39,10 @@ void InertialLowPassAhrs::configure(const InertialLowPassSettings& s) {
   s_ = s;
   const float rate = s.sample_rate_hz > 0.0f ? s.sample_rate_hz : 400.0f;
   accel_lp_.design(s.tau_acc, rate);
+  accel_alpha_ = accel_lp_.alpha;
+  accel_lp_.design(s.startup_tau_acc, rate);
+  startup_alpha_ = accel_lp_.alpha;
+  accel_lp_.alpha = since_start_s_ < s.startup_time ? startup_alpha_ : accel_alpha_;
   rest_gyro_lp_.design(0.5f, rate);   // rest detection looks at the last ~0.5 s
   rest_accel_lp_.design(0.5f, rate);
   k_mag_ = s.tau_mag > 0.0f ? 1.0f / (s.tau_mag * rate) : 1.0f;
@@ -87,6 +72,8 @@ void InertialLowPassAhrs::initialise(const ImuSample& sample) {
   heading_set_ = seeded;  // a seeded heading is corrected gradually, not snapped
   q_inc_ = heading_ = Quaternion::identity();
   accel_lp_.reset_to(rotate(q_gyr_, sample.accel_m_s2));
+  since_start_s_ = seeded ? s_.startup_time : 0.0f;  // a seeded attitude needs no fast start
+  accel_lp_.alpha = seeded ? accel_alpha_ : startup_alpha_;
   rest_gyro_lp_.reset_to(sample.gyro_rad_s);
   rest_accel_lp_.reset_to(sample.accel_m_s2);
   if (use_mag) {
@@ -103,6 +90,10 @@ void InertialLowPassAhrs::update(const ImuSample& sample, float dt_s) {
     return;
   }
   update_rest(sample, dt_s);
+  if (since_start_s_ < s_.startup_time) {
+    since_start_s_ += dt_s;
+    if (since_start_s_ >= s_.startup_time) accel_lp_.alpha = accel_alpha_;
+  }
 
   // 1. Strapdown integration of the bias-corrected gyro.
   q_gyr_ = normalized(q_gyr_ * small_rotation((sample.gyro_rad_s - bias_) * dt_s));

@@ -3,8 +3,8 @@
 // disturbance rejection", Information Fusion 91, 2023), written from the paper's description:
 //
 // 1. Strapdown: integrate the bias-corrected gyro into q_gyr (body -> an almost-inertial frame I).
-// 2. Inclination: rotate the specific force into I and low-pass it there (second-order
-//    Butterworth, time constant tau_acc). In an inertial frame linear accelerations average out
+// 2. Inclination: rotate the specific force into I and low-pass it there (second order, mean
+//    delay tau_acc). In an inertial frame linear accelerations average out
 //    (velocity stays bounded) while gravity stays put, so thrust-induced acceleration, vibration
 //    and taps are filtered without delaying the attitude itself; the correction q_inc (I -> a
 //    heading-free earth frame) turns the filtered vector to vertical.
@@ -26,6 +26,11 @@ namespace swiftlet {
 struct InertialLowPassSettings {
   float sample_rate_hz = 400.0f;  // Hz, for the filter coefficients
   float tau_acc = 3.0f;           // s, inertial-frame accelerometer low-pass
+  // Start-up: the first estimate comes from one (possibly vibrating) sample, so for this long
+  // the low-pass runs with startup_tau_acc to settle quickly (Fusion's start-up gain ramp,
+  // x-io Fusion README, does the same job).
+  float startup_time = 2.0f;      // s
+  float startup_tau_acc = 0.3f;   // s
   float tau_mag = 9.0f;           // s, heading correction
   bool use_magnetometer = false;
   float rest_time = 1.5f;            // s of steadiness before rest is declared
@@ -64,12 +69,21 @@ class InertialLowPassAhrs final : public AttitudeEstimator {
   bool magnetic_disturbance() const { return mag_disturbed_; }
 
  private:
-  struct Butterworth2 {  // second-order low-pass, one channel per axis (direct form II)
-    float b0 = 1, b1 = 0, b2 = 0, a1 = 0, a2 = 0;
+  // Second-order low-pass as two cascaded first-order stages of tau/2 each (mean delay tau).
+  // VQF uses a second-order Butterworth; with cut-offs near 0.1 Hz at 400 Hz its poles sit
+  // within 0.002 of 1 and single-precision rounding in the recursion accumulates into degrees
+  // of tilt at rest (measured: 2.9 deg after 10 s). Cascaded y += a (x - y) stages cannot
+  // accumulate rounding: their error stays below eps |y| / a.
+  struct LowPass2 {
+    float alpha = 1.0f;
     Vec3 s1, s2;
     void design(float tau_s, float sample_rate_hz);
-    void reset_to(const Vec3& steady);
-    Vec3 apply(const Vec3& x);
+    void reset_to(const Vec3& steady) { s1 = s2 = steady; }
+    Vec3 apply(const Vec3& x) {
+      s1 += (x - s1) * alpha;
+      s2 += (s1 - s2) * alpha;
+      return s2;
+    }
   };
 
   void initialise(const ImuSample& sample);
@@ -85,10 +99,12 @@ class InertialLowPassAhrs final : public AttitudeEstimator {
   Quaternion heading_;  // about down: the heading-free frame -> NED (magnetic north)
   bool heading_set_ = false;
   Vec3 bias_;
-  Butterworth2 accel_lp_;      // specific force in I
-  Butterworth2 rest_gyro_lp_;  // body gyro, for rest detection
-  Butterworth2 rest_accel_lp_;
+  LowPass2 accel_lp_;      // specific force in I
+  LowPass2 rest_gyro_lp_;  // body gyro, for rest detection
+  LowPass2 rest_accel_lp_;
   float rest_s_ = 0.0f;
+  float since_start_s_ = 0.0f;
+  float accel_alpha_ = 1.0f, startup_alpha_ = 1.0f;
   float k_mag_ = 0.0f;         // dt / tau_mag at the configured rate
   float k_bias_rest_ = 0.0f;
   float mag_norm_ref_ = 0.0f, mag_dip_ref_ = 0.0f;
