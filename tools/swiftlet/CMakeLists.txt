@@ -17,6 +17,18 @@ if(SWIFTLET_BUILD_TESTS)
   set_tests_properties(cli.params_json PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"ctl.law\"")
   add_test(NAME cli.params_get_unknown COMMAND swiftlet params --get no.such.param)
   set_tests_properties(cli.params_get_unknown PROPERTIES WILL_FAIL ON)
+  set(_trial ${CMAKE_SOURCE_DIR}/tools/ahrs_eval/tests/data/still_level.csv)
+  add_test(NAME cli.ahrs_eval_json COMMAND swiftlet ahrs-eval ${_trial} --json)
+  set_tests_properties(cli.ahrs_eval_json PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"heading_rmse_deg\":[0-9.e+-]+,\"inclination_rmse_deg\":[0-9.e+-]+,.*\"samples_scored\":31,.*\"total_rmse_deg\":[0-9.e+-]+")
+  add_test(NAME cli.ahrs_eval_madgwick_6axis COMMAND swiftlet ahrs-eval ${_trial} --filter madgwick --no-mag)
+  set_tests_properties(cli.ahrs_eval_madgwick_6axis PROPERTIES PASS_REGULAR_EXPRESSION "madgwick 6-axis")
+  add_test(NAME cli.ahrs_eval_missing_file COMMAND swiftlet ahrs-eval /nonexistent.csv)
+  set_tests_properties(cli.ahrs_eval_missing_file PROPERTIES WILL_FAIL ON)
+  add_test(NAME cli.ahrs_eval_bad_csv COMMAND swiftlet ahrs-eval ${CMAKE_SOURCE_DIR}/README.md)
+  set_tests_properties(cli.ahrs_eval_bad_csv PROPERTIES WILL_FAIL ON)
+  add_test(NAME cli.ahrs_eval_bad_filter COMMAND swiftlet ahrs-eval ${_trial} --filter kalman)
+  set_tests_properties(cli.ahrs_eval_bad_filter PROPERTIES WILL_FAIL ON)
   # docs/parameters.md is generated from the table; fail when it is stale.
   add_test(NAME docs.parameters_current
            COMMAND sh -c "$<TARGET_FILE:swiftlet> params --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/parameters.md -")

@@ -21,7 +21,7 @@ struct Options {
   std::string filter = "inertial";
   float tau_acc = 3.0f;
   float bias_gain = -1.0f;  // < 0: the estimator's default
-  float beta = 0.12f;
+  double beta = 0.12;  // double so the JSON echoes what was typed
   bool mag = true;
   bool no_mag = false;
   std::string mag_reference = "published";
@@ -36,7 +36,7 @@ int run(const Options& o) {
   }
   const bool use_mag = !o.no_mag;
   MadgwickSettings ms;
-  ms.beta = o.beta;
+  ms.beta = static_cast<float>(o.beta);
   ms.use_magnetometer = use_mag;
   ms.mag_reference = o.mag_reference == "original-code" ? MadgwickMagReference::kOriginalCode
                                                         : MadgwickMagReference::kAsPublished;
@@ -53,13 +53,18 @@ int run(const Options& o) {
   if (o.json) {
     nlohmann::json j = {{"file", o.file},
                         {"filter", o.filter},
-                        {"beta", o.beta},
                         {"mag", use_mag},
                         {"total_rmse_deg", e.total_rmse_deg},
                         {"heading_rmse_deg", e.heading_rmse_deg},
                         {"inclination_rmse_deg", e.inclination_rmse_deg},
                         {"samples_scored", e.samples_scored},
                         {"invalid_imu_rows", loaded.trial.invalid_imu_rows}};
+    if (o.filter == "madgwick") {
+      j["beta"] = o.beta;
+      j["mag_reference"] = o.mag_reference;
+    } else {
+      j["tau_acc"] = o.tau_acc;
+    }
     std::cout << j.dump() << "\n";
   } else {
     std::printf("%s  %s%s  total %.3f deg  heading %.3f deg  inclination %.3f deg  (%zu samples)\n",
@@ -83,7 +88,7 @@ void add_ahrs_eval_command(CLI::App& app) {
       ->check(CLI::Range(0.05f, 100.0f));
   cmd->add_option("--bias-gain", o->bias_gain, "inertial: in-motion gyro-bias gain, 1/s")
       ->check(CLI::Range(0.0f, 10.0f));
-  cmd->add_option("--beta", o->beta, "Madgwick gain beta, rad/s")->check(CLI::Range(0.0f, 10.0f));
+  cmd->add_option("--beta", o->beta, "Madgwick gain beta, rad/s")->check(CLI::Range(0.0, 10.0));
   cmd->add_flag("--mag", o->mag, "use the magnetometer (9-axis, default)");
   cmd->add_flag("--no-mag", o->no_mag, "ignore the magnetometer (6-axis)");
   cmd->add_option("--mag-reference", o->mag_reference,
