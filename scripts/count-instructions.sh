@@ -21,14 +21,25 @@ count() {  # mode -> instructions per call
 echo "instructions per call (callgrind, x86-64 host, $n calls each):"
 step=$(count step)
 step_fixed=$(count step-fixed)
+step_stub=$(count step-stub)
+m6=$(count madgwick6)
+m9=$(count madgwick9)
+i6=$(count inertial6)
+i9=$(count inertial9)
 pid_float=$(count pid-float)
 pid_fixed=$(count pid-fixed)
 mixer=$(count mixer)
-printf '  %-38s %8s\n' "full control step (float PID)" "$step"
-printf '  %-38s %8s\n' "full control step (fixed-point PID)" "$step_fixed"
-printf '  %-38s %8s\n' "hybrid PID, one axis, float" "$pid_float"
-printf '  %-38s %8s\n' "hybrid PID, one axis, Q15.16" "$pid_fixed"
-printf '  %-38s %8s\n' "mixer" "$mixer"
+printf '  %-44s %8s\n' "full control step (inertial AHRS, float PID)" "$step"
+printf '  %-44s %8s\n' "full control step (inertial AHRS, Q15.16 PID)" "$step_fixed"
+printf '  %-44s %8s\n' "control step without estimator (truth stub)" "$step_stub"
+for row in "Madgwick 6-axis:$m6" "Madgwick 9-axis:$m9" "inertial 6-axis:$i6" "inertial 9-axis:$i9"; do
+  label=${row%%:*}; value=${row##*:}
+  awk -v l="$label" -v v="$value" -v s="$step_stub" 'BEGIN {
+    printf "  %-44s %8d  (%.2f x the control step without estimator)\n", l " update", v, v / s }'
+done
+printf '  %-44s %8s\n' "hybrid PID, one axis, float" "$pid_float"
+printf '  %-44s %8s\n' "hybrid PID, one axis, Q15.16" "$pid_fixed"
+printf '  %-44s %8s\n' "mixer" "$mixer"
 awk -v s="$step" -v c=240e6 -v r=400 'BEGIN {
   printf "  at 1 instruction/cycle on a 240 MHz core, one step is %.1f us = %.2f %% of a %d Hz period\n",
          s / 240, 100 * s * r / c, r }'

@@ -2,17 +2,39 @@
 // repeat exactly on a noisy machine, see scripts/count-instructions.sh (callgrind).
 #include <benchmark/benchmark.h>
 
+#include "swiftlet/estimation/inertial_lowpass_ahrs.h"
+#include "swiftlet/estimation/madgwick.h"
 #include "workloads.h"
 
 namespace swiftlet::bench {
 namespace {
 
 void BM_ControlStep(benchmark::State& state) {
-  ControlStepWorkload w(state.range(0) != 0);
+  ControlStepWorkload w(state.range(0) != 0, state.range(1) != 0);
   if (!w.armed()) state.SkipWithError("workload failed to arm");
   for (auto _ : state) benchmark::DoNotOptimize(w.step());
 }
-BENCHMARK(BM_ControlStep)->Arg(0)->Arg(1)->ArgName("fixed_point");
+BENCHMARK(BM_ControlStep)->Args({0, 1})->Args({1, 1})->Args({0, 0})->ArgNames({"fixed_point", "real_estimator"});
+
+template <typename Filter, bool kMag>
+void BM_Estimator(benchmark::State& state) {
+  typename std::conditional_t<std::is_same_v<Filter, Madgwick>, MadgwickSettings,
+                              InertialLowPassSettings>
+      s;
+  s.use_magnetometer = kMag;
+  Filter f(s);
+  const std::vector<ImuSample> samples = imu_samples();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    f.update(samples[i], 0.0025f);
+    benchmark::DoNotOptimize(f.attitude());
+    i = i + 1 == samples.size() ? 0 : i + 1;
+  }
+}
+BENCHMARK(BM_Estimator<Madgwick, false>)->Name("BM_Estimator/madgwick_6axis");
+BENCHMARK(BM_Estimator<Madgwick, true>)->Name("BM_Estimator/madgwick_9axis");
+BENCHMARK(BM_Estimator<InertialLowPassAhrs, false>)->Name("BM_Estimator/inertial_6axis");
+BENCHMARK(BM_Estimator<InertialLowPassAhrs, true>)->Name("BM_Estimator/inertial_9axis");
 
 template <typename T>
 void BM_HybridPid(benchmark::State& state) {

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "swiftlet/estimation/inertial_lowpass_ahrs.h"
+#include "swiftlet/estimation/madgwick.h"
 #include "workloads.h"
 
 namespace swiftlet::bench {
@@ -21,6 +23,10 @@ __attribute__((noinline)) float measure_pid_fixed(Pid<Q16>& pid, const PidInput<
 __attribute__((noinline)) float measure_mixer(const Mixer& m, const MixerInput& in) {
   return m.mix(in).motors.command[0];
 }
+__attribute__((noinline)) float measure_estimator(AttitudeEstimator& e, const ImuSample& s) {
+  e.update(s, 0.0025f);
+  return e.attitude().w;
+}
 
 }  // namespace swiftlet::bench
 
@@ -28,7 +34,9 @@ int main(int argc, char** argv) {
   using namespace swiftlet;
   using namespace swiftlet::bench;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: core_step_probe step|step-fixed|pid-float|pid-fixed|mixer [N]\n");
+    std::fprintf(stderr,
+                 "usage: core_step_probe step|step-fixed|step-stub|pid-float|pid-fixed|mixer|"
+                 "madgwick6|madgwick9|inertial6|inertial9 [N]\n");
     return 2;
   }
   const char* mode = argv[1];
@@ -38,8 +46,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   float sink = 0.0f;
-  if (std::strcmp(mode, "step") == 0 || std::strcmp(mode, "step-fixed") == 0) {
-    ControlStepWorkload w(std::strcmp(mode, "step-fixed") == 0);
+  if (std::strncmp(mode, "step", 4) == 0) {
+    ControlStepWorkload w(std::strcmp(mode, "step-fixed") == 0, std::strcmp(mode, "step-stub") != 0);
     if (!w.armed()) return 1;
     for (long i = 0; i < n; ++i) sink += measure_control_step(w);
   } else if (std::strcmp(mode, "pid-float") == 0 || std::strcmp(mode, "pid-fixed") == 0) {
@@ -60,6 +68,19 @@ int main(int argc, char** argv) {
     for (long i = 0; i < n; ++i) {
       const float x = static_cast<float>(i % 100) * 0.01f - 0.5f;
       sink += measure_mixer(m, {0.5f, x, -0.5f * x, 0.2f * x});
+    }
+  } else if (std::strncmp(mode, "madgwick", 8) == 0 || std::strncmp(mode, "inertial", 8) == 0) {
+    const bool mag = mode[std::strlen(mode) - 1] == '9';
+    MadgwickSettings ms;
+    ms.use_magnetometer = mag;
+    InertialLowPassSettings is;
+    is.use_magnetometer = mag;
+    Madgwick madgwick(ms);
+    InertialLowPassAhrs inertial(is);
+    AttitudeEstimator& e = mode[0] == 'm' ? static_cast<AttitudeEstimator&>(madgwick) : inertial;
+    const std::vector<ImuSample> samples = imu_samples();
+    for (long i = 0; i < n; ++i) {
+      sink += measure_estimator(e, samples[static_cast<std::size_t>(i) % samples.size()]);
     }
   } else {
     std::fprintf(stderr, "error: unknown mode '%s'\n", mode);

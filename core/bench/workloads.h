@@ -16,13 +16,15 @@
 namespace swiftlet::bench {
 
 // Records 4 s of a hovering, manoeuvring flight of the toy plant, then replays the IMU samples
-// and commands into an armed FlightController: step() is one full control tick (estimator stub,
-// state machine, cascade, mixer, telemetry) and nothing else.
+// and commands into an armed FlightController: step() is one full control tick (estimator,
+// state machine, cascade, mixer, telemetry) and nothing else. `real_estimator` flies the
+// controller's own estimator (est.kind); otherwise a truth stub isolates the control part.
 class ControlStepWorkload {
  public:
   static constexpr std::uint64_t kTickUs = 2500;
 
-  explicit ControlStepWorkload(bool fixed_point = false) {
+  explicit ControlStepWorkload(bool fixed_point = false, bool real_estimator = true)
+      : fc_(real_estimator ? own_ : injected_) {
     fc_.parameters().set(ParamId::kCtlFixedPoint, fixed_point ? 1.0f : 0.0f);
     testing::ToyRotorPlant plant;
     PilotCommand cmd;
@@ -60,7 +62,9 @@ class ControlStepWorkload {
     Quaternion attitude;
   };
   testing::TruthEstimator estimator_;
-  FlightController fc_{estimator_};
+  FlightController own_;                  // flies its EstimatorBank
+  FlightController injected_{estimator_};  // flies the truth stub
+  FlightController& fc_;
   std::vector<Tick> recorded_;
   std::size_t next_ = 0;
   std::uint64_t now_ = 1000;
@@ -85,6 +89,23 @@ inline std::vector<PidInput<float>> pid_inputs() {
     in.measurement_rate = rate;
     in.has_measurement_rate = true;
     v.push_back(in);
+  }
+  return v;
+}
+
+// 1 s of moving 9-axis IMU samples at 400 Hz (rotation, vibration, linear acceleration).
+inline std::vector<ImuSample> imu_samples() {
+  std::vector<ImuSample> v;
+  testing::ToyRotorPlant plant;
+  for (int i = 0; i < 400; ++i) {
+    const float t = static_cast<float>(i) * 0.0025f;
+    plant.rate_rad_s = {0.8f * std::sin(3.0f * t), 0.5f * std::cos(2.0f * t), 0.3f};
+    plant.step(MotorOutputs::stopped(), 0.0025f);
+    ImuSample s = plant.sample(static_cast<std::uint64_t>(i) * 2500);
+    s.accel_m_s2 += Vec3{1.5f * std::sin(700.0f * t), -1.0f * std::sin(650.0f * t), 0.5f};
+    s.mag_ut = rotate_inverse(plant.attitude, Vec3{20.0f, 0.0f, 45.0f});
+    s.has_mag = true;
+    v.push_back(s);
   }
   return v;
 }

@@ -66,27 +66,40 @@ TEST(TripleBuffer, InterleavedWritesAndReadsNeverLoseTheNewest) {
 
 TEST(TripleBuffer, TwoThreadsHammeringSeeNoTornOrStaleValues) {
   TripleBuffer<Snapshot> tb;
-  constexpr std::uint64_t kWrites = 200000;
-  std::atomic<bool> done{false};
+  constexpr std::uint64_t kMinWrites = 200000;
+  constexpr std::uint64_t kMinFreshReads = 2000;  // the two threads really did overlap
+  std::atomic<std::uint64_t> fresh_reads{0};
+  std::atomic<std::uint64_t> final_sequence{0};
   std::thread writer([&] {
-    for (std::uint64_t i = 1; i <= kWrites; ++i) tb.write(make(i));
-    done.store(true, std::memory_order_release);
+    // Keep writing until both enough writes happened and the reader has taken enough fresh
+    // values: on a loaded machine the scheduler may otherwise run the threads one after the
+    // other, and the test would prove nothing about concurrency.
+    std::uint64_t i = 1;
+    for (; i <= kMinWrites || fresh_reads.load(std::memory_order_relaxed) < kMinFreshReads; ++i) {
+      tb.write(make(i));
+      if ((i & 63) == 0) std::this_thread::yield();  // lets a single-core run interleave too
+    }
+    final_sequence.store(i - 1, std::memory_order_release);
   });
-  std::uint64_t last = 0, fresh_reads = 0, torn = 0, backwards = 0;
+  std::uint64_t last = 0, torn = 0, backwards = 0;
   Snapshot s;
-  while (!done.load(std::memory_order_acquire) || last < kWrites) {
+  for (;;) {
+    const std::uint64_t final_seq = final_sequence.load(std::memory_order_acquire);
+    if (final_seq != 0 && last == final_seq) break;
     if (tb.read(s)) {
-      ++fresh_reads;
+      fresh_reads.fetch_add(1, std::memory_order_relaxed);
       if (!consistent(s)) ++torn;
       if (s.sequence <= last) ++backwards;
       last = s.sequence;
+    } else {
+      std::this_thread::yield();
     }
   }
   writer.join();
   EXPECT_EQ(torn, 0u);
   EXPECT_EQ(backwards, 0u);  // each fresh read is strictly newer
-  EXPECT_EQ(last, kWrites);  // the final value always arrives
-  EXPECT_GT(fresh_reads, 1u);
+  EXPECT_EQ(last, final_sequence.load());  // the final value always arrives
+  EXPECT_GE(fresh_reads.load(), kMinFreshReads);
 }
 
 }  // namespace

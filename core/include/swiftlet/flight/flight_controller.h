@@ -33,6 +33,9 @@ class FlightController {
   // Flies an injected estimator instead (tests: a truth estimator); est.* parameters then
   // configure only the unused bank.
   explicit FlightController(AttitudeEstimator& estimator);
+  // It may refer to its own estimator bank: never copied or moved.
+  FlightController(const FlightController&) = delete;
+  FlightController& operator=(const FlightController&) = delete;
 
   // One control tick. `now_us` is the tick's start on the monotonic clock.
   MotorOutputs step(const ImuSample& imu, const PilotCommand& command, std::uint64_t now_us);
