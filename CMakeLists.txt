@@ -22,6 +22,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(tools/ahrs_eval)
+add_subdirectory(sim)
 add_subdirectory(tools/swiftlet)
 
 if(SWIFTLET_BUILD_TESTS)

@@ -1,0 +1,48 @@
+// ImuModel: what an MEMS IMU (MPU-6050 preset) reports for the true motion. At the physics rate
+// it adds rotor vibration (a sinusoid per rotor at its rotation frequency, amplitude
+// proportional to speed squared) and runs the chip's digital low-pass (first-order model); at
+// the sample rate it adds white noise of the datasheet density (sigma = N sqrt(f_s), the
+// Gazebo/kalibr convention, sim_control_anchors.md §2.3), bias random walk and turn-on bias,
+// clips to the full-scale range and quantises to the ADC's bits. The magnetometer reads the
+// local field (NED) plus noise.
+#pragma once
+
+#include <array>
+
+#include "swiftlet/hal/imu_sample.h"
+#include "swiftlet/math/quaternion.h"
+#include "swiftlet/sim/random.h"
+#include "swiftlet/sim/vehicle.h"
+
+namespace swiftlet::sim {
+
+class ImuModel {
+ public:
+  ImuModel(const ImuSpec& spec, float physics_dt, float sample_rate_hz, std::uint64_t seed);
+
+  // Every physics step: the true body rate and specific force, and the rotor speeds.
+  void observe(const Vec3& rate, const Vec3& specific_force, const std::array<float, 4>& rotor_speed);
+  // At the sample rate: one reading.
+  ImuSample sample(std::uint64_t timestamp_us, const Quaternion& attitude);
+
+  Vec3 gyro_bias() const { return gyro_bias_; }
+  Vec3 field_ned{20.0f, 0.0f, 45.0f};  // uT: north and down, mid-latitude Europe (IGRF, order of)
+
+ private:
+  Vec3 noise(float sigma);
+  static Vec3 clip_and_quantise(const Vec3& v, float range, float lsb);
+
+  ImuSpec spec_;
+  float physics_dt_;
+  float dlpf_alpha_;
+  float gyro_sigma_, accel_sigma_;
+  float gyro_walk_, accel_walk_;  // per-sample random-walk step
+  float gyro_lsb_, accel_lsb_;
+  Random rng_;
+  Vec3 gyro_filtered_, accel_filtered_;
+  bool primed_ = false;
+  Vec3 gyro_bias_, accel_bias_;
+  std::array<float, 4> rotor_phase_{};
+};
+
+}  // namespace swiftlet::sim

@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "swiftlet/params/parameters.h"
+#include "swiftlet/sim/simulation.h"
+#include "swiftlet/sim/vehicle.h"
+
+namespace swiftlet::sim {
+namespace {
+
+std::string write(const std::string& name, const std::string& body) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << body;
+  return path;
+}
+
+class Presets : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Presets, LoadWithSourcesAndFlyableThrust) {
+  const Vehicle v = load_vehicle(preset_path(GetParam()));
+  EXPECT_EQ(v.name, GetParam());
+  EXPECT_GT(v.source.size(), 50u) << "every preset says where its numbers come from";
+  const float max_thrust = 4.0f * v.thrust_coefficient * v.omega_max * v.omega_max;
+  const float weight = v.mass * 9.80665f;
+  EXPECT_GT(max_thrust / weight, 1.5f) << "thrust-to-weight";
+  EXPECT_LT(max_thrust / weight, 10.0f);
+  const float kappa = v.torque_coefficient / v.thrust_coefficient;
+  EXPECT_GT(kappa, 0.004f);
+  EXPECT_LT(kappa, 0.02f);
+  ParameterTable p;
+  EXPECT_NO_THROW(apply_vehicle_parameters(v, p));
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, Presets,
+                         ::testing::Values("micro_s3_cam", "quad_250", "crazyflie"));
+
+TEST(VehicleFile, ErrorsNameTheFileAndField) {
+  auto message = [](const std::string& body) {
+    try {
+      load_vehicle(write("v.json", body));
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("{").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(message("{}").find("'mass': missing"), std::string::npos);
+  EXPECT_NE(message(R"({"mass": -1})").find("'mass': out of range"), std::string::npos);
+  EXPECT_NE(message(R"({"mass": 0.1, "inertia": [1, 2]})").find("'inertia'"), std::string::npos);
+  EXPECT_NE(message(R"({"mass": 0.1, "inertia": [1e-4, 1e-4, 2e-4], "rotors": []})").find("four rotors"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"mass": 0.1, "inertia": [1e-4, 1e-4, 2e-4], "rotors": [
+      {"x": 1, "y": 1, "spin": 2}, {"x": 1, "y": 1, "spin": 1}, {"x": 1, "y": 1, "spin": 1},
+      {"x": 1, "y": 1, "spin": 1}]})").find("rotors[0].spin"), std::string::npos);
+  EXPECT_THROW(load_vehicle("/nonexistent.json"), std::runtime_error);
+  EXPECT_THROW(preset_path("no_such_preset"), std::runtime_error);
+}
+
+TEST(VehicleFile, UnknownParameterOverrideIsRejected) {
+  Vehicle v = load_vehicle(preset_path("micro_s3_cam"));
+  v.parameters["no.such.param"] = 1.0;
+  ParameterTable p;
+  EXPECT_THROW(apply_vehicle_parameters(v, p), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace swiftlet::sim
