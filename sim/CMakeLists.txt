@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(swiftlet_sim STATIC
   src/imu_model.cpp
   src/quad_model.cpp
+  src/replay.cpp
   src/simulation.cpp
   src/vehicle.cpp
 )
@@ -18,6 +19,7 @@ if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(sim_tests
     tests/physics_test.cpp
+    tests/replay_test.cpp
     tests/closed_loop_test.cpp
     tests/vehicle_test.cpp
   )

@@ -29,6 +29,14 @@ TEST(Quaternion, RotatesBodyVectorIntoWorld) {
   EXPECT_NEAR(back.y, 0.0f, 1e-6f);
 }
 
+TEST(Quaternion, BodyZInWorldIsTheRotatedZAxis) {
+  const Quaternion q = quaternion_from_euler({deg_to_rad(20), deg_to_rad(-35), deg_to_rad(60)});
+  const Vec3 a = body_z_in_world(q), b = rotate(q, {0, 0, 1});
+  EXPECT_NEAR(a.x, b.x, 1e-6f);
+  EXPECT_NEAR(a.y, b.y, 1e-6f);
+  EXPECT_NEAR(a.z, b.z, 1e-6f);
+}
+
 TEST(Quaternion, NormalizedHasUnitNormAndZeroBecomesIdentity) {
   const Quaternion q = normalized(Quaternion{2, 1, -1, 0.5f});
   EXPECT_NEAR(norm_squared(q), 1.0f, 1e-6f);

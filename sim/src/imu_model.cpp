@@ -32,26 +32,38 @@ Vec3 ImuModel::noise(float sigma) {
 
 void ImuModel::observe(const Vec3& rate, const Vec3& specific_force,
                        const std::array<float, 4>& rotor_speed) {
-  // Rotor imbalance: each rotor shakes the frame at its own rotation frequency.
-  Vec3 vibration;
-  if (spec_.vibration > 0.0f) {
-    for (std::size_t i = 0; i < 4; ++i) {
-      rotor_phase_[i] = std::fmod(rotor_phase_[i] + rotor_speed[i] * physics_dt_, kTwoPi);
-      const float k = 1e-3f * rotor_speed[i];
-      const float a = spec_.vibration * k * k;
-      const float s = std::sin(rotor_phase_[i]);
-      const float c = std::cos(rotor_phase_[i]);
-      vibration += Vec3{a * s, a * c, 0.5f * a * (s + c)};
-    }
-  }
-  const Vec3 accel = specific_force + vibration;
   if (!primed_) {
     gyro_filtered_ = rate;
-    accel_filtered_ = accel;
+    accel_filtered_ = specific_force;
     primed_ = true;
   }
   gyro_filtered_ += (rate - gyro_filtered_) * dlpf_alpha_;
-  accel_filtered_ += (accel - accel_filtered_) * dlpf_alpha_;
+  accel_filtered_ += (specific_force - accel_filtered_) * dlpf_alpha_;
+  for (std::size_t i = 0; i < 4; ++i) {
+    rotor_phase_[i] += rotor_speed[i] * physics_dt_;
+    if (rotor_phase_[i] >= kTwoPi) rotor_phase_[i] -= kTwoPi;  // w dt < 2 pi at any real rate
+  }
+  rotor_speed_ = rotor_speed;
+}
+
+Vec3 ImuModel::vibration() const {
+  Vec3 v;
+  if (spec_.vibration <= 0.0f) return v;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const float w = rotor_speed_[i];
+    if (w <= 0.0f) continue;
+    // Rotor imbalance: amplitude ~ w^2, then the DLPF's gain at the rotor frequency w / 2 pi.
+    const float k = 1e-3f * w;
+    float a = spec_.vibration * k * k;
+    if (spec_.dlpf_hz > 0.0f) {
+      const float ratio = w / (kTwoPi * spec_.dlpf_hz);
+      a /= std::sqrt(1.0f + ratio * ratio);
+    }
+    const float s = std::sin(rotor_phase_[i]);
+    const float c = std::cos(rotor_phase_[i]);
+    v += Vec3{a * s, a * c, 0.5f * a * (s + c)};
+  }
+  return v;
 }
 
 Vec3 ImuModel::clip_and_quantise(const Vec3& v, float range, float lsb) {
@@ -66,7 +78,7 @@ ImuSample ImuModel::sample(std::uint64_t timestamp_us, const Quaternion& attitud
   s.timestamp_us = timestamp_us;
   s.gyro_rad_s = clip_and_quantise(gyro_filtered_ + gyro_bias_ + noise(gyro_sigma_),
                                    spec_.gyro_range, gyro_lsb_);
-  s.accel_m_s2 = clip_and_quantise(accel_filtered_ + accel_bias_ + noise(accel_sigma_),
+  s.accel_m_s2 = clip_and_quantise(accel_filtered_ + vibration() + accel_bias_ + noise(accel_sigma_),
                                    spec_.accel_range, accel_lsb_);
   s.mag_ut = rotate_inverse(attitude, field_ned) + noise(spec_.mag_noise);
   s.has_mag = true;

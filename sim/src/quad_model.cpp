@@ -90,10 +90,13 @@ QuadModel::Derivative QuadModel::free_derivative(const BodyState& s, const Loads
   d.dp = s.velocity;
   const float speed = norm(s.velocity);
   const Vec3 drag = s.velocity * -(v_.drag_linear + v_.drag_quadratic * speed);
-  const Vec3 force = rotate(s.attitude, l.force_body) + l.force_world + drag;
+  // Rotor thrust is along body z only.
+  const Vec3 force = body_z_in_world(s.attitude) * l.force_body.z + l.force_world + drag;
   d.dv = force * (1.0f / v_.mass) + Vec3{0.0f, 0.0f, kGravity};
-  const Vec3 torque = l.torque_body + cross(l.point_body, rotate_inverse(s.attitude, l.force_world)) -
-                      s.rate * v_.rotational_damping;
+  Vec3 torque = l.torque_body - s.rate * v_.rotational_damping;
+  if (!(l.force_world == Vec3{})) {  // only while a disturbance acts: skip the rotation otherwise
+    torque += cross(l.point_body, rotate_inverse(s.attitude, l.force_world));
+  }
   d.dw = hadamard(inv_inertia_, torque - cross(s.rate, hadamard(inertia_, s.rate)));
   d.dq = (s.attitude * Quaternion{0.0f, s.rate.x, s.rate.y, s.rate.z}) * 0.5f;
   return d;

@@ -8,6 +8,7 @@
 
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
+#include "swiftlet/sim/scripted_pilot.h"
 #include "swiftlet/sim/simulation.h"
 
 namespace swiftlet::sim {
@@ -15,37 +16,7 @@ namespace {
 
 Vehicle micro() { return load_vehicle(preset_path("micro_s3_cam")); }
 
-// A test pilot: arms after the loop-rate window, takes off and holds an altitude with the
-// throttle stick (PD on the true altitude, as a pilot would by eye), sticks otherwise centred.
-struct Pilot {
-  explicit Pilot(Simulation& s) : sim(s) {}
-  Simulation& sim;
-  float altitude = 1.5f;  // m
-  PilotCommand cmd;
-
-  void arm() {  // throttle down, arm switch off then on, as a pilot arms
-    cmd.arm = false;
-    cmd.throttle = 0.0f;
-    sim.set_pilot(cmd);
-    sim.run(1.2);
-    cmd.arm = true;
-    sim.set_pilot(cmd);
-    sim.run(0.05);
-  }
-  void fly(double seconds, const std::function<void()>& each_tick = {}) {
-    const auto n = static_cast<int>(seconds * static_cast<double>(sim.control_rate_hz()));
-    const Vehicle& v = sim.model().vehicle();
-    for (int i = 0; i < n; ++i) {
-      const BodyState& s = sim.model().state();
-      const float idle = sim.controller().parameters().get(ParamId::kMixIdle);
-      const float hover = (sim.model().hover_omega() / v.omega_max - idle) / (1.0f - idle);
-      cmd.throttle = std::clamp(hover + 0.3f * (s.position.z + altitude) + 0.2f * s.velocity.z, 0.0f, 1.0f);
-      sim.set_pilot(cmd);
-      sim.tick();
-      if (each_tick) each_tick();
-    }
-  }
-};
+using Pilot = ScriptedPilot;
 
 float roll_deg(const Simulation& s) { return rad_to_deg(euler_from_quaternion(s.model().state().attitude).roll); }
 float pitch_deg(const Simulation& s) { return rad_to_deg(euler_from_quaternion(s.model().state().attitude).pitch); }

@@ -5,8 +5,9 @@ add_executable(swiftlet
   ahrs_eval_command.cpp
   main.cpp
   params_command.cpp
+  sim_commands.cpp
 )
-target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
 swiftlet_warnings(swiftlet)
 
@@ -29,6 +30,10 @@ if(SWIFTLET_BUILD_TESTS)
   set_tests_properties(cli.ahrs_eval_bad_csv PROPERTIES WILL_FAIL ON)
   add_test(NAME cli.ahrs_eval_bad_filter COMMAND swiftlet ahrs-eval ${_trial} --filter kalman)
   set_tests_properties(cli.ahrs_eval_bad_filter PROPERTIES WILL_FAIL ON)
+  add_test(NAME cli.bench_sitl_json COMMAND swiftlet bench sitl --seconds 2 --repeat 1 --json)
+  set_tests_properties(cli.bench_sitl_json PROPERTIES PASS_REGULAR_EXPRESSION "\"realtime_factor\":[0-9.]+")
+  add_test(NAME cli.sim_replay_bad_vehicle COMMAND swiftlet sim replay --vehicle nope --motors x.csv)
+  set_tests_properties(cli.sim_replay_bad_vehicle PROPERTIES WILL_FAIL ON)
   # docs/parameters.md is generated from the table; fail when it is stale.
   add_test(NAME docs.parameters_current
            COMMAND sh -c "$<TARGET_FILE:swiftlet> params --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/parameters.md -")

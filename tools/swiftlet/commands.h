@@ -5,7 +5,18 @@
 
 namespace swiftlet::cli {
 
+// The sub-command group `name` (e.g. "bench"), created by whichever module registers first.
+inline CLI::App* group(CLI::App& app, const std::string& name, const std::string& description) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == name) return sub;
+  }
+  CLI::App* created = app.add_subcommand(name, description);
+  created->require_subcommand(1);
+  return created;
+}
+
 void add_params_command(CLI::App& app);
 void add_ahrs_eval_command(CLI::App& app);
+void add_sim_commands(CLI::App& app);
 
 }  // namespace swiftlet::cli

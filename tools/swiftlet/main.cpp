@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   swiftlet::cli::add_params_command(app);
   swiftlet::cli::add_ahrs_eval_command(app);
+  swiftlet::cli::add_sim_commands(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

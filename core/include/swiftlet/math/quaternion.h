@@ -40,6 +40,13 @@ Vec3 rotate(const Quaternion& q, const Vec3& v_body);
 // Rotates a world-frame vector into the body frame.
 Vec3 rotate_inverse(const Quaternion& q, const Vec3& v_world);
 
+// The body z axis expressed in the world frame (third column of the rotation matrix): cheaper
+// than rotate(q, {0, 0, 1}) where only thrust direction is needed.
+constexpr Vec3 body_z_in_world(const Quaternion& q) {
+  return {2.0f * (q.x * q.z + q.w * q.y), 2.0f * (q.y * q.z - q.w * q.x),
+          1.0f - 2.0f * (q.x * q.x + q.y * q.y)};
+}
+
 // Rotation of `angle_rad` about a unit axis.
 Quaternion from_axis_angle(const Vec3& unit_axis, float angle_rad);
 

@@ -1,10 +1,12 @@
 // ImuModel: what an MEMS IMU (MPU-6050 preset) reports for the true motion. At the physics rate
-// it adds rotor vibration (a sinusoid per rotor at its rotation frequency, amplitude
-// proportional to speed squared) and runs the chip's digital low-pass (first-order model); at
-// the sample rate it adds white noise of the datasheet density (sigma = N sqrt(f_s), the
+// it runs the chip's digital low-pass (first-order model) on the true rate and specific force.
+// At the sample rate it adds rotor vibration -- a sinusoid per rotor at its rotation phase,
+// amplitude proportional to speed squared, attenuated by the low-pass's gain at the rotor
+// frequency (computing it per physics step would cost 3x the trigonometry for the same
+// aliased result) -- white noise of the datasheet density (sigma = N sqrt(f_s), the
 // Gazebo/kalibr convention, sim_control_anchors.md §2.3), bias random walk and turn-on bias,
-// clips to the full-scale range and quantises to the ADC's bits. The magnetometer reads the
-// local field (NED) plus noise.
+// then clips to the full-scale range and quantises to the ADC's bits. The magnetometer reads
+// the local field (NED) plus noise.
 #pragma once
 
 #include <array>
@@ -31,6 +33,7 @@ class ImuModel {
  private:
   Vec3 noise(float sigma);
   static Vec3 clip_and_quantise(const Vec3& v, float range, float lsb);
+  Vec3 vibration() const;
 
   ImuSpec spec_;
   float physics_dt_;
@@ -43,6 +46,7 @@ class ImuModel {
   bool primed_ = false;
   Vec3 gyro_bias_, accel_bias_;
   std::array<float, 4> rotor_phase_{};
+  std::array<float, 4> rotor_speed_{};
 };
 
 }  // namespace swiftlet::sim
