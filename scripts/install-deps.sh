@@ -8,6 +8,8 @@ packages=(
   cmake ninja-build g++ make
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   valgrind
+  # plots of the control experiments
+  gnuplot-nox
   # embedded cross checks of the flight core
   gcc-xtensa-lx106 picolibc-xtensa-lx106-elf
   gcc-arm-none-eabi picolibc-arm-none-eabi libstdc++-arm-none-eabi-newlib

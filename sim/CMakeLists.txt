@@ -3,9 +3,11 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(swiftlet_sim STATIC
+  src/experiments.cpp
   src/imu_model.cpp
   src/quad_model.cpp
   src/replay.cpp
+  src/response_metrics.cpp
   src/simulation.cpp
   src/vehicle.cpp
 )
@@ -13,20 +15,22 @@ target_include_directories(swiftlet_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(swiftlet_sim PUBLIC swiftlet_core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet_sim PRIVATE
   SWIFTLET_VEHICLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
-swiftlet_warnings(swiftlet_sim)
+swiftlet_host_warnings(swiftlet_sim)
 
 if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(sim_tests
     tests/physics_test.cpp
     tests/replay_test.cpp
+    tests/response_metrics_test.cpp
     tests/closed_loop_test.cpp
+    tests/experiments_test.cpp
     tests/vehicle_test.cpp
   )
   target_link_libraries(sim_tests PRIVATE swiftlet_sim GTest::gtest_main)
   target_compile_definitions(sim_tests PRIVATE
     SWIFTLET_VEHICLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
-  swiftlet_warnings(sim_tests)
+  swiftlet_host_warnings(sim_tests)
   include(GoogleTest)
   gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -3,13 +3,14 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(swiftlet
   ahrs_eval_command.cpp
+  experiment_command.cpp
   main.cpp
   params_command.cpp
   sim_commands.cpp
 )
 target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
-swiftlet_warnings(swiftlet)
+swiftlet_host_warnings(swiftlet)
 
 if(SWIFTLET_BUILD_TESTS)
   add_test(NAME cli.version COMMAND swiftlet --version)
@@ -34,6 +35,8 @@ if(SWIFTLET_BUILD_TESTS)
   set_tests_properties(cli.bench_sitl_json PROPERTIES PASS_REGULAR_EXPRESSION "\"realtime_factor\":[0-9.]+")
   add_test(NAME cli.sim_replay_bad_vehicle COMMAND swiftlet sim replay --vehicle nope --motors x.csv)
   set_tests_properties(cli.sim_replay_bad_vehicle PROPERTIES WILL_FAIL ON)
+  add_test(NAME cli.experiment_step_report
+           COMMAND sh -c "rm -rf exp_out && $<TARGET_FILE:swiftlet> experiment step --mount rig --seeds 1 --tune-budget 3 --out exp_out --json >/dev/null && test -s exp_out/report.md && test -s exp_out/summary.json && test -s exp_out/step_default_hybrid.csv")
   # docs/parameters.md is generated from the table; fail when it is stale.
   add_test(NAME docs.parameters_current
            COMMAND sh -c "$<TARGET_FILE:swiftlet> params --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/parameters.md -")

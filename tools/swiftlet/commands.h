@@ -18,5 +18,6 @@ inline CLI::App* group(CLI::App& app, const std::string& name, const std::string
 void add_params_command(CLI::App& app);
 void add_ahrs_eval_command(CLI::App& app);
 void add_sim_commands(CLI::App& app);
+void add_experiment_command(CLI::App& app);
 
 }  // namespace swiftlet::cli
