@@ -135,7 +135,7 @@ bool plot(const std::string& dir, const std::string& name, const std::vector<std
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
   const std::string script = dir + "/" + name + ".gp";
   std::ofstream gp(script);
-  gp << "set terminal pngcairo size 1000,500\nset output '" << dir << "/" << name << ".png'\n"
+  gp << "set terminal pngcairo size 1000,500 noenhanced\nset output '" << dir << "/" << name << ".png'\n"
      << "set datafile separator ','\nset key top right\nset grid\nset xlabel 't (s)'\n"
      << "set ylabel 'roll (deg)'\nset title '" << title << "'\nplot ";
   for (std::size_t i = 0; i < csvs.size(); ++i) {
