@@ -26,8 +26,9 @@ bench: deps
 	@scripts/count-instructions.sh build-release/bin/core_step_probe
 
 demo:
-	@echo "make demo needs the simulator and the ground station, which are not built yet:" >&2
-	@echo "the flight core is ready (make test). See docs/architecture.md for what comes next." >&2
+	@echo "make demo needs the network link and the ground station, which are not built yet." >&2
+	@echo "The flight core and the lockstep simulator are ready: make test, then e.g." >&2
+	@echo "  build/bin/swiftlet experiment agitation --mount rig" >&2
 	@exit 1
 
 clean:
