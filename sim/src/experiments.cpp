@@ -186,6 +186,26 @@ std::vector<StepRun> run_steps(const Vehicle& v, const Controller& c, std::uint6
       r.crashed = rec.crashed;
       out.push_back(r);
     }
+    if (s.rapid_changes) {
+      // "Rapid set-point changes" (the seed paper): eight reversals of +-10 deg every 0.25 s.
+      for (int k = 0; k < 8; ++k) {
+        const double a = k % 2 == 0 ? 10.0 : -10.0;
+        const double t0 = sim.time();
+        set_stick(pilot.cmd, axis, a, max_angle);
+        rec.fly(0.25);
+        StepRun r;
+        r.controller = c.name;
+        r.seed = seed;
+        r.axis = axis;
+        r.amplitude_deg = 20.0;  // each reversal moves the set-point by 20 deg
+        r.rapid = true;
+        r.m = step_metrics(axis == 'r' ? rec.roll : rec.pitch, t0, t0 + 0.25, -a, a);
+        r.crashed = rec.crashed;
+        out.push_back(r);
+      }
+      set_stick(pilot.cmd, axis, 0.0, max_angle);
+      rec.fly(2.0);
+    }
   }
   if (traces != nullptr) traces->push_back(std::move(trace));
   return out;
@@ -195,6 +215,7 @@ double tuning_cost(const Vehicle& v, const Controller& c, std::uint64_t seed, co
   ExperimentSettings lean = s;
   lean.step_amplitudes = {10.0, -10.0};
   lean.holding_angles = {0.0};
+  lean.rapid_changes = false;
   double cost = 0.0;
   const std::vector<StepRun> steps = run_steps(v, c, seed, lean, nullptr);
   for (const StepRun& r : steps) cost += (r.crashed ? 100.0 : r.m.iae / std::fabs(r.amplitude_deg)) / static_cast<double>(steps.size());

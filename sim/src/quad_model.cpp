@@ -88,8 +88,8 @@ void QuadModel::update_motors(const MotorOutputs& commands) {
 QuadModel::Derivative QuadModel::free_derivative(const BodyState& s, const Loads& l) const {
   Derivative d;
   d.dp = s.velocity;
-  const float speed = norm(s.velocity);
-  const Vec3 drag = s.velocity * -(v_.drag_linear + v_.drag_quadratic * speed);
+  const Vec3 air = s.velocity - wind_;
+  const Vec3 drag = air * -(v_.drag_linear + v_.drag_quadratic * norm(air));
   // Rotor thrust is along body z only.
   const Vec3 force = body_z_in_world(s.attitude) * l.force_body.z + l.force_world + drag;
   d.dv = force * (1.0f / v_.mass) + Vec3{0.0f, 0.0f, kGravity};
@@ -143,8 +143,8 @@ void QuadModel::integrate(const Loads& l) {
     const Vec3 a = cross(angular_accel_, r) + cross(state_.rate, cross(state_.rate, r));
     specific_force_ = a - rotate_inverse(state_.attitude, Vec3{0.0f, 0.0f, kGravity});
   } else {
-    const float speed = norm(state_.velocity);
-    const Vec3 drag = state_.velocity * -(v_.drag_linear + v_.drag_quadratic * speed);
+    const Vec3 air = state_.velocity - wind_;
+    const Vec3 drag = air * -(v_.drag_linear + v_.drag_quadratic * norm(air));
     specific_force_ = (l.force_body + rotate_inverse(state_.attitude, l.force_world + drag)) *
                       (1.0f / v_.mass);
   }

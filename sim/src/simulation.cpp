@@ -45,7 +45,8 @@ Simulation::Simulation(const Vehicle& vehicle, const SimConfig& config)
     : config_(config),
       model_(vehicle, 1.0f / (control_rate(vehicle) *
                               static_cast<float>(substeps_for(control_rate(vehicle), config.physics_hz)))),
-      imu_model_(spec_for(vehicle, config.sensor_noise), model_.dt(), control_rate(vehicle), config.seed) {
+      imu_model_(spec_for(vehicle, config.sensor_noise), model_.dt(), control_rate(vehicle), config.seed),
+      wind_rng_(config.seed, 0x3a7) {
   apply_vehicle_parameters(vehicle, controller_.parameters());
   loop_.emplace(imu_, motors_, clock_, controller_, commands_, telemetry_);
   const float rate = controller_.parameters().get(ParamId::kCtlRateHz);
@@ -79,6 +80,14 @@ void Simulation::tick() {
     commands_.write(c);
   }
   loop_->tick();
+
+  if (config_.wind.gust_sigma > 0.0f) {
+    // Exact OU update over one control period: g <- g e^{-dt/tau} + sigma sqrt(1 - e^{-2dt/tau}) n.
+    const float decay = std::exp(-static_cast<float>(control_period_s_) / config_.wind.gust_tau);
+    const float kick = config_.wind.gust_sigma * std::sqrt(1.0f - decay * decay);
+    gust_ = gust_ * decay + Vec3{wind_rng_.normal(), wind_rng_.normal(), wind_rng_.normal()} * kick;
+  }
+  model_.set_wind(config_.wind.mean + gust_);
 
   const float h = model_.dt();
   for (int i = 0; i < substeps_; ++i) {

@@ -93,10 +93,24 @@ TEST(ClosedLoop, OnTheRigTheControllerHoldsLevelAgainstAnImpulse) {
   EXPECT_EQ(sim.model().state().position, (Vec3{0.0f, 0.0f, -1.0f}));
 }
 
+TEST(ClosedLoop, WindBlowsALevelHoverDownwindWithGusts) {
+  SimConfig c;
+  c.wind.mean = {3.0f, 0.0f, 0.0f};  // 3 m/s toward north
+  c.wind.gust_sigma = 1.0f;
+  Simulation sim(micro(), c);
+  Pilot pilot(sim);
+  pilot.arm();
+  pilot.fly(8.0);  // sticks centred: the vehicle holds level and drifts with the air
+  EXPECT_GT(sim.model().state().velocity.x, 1.0f);
+  EXPECT_GT(sim.model().state().position.x, 2.0f);
+  EXPECT_NE(sim.model().wind(), c.wind.mean);  // gusts on top of the mean
+}
+
 std::vector<BodyState> trajectory(std::uint64_t seed) {
   SimConfig c;
   c.seed = seed;
   c.impulses.push_back({2.0, 0.05, {0.1f, 0.0f, 0.2f}, {0.0424f, -0.0424f, 0.0f}});
+  c.wind.gust_sigma = 0.5f;  // seeded gusts are part of the determinism promise
   Simulation sim(micro(), c);
   Pilot pilot(sim);
   pilot.arm();

@@ -34,8 +34,12 @@ TEST(Experiments, AgitationMeasuresEveryImpulse) {
 
 TEST(Experiments, StepsReachTheirSetPointsOnTheRig) {
   const auto runs = run_steps(micro(), default_controllers()[0], 1, rig(), nullptr);
-  ASSERT_EQ(runs.size(), 8u);
+  ASSERT_EQ(runs.size(), 8u + 16u);  // 8 steps, then 8 rapid reversals per axis
   for (const StepRun& r : runs) {
+    if (r.rapid) {
+      EXPECT_GT(r.m.iae, 0.0);
+      continue;
+    }
     EXPECT_FALSE(r.crashed);
     EXPECT_LT(r.m.steady_state_error, 1.0) << r.axis << r.amplitude_deg;
     EXPECT_LT(r.m.rise_time, 1.0);

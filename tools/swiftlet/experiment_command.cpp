@@ -83,6 +83,7 @@ Stats summarise_agitation(const std::vector<sim::AgitationRun>& runs) {
 Stats summarise_steps(const std::vector<sim::StepRun>& runs) {
   Stats s;
   for (const auto& r : runs) {
+    if (r.rapid) continue;
     s.add("rise time s", r.m.rise_time);
     s.add("overshoot %", r.m.overshoot_pct);
     s.add("settling 5% s", r.m.settling_5pct);
@@ -90,6 +91,9 @@ Stats summarise_steps(const std::vector<sim::StepRun>& runs) {
     s.add("ss error deg", r.m.steady_state_error);
     s.add("IAE/|A| s", r.m.iae / std::fabs(r.amplitude_deg));
     s.add("crashed", r.crashed ? 1.0 : 0.0);
+  }
+  for (const auto& r : runs) {
+    if (r.rapid) s.add("rapid changes: IAE/|A| s", r.m.iae / std::fabs(r.amplitude_deg));
   }
   return s;
 }

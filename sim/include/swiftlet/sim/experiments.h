@@ -45,6 +45,7 @@ struct StepRun {
   std::uint64_t seed = 0;
   char axis = 'r';
   double amplitude_deg = 0.0;
+  bool rapid = false;  // part of a rapid series (+-A every 0.25 s): only IAE is meaningful
   StepMetrics m;
   bool crashed = false;
 };
@@ -55,6 +56,7 @@ struct ExperimentSettings {
   double impulse_duration = 0.05; // s
   std::vector<double> step_amplitudes{10.0, -10.0, 20.0, -20.0};  // deg
   std::vector<double> holding_angles{0.0, 10.0};  // deg held while the impulse hits
+  bool rapid_changes = true;  // steps: also a rapid series of +-10 deg set-point reversals
   bool keep_traces = false;
 };
 

@@ -45,6 +45,9 @@ class QuadModel {
   void set_mount(Mount m, const RigSpec& rig = {});
   Mount mount() const { return mount_; }
   void set_state(const BodyState& s) { state_ = s; }
+  // Air velocity (world, m/s): drag acts on the velocity relative to the air.
+  void set_wind(const Vec3& air_velocity) { wind_ = air_velocity; }
+  const Vec3& wind() const { return wind_; }
 
   // One physics step with the motor commands (0..1) the ESCs received this step and an external
   // force (world frame, N) applied at a body-frame point (m from the CoM) plus an external
@@ -95,6 +98,7 @@ class QuadModel {
   std::array<float, 4> omega_{};
   float voltage_ = 0.0f, charge_ = 1.0f, current_ = 0.0f;
   BodyState state_;
+  Vec3 wind_;
   Vec3 specific_force_{0.0f, 0.0f, -9.80665f};
   Vec3 angular_accel_;
   bool on_ground_ = false;

@@ -16,6 +16,7 @@
 #include "swiftlet/flight/flight_loop.h"
 #include "swiftlet/sim/imu_model.h"
 #include "swiftlet/sim/quad_model.h"
+#include "swiftlet/sim/random.h"
 #include "swiftlet/sim/vehicle.h"
 
 namespace swiftlet::sim {
@@ -28,6 +29,14 @@ struct Impulse {
   Vec3 point_body;   // m from the CoM (e.g. a rotor position)
 };
 
+// Wind: a mean plus Ornstein-Uhlenbeck gusts per axis (correlation time gust_tau), the usual
+// first-order turbulence model (CrazySim uses OU gusts; sim_control_anchors.md 1.7).
+struct Wind {
+  Vec3 mean;               // m/s, world frame (NED): {2, 0, 0} blows toward north
+  float gust_sigma = 0.0f;  // m/s, standard deviation of the gust per axis
+  float gust_tau = 2.0f;    // s
+};
+
 struct SimConfig {
   float physics_hz = 1000.0f;  // minimum physics rate; sub-steps divide the control period evenly
   std::uint64_t seed = 1;
@@ -35,6 +44,7 @@ struct SimConfig {
   RigSpec rig;
   std::vector<Impulse> impulses;
   bool sensor_noise = true;  // false: ideal IMU (no noise, bias, vibration or quantisation)
+  Wind wind;
 };
 
 class Simulation {
@@ -96,6 +106,8 @@ class Simulation {
   std::uint64_t control_period_us_ = 2500;
   int substeps_ = 3;
   std::uint64_t tick_count_ = 0;
+  Random wind_rng_;
+  Vec3 gust_;
 };
 
 // Applies the vehicle file's parameter overrides; throws std::runtime_error on an unknown name
