@@ -80,6 +80,26 @@ SimConfig config_for(std::uint64_t seed, const ExperimentSettings& s) {
   return c;
 }
 
+// One experiment flight: the simulation, its pilot and the recorder, armed and airborne (or
+// spinning on the rig) once take_off() returns.
+struct Flight {
+  Flight(const Vehicle& v, const SimConfig& cfg, const ExperimentSettings& s, const std::string& label,
+         bool keep_trace)
+      : sim(v, cfg), pilot(sim), rec{sim, pilot, {}, {}, keep_trace ? &trace : nullptr} {
+    pilot.altitude = s.mount == Mount::kRig ? 1.0f : 1.5f;
+    trace.label = label;
+    pilot.arm();
+    rec.fly(kTakeOff);
+    rec.airborne_expected = s.mount == Mount::kFree;
+    max_angle = sim.controller().parameters().get(ParamId::kCtlMaxAngle);
+  }
+  Simulation sim;
+  ScriptedPilot pilot;
+  Trace trace;
+  Recorder rec;
+  float max_angle = 30.0f;
+};
+
 void set_stick(PilotCommand& cmd, char axis, double deg, float max_angle) {
   const float stick = static_cast<float>(deg) / max_angle;
   cmd.roll = axis == 'r' ? stick : 0.0f;
@@ -116,16 +136,10 @@ std::vector<AgitationRun> run_agitation(const Vehicle& v, const Controller& c, s
       cfg.impulses.push_back({t, s.impulse_duration, {0.0f, 0.0f, static_cast<float>(s.impulse_force)}, point});
     }
   }
-  Simulation sim(vc, cfg);
-  ScriptedPilot pilot(sim);
-  pilot.altitude = s.mount == Mount::kRig ? 1.0f : 1.5f;
-  Trace trace;
-  trace.label = c.name + "/seed" + std::to_string(seed);
-  Recorder rec{sim, pilot, {}, {}, traces ? &trace : nullptr};
-  pilot.arm();
-  rec.fly(kTakeOff);
-  rec.airborne_expected = s.mount == Mount::kFree;
-  const float max_angle = sim.controller().parameters().get(ParamId::kCtlMaxAngle);
+  Flight f(vc, cfg, s, c.name + "/seed" + std::to_string(seed), traces != nullptr);
+  Recorder& rec = f.rec;
+  ScriptedPilot& pilot = f.pilot;
+  const float max_angle = f.max_angle;
   std::vector<AgitationRun> out;
   for (const Segment& seg : plan) {
     const double effort0 = rec.effort;
@@ -145,22 +159,18 @@ std::vector<AgitationRun> run_agitation(const Vehicle& v, const Controller& c, s
     r.crashed = rec.crashed;
     out.push_back(r);
   }
-  if (traces != nullptr) traces->push_back(std::move(trace));
+  if (traces != nullptr) traces->push_back(std::move(f.trace));
   return out;
 }
 
 std::vector<StepRun> run_steps(const Vehicle& v, const Controller& c, std::uint64_t seed,
                                const ExperimentSettings& s, std::vector<Trace>* traces) {
-  Simulation sim(configured(v, c), config_for(seed, s));
-  ScriptedPilot pilot(sim);
-  pilot.altitude = s.mount == Mount::kRig ? 1.0f : 1.5f;
-  Trace trace;
-  trace.label = c.name + "/seed" + std::to_string(seed);
-  Recorder rec{sim, pilot, {}, {}, traces ? &trace : nullptr};
-  pilot.arm();
-  rec.fly(kTakeOff);
-  rec.airborne_expected = s.mount == Mount::kFree;
-  const float max_angle = sim.controller().parameters().get(ParamId::kCtlMaxAngle);
+  Flight f(configured(v, c), config_for(seed, s), s, c.name + "/seed" + std::to_string(seed),
+           traces != nullptr);
+  Recorder& rec = f.rec;
+  ScriptedPilot& pilot = f.pilot;
+  Simulation& sim = f.sim;
+  const float max_angle = f.max_angle;
   std::vector<StepRun> out;
   for (char axis : {'r', 'p'}) {
     for (double a : s.step_amplitudes) {
@@ -207,7 +217,7 @@ std::vector<StepRun> run_steps(const Vehicle& v, const Controller& c, std::uint6
       rec.fly(2.0);
     }
   }
-  if (traces != nullptr) traces->push_back(std::move(trace));
+  if (traces != nullptr) traces->push_back(std::move(f.trace));
   return out;
 }
 
