@@ -13,6 +13,8 @@ add_library(swiftlet_core STATIC
   src/estimation/inertial_lowpass_ahrs.cpp
   src/estimation/initial_attitude.cpp
   src/estimation/madgwick.cpp
+  src/link/authenticator.cpp
+  src/link/protocol.cpp
   src/flight/controller_settings.cpp
   src/flight/flight_controller.cpp
   src/flight/flight_loop.cpp

@@ -6,8 +6,10 @@ set -euo pipefail
 packages=(
   # host build and tests
   cmake ninja-build g++ make
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libmbedtls-dev
   valgrind
+  # fuzzing the link decoders (libFuzzer)
+  clang libclang-rt-14-dev
   # plots of the control experiments
   gnuplot-nox
   # embedded cross checks of the flight core

@@ -15,6 +15,7 @@ add_executable(core_tests
   mixer_test.cpp
   parameters_test.cpp
   pid_test.cpp
+  protocol_test.cpp
   rate_scheduler_test.cpp
   selective_derivative_test.cpp
   triple_buffer_test.cpp

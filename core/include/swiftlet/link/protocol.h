@@ -1,0 +1,159 @@
+// The Swiftlet wire protocol, version 1 (spec: docs/protocol.md). Little-endian datagrams:
+//
+//   header (16 B) | payload (payload_length B) | [auth: counter u64, tag 8 B] if flags.signed
+//
+// Every decoder checks every length and range and returns a typed LinkError; none reads outside
+// the datagram. Encoders write into caller buffers and fail (returning 0) rather than overflow.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "swiftlet/flight/flight_telemetry.h"
+#include "swiftlet/flight/pilot_command.h"
+#include "swiftlet/link/byte_io.h"
+#include "swiftlet/params/parameters.h"
+
+namespace swiftlet::link {
+
+inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
+inline constexpr std::uint8_t kVersion = 1;
+inline constexpr std::size_t kHeaderSize = 16;
+inline constexpr std::size_t kAuthSize = 16;    // 64-bit counter + 8-byte truncated HMAC
+inline constexpr std::size_t kTagSize = 8;
+inline constexpr std::size_t kMaxPacket = 1200;  // a 1000-byte video chunk plus framing fits
+inline constexpr std::size_t kMaxTelemetryPacket = 256;
+inline constexpr std::size_t kMaxNameLength = 24;  // parameter names
+inline constexpr std::size_t kMaxStatusText = 96;
+
+enum class MessageType : std::uint8_t {
+  kCommand = 1,
+  kTelemetry = 2,
+  kParamGet = 3,
+  kParamSet = 4,
+  kParamValue = 5,
+  kParamList = 6,
+  kHeartbeat = 7,
+  kStatusText = 8,
+  kVideoChunk = 9,  // reserved for the video issue: rejected by this decoder
+};
+
+inline constexpr std::uint8_t kFlagSigned = 0x01;
+
+enum class LinkError : std::uint8_t {
+  kOk = 0,
+  kTooShort,      // shorter than a header, or than the header says
+  kTooLong,       // longer than the header says, or than kMaxPacket
+  kBadMagic,
+  kBadVersion,
+  kUnknownType,
+  kReservedType,  // a type number reserved for a later version
+  kBadFlags,      // unknown flag bits or a non-zero reserved byte
+  kBadLength,     // the payload length does not fit the message type
+  kOutOfRange,    // a field outside its documented range
+  kUnsigned,      // signing required, packet not signed
+  kBadSignature,
+  kReplayed,      // counter already seen
+  kStale,         // counter older than the replay window
+  kBufferTooSmall,
+};
+inline constexpr int kLinkErrorCount = static_cast<int>(LinkError::kBufferTooSmall) + 1;
+
+const char* to_string(LinkError e);
+
+struct Header {
+  MessageType type = MessageType::kHeartbeat;
+  std::uint8_t flags = 0;
+  std::uint16_t payload_length = 0;
+  std::uint32_t sequence = 0;      // per sender, wraps
+  std::uint32_t timestamp_us = 0;  // sender's monotonic clock, wraps every 71.6 min
+  bool is_signed() const { return (flags & kFlagSigned) != 0; }
+};
+
+// Checks magic, version, type, flags and that the datagram is exactly header + payload (+ auth).
+LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out);
+
+// --- messages ------------------------------------------------------------------------------
+
+// Ground -> drone, the pilot's sticks and switches (10 bytes on the wire).
+struct CommandMessage {
+  float throttle = 0.0f;                 // [0, 1]       u16, 1/65535
+  float roll = 0.0f, pitch = 0.0f, yaw = 0.0f;  // [-1, 1] i16, 1/32767
+  FlightMode mode = FlightMode::kAngle;  // u8
+  bool arm = false;                      // actions u8 bit 0
+  bool kill = false;                     //            bit 1
+};
+
+struct HeartbeatMessage {
+  std::uint8_t role = 0;  // 0 drone, 1 ground station
+  std::uint8_t state = 0; // drone: FlightState; ground: 0
+  std::uint32_t uptime_ms = 0;
+};
+
+struct StatusTextMessage {
+  std::uint8_t severity = 6;  // syslog levels: 0 emergency .. 7 debug
+  char text[kMaxStatusText + 1] = {};
+};
+
+// Ground -> drone: one parameter by index, or by name when index = 0xFFFF.
+struct ParamGetMessage {
+  std::uint16_t index = 0xFFFF;
+  char name[kMaxNameLength + 1] = {};
+};
+
+struct ParamSetMessage {
+  char name[kMaxNameLength + 1] = {};
+  float value = 0.0f;
+};
+
+// Drone -> ground: a parameter's value (the answer to get, set and list).
+struct ParamValueMessage {
+  std::uint16_t index = 0;
+  std::uint16_t count = 0;  // parameters in the table
+  char name[kMaxNameLength + 1] = {};
+  float value = 0.0f;
+  ParamType type = ParamType::kFloat;
+  ParamError result = ParamError::kOk;  // of the set/get that caused it
+};
+
+// Link statistics the drone reports about what it received.
+struct LinkStats {
+  std::uint32_t received = 0;
+  std::uint32_t rejected = 0;
+  std::uint16_t command_age_ms = 0xFFFF;  // 0xFFFF: no command yet
+};
+
+// Drone -> ground: one complete snapshot (184 bytes on the wire with header and auth).
+struct TelemetryMessage {
+  FlightTelemetry flight;
+  float battery_v = 0.0f;
+  LinkStats link;
+};
+
+// Payload encoders: return the payload size, 0 if it does not fit.
+std::size_t encode(const CommandMessage& m, std::uint8_t* out, std::size_t capacity);
+std::size_t encode(const HeartbeatMessage& m, std::uint8_t* out, std::size_t capacity);
+std::size_t encode(const StatusTextMessage& m, std::uint8_t* out, std::size_t capacity);
+std::size_t encode(const ParamGetMessage& m, std::uint8_t* out, std::size_t capacity);
+std::size_t encode(const ParamSetMessage& m, std::uint8_t* out, std::size_t capacity);
+std::size_t encode(const ParamValueMessage& m, std::uint8_t* out, std::size_t capacity);
+std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t capacity);
+
+LinkError decode(const std::uint8_t* payload, std::size_t size, CommandMessage& m);
+LinkError decode(const std::uint8_t* payload, std::size_t size, HeartbeatMessage& m);
+LinkError decode(const std::uint8_t* payload, std::size_t size, StatusTextMessage& m);
+LinkError decode(const std::uint8_t* payload, std::size_t size, ParamGetMessage& m);
+LinkError decode(const std::uint8_t* payload, std::size_t size, ParamSetMessage& m);
+LinkError decode(const std::uint8_t* payload, std::size_t size, ParamValueMessage& m);
+LinkError decode(const std::uint8_t* payload, std::size_t size, TelemetryMessage& m);
+
+inline constexpr std::size_t kCommandPayloadSize = 10;
+inline constexpr std::size_t kTelemetryPayloadSize = 152;
+
+// Frames a payload: header (+ space for auth when `signed_packet`). Returns the datagram size so
+// far (header + payload), 0 when it does not fit.
+std::size_t frame(MessageType type, std::uint32_t sequence, std::uint32_t timestamp_us,
+                  const std::uint8_t* payload, std::size_t payload_size, bool signed_packet,
+                  std::uint8_t* out, std::size_t capacity);
+
+}  // namespace swiftlet::link

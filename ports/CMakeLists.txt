@@ -1,0 +1,19 @@
+# Implementations shared by the host and the ESP32-S3 port that need a library the core must not
+# depend on. mbedTLS: Debian libmbedtls-dev here, the ESP-IDF mbedtls component on the S3.
+find_path(MBEDTLS_INCLUDE_DIR mbedtls/md.h REQUIRED)
+find_library(MBEDCRYPTO_LIBRARY mbedcrypto REQUIRED)
+
+add_library(swiftlet_ports_mbedtls STATIC mbedtls/hmac_authenticator.cpp)
+target_include_directories(swiftlet_ports_mbedtls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mbedtls
+                                                 PRIVATE ${MBEDTLS_INCLUDE_DIR})
+target_link_libraries(swiftlet_ports_mbedtls PUBLIC swiftlet_core PRIVATE ${MBEDCRYPTO_LIBRARY})
+swiftlet_host_warnings(swiftlet_ports_mbedtls)
+
+if(SWIFTLET_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_executable(ports_tests tests/hmac_test.cpp)
+  target_link_libraries(ports_tests PRIVATE swiftlet_ports_mbedtls GTest::gtest_main)
+  swiftlet_host_warnings(ports_tests)
+  include(GoogleTest)
+  gtest_discover_tests(ports_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "hmac_authenticator.h"
+#include "swiftlet/link/protocol.h"
+
+namespace swiftlet::ports {
+namespace {
+
+// RFC 4231, test case 2: key "Jefe", data "what do ya want for nothing?".
+TEST(Hmac, MatchesRfc4231TestCase2) {
+  const char key[] = "Jefe";
+  const char data[] = "what do ya want for nothing?";
+  HmacAuthenticator mac(reinterpret_cast<const std::uint8_t*>(key), 4);
+  std::uint8_t out[32];
+  mac.full(reinterpret_cast<const std::uint8_t*>(data), std::strlen(data), out);
+  const std::uint8_t expected[32] = {0x5b, 0xdc, 0xc1, 0x46, 0xbf, 0x60, 0x75, 0x4e, 0x6a, 0x04, 0x24,
+                                     0x26, 0x08, 0x95, 0x75, 0xc7, 0x5a, 0x00, 0x3f, 0x08, 0x9d, 0x27,
+                                     0x39, 0x83, 0x9d, 0xec, 0x58, 0xb9, 0x64, 0xec, 0x38, 0x43};
+  EXPECT_EQ(std::memcmp(out, expected, 32), 0);
+  std::uint8_t tag[link::kTagSize];
+  mac.tag(reinterpret_cast<const std::uint8_t*>(data), std::strlen(data), tag);
+  EXPECT_EQ(std::memcmp(tag, expected, link::kTagSize), 0);  // truncation keeps the first bytes
+}
+
+TEST(Hmac, SignedCommandVerifiesOnlyWithTheRightKey) {
+  std::array<std::uint8_t, 32> key{}, wrong{};
+  for (std::size_t i = 0; i < 32; ++i) {
+    key[i] = static_cast<std::uint8_t>(i * 7 + 1);
+    wrong[i] = key[i];
+  }
+  wrong[31] ^= 1;
+  const HmacAuthenticator mac(key), other(wrong);
+  std::uint8_t payload[link::kCommandPayloadSize];
+  link::CommandMessage c;
+  c.arm = true;
+  link::encode(c, payload, sizeof payload);
+  std::vector<std::uint8_t> p(link::kMaxPacket);
+  const std::size_t n = link::frame(link::MessageType::kCommand, 1, 1, payload, sizeof payload, true,
+                                    p.data(), p.size());
+  p.resize(link::sign(p.data(), n, 42, mac));
+  link::Header h;
+  ASSERT_EQ(link::parse_header(p.data(), p.size(), h), link::LinkError::kOk);
+  link::ReplayWindow w1, w2;
+  EXPECT_EQ(link::verify(p.data(), p.size(), h, other, w1), link::LinkError::kBadSignature);
+  EXPECT_EQ(link::verify(p.data(), p.size(), h, mac, w2), link::LinkError::kOk);
+  EXPECT_EQ(w2.highest(), 42u);
+}
+
+}  // namespace
+}  // namespace swiftlet::ports
