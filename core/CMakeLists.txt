@@ -14,6 +14,7 @@ add_library(swiftlet_core STATIC
   src/estimation/initial_attitude.cpp
   src/estimation/madgwick.cpp
   src/link/authenticator.cpp
+  src/link/drone_link.cpp
   src/link/protocol.cpp
   src/flight/controller_settings.cpp
   src/flight/flight_controller.cpp

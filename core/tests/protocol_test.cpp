@@ -7,6 +7,7 @@
 
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/protocol.h"
+#include "swiftlet/testing/test_link.h"
 
 namespace swiftlet::link {
 namespace {
@@ -226,15 +227,7 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   EXPECT_EQ(decode(buf, n - 1, d), LinkError::kBadLength);
 }
 
-// A keyed toy MAC for the framing tests (the real HMAC is tested in ports/tests).
-struct XorMac final : MessageAuthenticator {
-  std::uint8_t key;
-  explicit XorMac(std::uint8_t k) : key(k) {}
-  void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[kTagSize]) const override {
-    for (std::size_t i = 0; i < kTagSize; ++i) out[i] = static_cast<std::uint8_t>(key + i);
-    for (std::size_t i = 0; i < size; ++i) out[i % kTagSize] = static_cast<std::uint8_t>(out[i % kTagSize] * 31u + data[i]);
-  }
-};
+using XorMac = testing::ToyMac;
 
 std::vector<std::uint8_t> signed_command(std::uint64_t counter, const MessageAuthenticator& mac) {
   std::uint8_t payload[kCommandPayloadSize];

@@ -284,7 +284,9 @@ LinkError decode(const std::uint8_t* p, std::size_t size, ParamValueMessage& m) 
   const std::uint8_t result = r.u8();
   e = finish(r);
   if (e != LinkError::kOk) return e;
-  if (v.index >= v.count || type > 3 || result > 4 || !std::isfinite(v.value)) {
+  // index 0xFFFF answers a request for an unknown name (result says why).
+  const bool unknown = v.index == 0xFFFF && result != 0;
+  if ((!unknown && v.index >= v.count) || type > 3 || result > 4 || !std::isfinite(v.value)) {
     return LinkError::kOutOfRange;
   }
   v.type = static_cast<ParamType>(type);
