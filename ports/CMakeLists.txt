@@ -9,10 +9,19 @@ target_include_directories(swiftlet_ports_mbedtls PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(swiftlet_ports_mbedtls PUBLIC swiftlet_core PRIVATE ${MBEDCRYPTO_LIBRARY})
 swiftlet_host_warnings(swiftlet_ports_mbedtls)
 
+
+
+# POSIX sockets and the key file: the host's network port.
+add_library(swiftlet_ports_posix STATIC posix/udp_socket.cpp posix/key_file.cpp)
+target_include_directories(swiftlet_ports_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/posix)
+target_link_libraries(swiftlet_ports_posix PUBLIC swiftlet_core)
+swiftlet_host_warnings(swiftlet_ports_posix)
+target_compile_options(swiftlet_ports_posix PRIVATE -Wno-old-style-cast)  # socket API macros
+
 if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  add_executable(ports_tests tests/hmac_test.cpp)
-  target_link_libraries(ports_tests PRIVATE swiftlet_ports_mbedtls GTest::gtest_main)
+  add_executable(ports_tests tests/hmac_test.cpp tests/posix_test.cpp)
+  target_link_libraries(ports_tests PRIVATE swiftlet_ports_mbedtls swiftlet_ports_posix GTest::gtest_main)
   swiftlet_host_warnings(ports_tests)
   include(GoogleTest)
   gtest_discover_tests(ports_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,88 @@
+#include "key_file.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace swiftlet::ports {
+
+namespace {
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+bool create_key(const std::string& path, LinkKey& key, std::string& error) {
+  std::ifstream random("/dev/urandom", std::ios::binary);
+  if (!random.read(reinterpret_cast<char*>(key.data()), static_cast<std::streamsize>(key.size()))) {
+    error = "cannot read /dev/urandom";
+    return false;
+  }
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) {
+    std::filesystem::create_directories(parent, ec);
+    chmod(parent.c_str(), 0700);
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    error = path + ": cannot create: " + std::strerror(errno);
+    return false;
+  }
+  char hex[65];
+  for (std::size_t i = 0; i < key.size(); ++i) std::snprintf(hex + 2 * i, 3, "%02x", key[i]);
+  hex[64] = '\n';
+  const bool ok = ::write(fd, hex, sizeof hex) == static_cast<ssize_t>(sizeof hex);
+  ::close(fd);
+  if (!ok) error = path + ": cannot write";
+  return ok;
+}
+}  // namespace
+
+std::string default_key_path() {
+  if (const char* k = std::getenv("SWIFTLET_KEY")) return k;
+  if (const char* x = std::getenv("XDG_CONFIG_HOME")) return std::string(x) + "/swiftlet/link.key";
+  const char* home = std::getenv("HOME");
+  return std::string(home != nullptr ? home : ".") + "/.config/swiftlet/link.key";
+}
+
+bool load_key(const std::string& path, bool create, LinkKey& key, std::string& error) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT && create) return create_key(path, key, error);
+    error = path + ": " + std::strerror(errno) + (create ? "" : " (create it with `swiftlet key`)");
+    return false;
+  }
+  if ((st.st_mode & 077) != 0) {
+    error = path + ": readable by group or others; chmod 600 it (anyone who reads it can fly the drone)";
+    return false;
+  }
+  std::ifstream in(path);
+  std::string text;
+  if (!std::getline(in, text)) {
+    error = path + ": cannot read";
+    return false;
+  }
+  if (text.size() != 64) {
+    error = path + ": expected 64 hex characters (32 bytes)";
+    return false;
+  }
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const int hi = hex_value(text[2 * i]), lo = hex_value(text[2 * i + 1]);
+    if (hi < 0 || lo < 0) {
+      error = path + ": not hexadecimal";
+      return false;
+    }
+    key[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  }
+  return true;
+}
+
+}  // namespace swiftlet::ports
