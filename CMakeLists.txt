@@ -24,6 +24,7 @@ add_subdirectory(core)
 add_subdirectory(ports)
 add_subdirectory(tools/ahrs_eval)
 add_subdirectory(sim)
+add_subdirectory(ground)
 add_subdirectory(tools/swiftlet)
 
 if(SWIFTLET_BUILD_TESTS)

@@ -34,3 +34,10 @@ if(SWIFTLET_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The simulated drone on the network (real time, threads, sockets, mbedTLS).
+find_package(Threads REQUIRED)
+add_library(swiftlet_sim_realtime STATIC src/realtime_drone.cpp)
+target_link_libraries(swiftlet_sim_realtime PUBLIC swiftlet_sim swiftlet_ports_posix swiftlet_ports_mbedtls
+                                            Threads::Threads)
+swiftlet_host_warnings(swiftlet_sim_realtime)

@@ -208,16 +208,16 @@ TEST(DroneLink, ParamListAnswersEveryParameterOnceThroughTheBoundedQueues) {
   }
 }
 
-TEST(DroneLink, SigningCountersStartInTheBootEpoch) {
+TEST(DroneLink, SigningCountersContinueFromTheConfiguredStart) {
   DroneLinkSettings s;
-  s.counter_epoch = 5;
+  s.counter_start = std::uint64_t{5} << 40;
   s.ground = kGround;
   Rig r(s);
   r.link.poll(0);
   ASSERT_EQ(r.udp.sent.size(), 1u);
   const auto& b = r.udp.sent[0].bytes;
   ByteReader counter(b.data() + b.size() - kAuthSize, 8);
-  EXPECT_EQ(counter.u64(), (std::uint64_t{5} << 32) + 1);
+  EXPECT_EQ(counter.u64(), (std::uint64_t{5} << 40) + 1);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sys/stat.h>
+#include <ctime>
 #include <unistd.h>
 
 namespace swiftlet::ports {
@@ -45,6 +46,13 @@ bool create_key(const std::string& path, LinkKey& key, std::string& error) {
   return ok;
 }
 }  // namespace
+
+std::uint64_t host_counter_start() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  const auto us = static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec) / 1000ull;
+  return us * 1024ull;
+}
 
 std::string default_key_path() {
   if (const char* k = std::getenv("SWIFTLET_KEY")) return k;

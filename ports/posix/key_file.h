@@ -18,4 +18,8 @@ std::string default_key_path();
 // malformed one, or one it cannot read. Returns false with `error` set.
 bool load_key(const std::string& path, bool create, LinkKey& key, std::string& error);
 
+// Where a host sender's signing counters start: microseconds since 1970 x 1024, so that any
+// later process with the same key continues above this one (room for 1024 packets per us).
+std::uint64_t host_counter_start();
+
 }  // namespace swiftlet::ports

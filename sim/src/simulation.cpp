@@ -70,7 +70,7 @@ void Simulation::external_force(double t, Vec3& force, Vec3& point) const {
 }
 
 void Simulation::tick() {
-  const std::uint64_t now = kStartUs + tick_count_ * control_period_us_;
+  const std::uint64_t now = time_source_ ? time_source_() : kStartUs + tick_count_ * control_period_us_;
   clock_.now = now;
   imu_.current = imu_model_.sample(now, model_.state().attitude);
   if (link_up_) {

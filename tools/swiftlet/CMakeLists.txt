@@ -4,11 +4,12 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(swiftlet
   ahrs_eval_command.cpp
   experiment_command.cpp
+  link_commands.cpp
   main.cpp
   params_command.cpp
   sim_commands.cpp
 )
-target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
 swiftlet_host_warnings(swiftlet)
 
@@ -37,6 +38,9 @@ if(SWIFTLET_BUILD_TESTS)
   set_tests_properties(cli.sim_replay_bad_vehicle PROPERTIES WILL_FAIL ON)
   add_test(NAME cli.experiment_step_report
            COMMAND sh -c "rm -rf exp_out && $<TARGET_FILE:swiftlet> experiment step --mount rig --seeds 1 --tune-budget 3 --out exp_out --json >/dev/null && test -s exp_out/report.md && test -s exp_out/summary.json && test -s exp_out/step_default_hybrid.csv")
+  add_test(NAME link.loopback_end_to_end
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/link_loopback.sh $<TARGET_FILE:swiftlet>)
+  set_tests_properties(link.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
   # docs/parameters.md is generated from the table; fail when it is stale.
   add_test(NAME docs.parameters_current
            COMMAND sh -c "$<TARGET_FILE:swiftlet> params --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/parameters.md -")

@@ -19,5 +19,6 @@ void add_params_command(CLI::App& app);
 void add_ahrs_eval_command(CLI::App& app);
 void add_sim_commands(CLI::App& app);
 void add_experiment_command(CLI::App& app);
+void add_link_commands(CLI::App& app);
 
 }  // namespace swiftlet::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   swiftlet::cli::add_ahrs_eval_command(app);
   swiftlet::cli::add_sim_commands(app);
   swiftlet::cli::add_experiment_command(app);
+  swiftlet::cli::add_link_commands(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -99,8 +99,7 @@ void run_bench(const BenchOptions& o) {
 }  // namespace
 
 void add_sim_commands(CLI::App& app) {
-  auto* sim = app.add_subcommand("sim", "the simulator");
-  sim->require_subcommand(1);
+  CLI::App* sim = group(app, "sim", "the simulator");
   auto ro = std::make_shared<ReplayOptions>();
   auto* replay = sim->add_subcommand("replay", "open-loop replay of a motor-command log through the physics");
   replay->add_option("--vehicle", ro->vehicle, "vehicle file or preset name");

@@ -30,7 +30,7 @@ DroneLink::DroneLink(hal::Udp& udp, const MessageAuthenticator& mac,
       s_(settings) {
   const float hz = settings.telemetry_hz > 0.0f ? settings.telemetry_hz : 50.0f;
   telemetry_period_us_ = static_cast<std::uint64_t>(1.0e6f / hz);
-  tx_counter_ = settings.counter_epoch << 32;  // a new epoch per boot keeps counters increasing
+  tx_counter_ = settings.counter_start;
 }
 
 void DroneLink::reject(LinkError e) {

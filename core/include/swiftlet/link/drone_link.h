@@ -37,7 +37,10 @@ struct DroneLinkSettings {
   bool require_signing = true;
   float telemetry_hz = 50.0f;
   hal::Endpoint ground;  // fixed ground station; invalid: reply to the last authenticated sender
-  std::uint64_t counter_epoch = 0;  // high 32 bits of the signing counter (boot count or time)
+  // Signing counters continue from here (first packet: counter_start + 1). It must exceed every
+  // counter used with this key before, or the peer rejects the packets as replays: the host uses
+  // microseconds since 1970 x 1024; the ESP32-S3 a boot count kept in NVS, shifted left by 40.
+  std::uint64_t counter_start = 0;
 };
 
 struct DroneLinkStats {

@@ -57,6 +57,13 @@ class Simulation {
   void set_pilot(const PilotCommand& command) { pilot_ = command; }
   void set_link(bool up) { link_up_ = up; }
 
+  // Real-time use (`swiftlet sim`): a real link writes the commands and reads the telemetry
+  // through these buffers (set_link(false) stops the built-in pilot), and the clock the flight
+  // core sees comes from `now_us` instead of the tick count.
+  TripleBuffer<PilotCommand>& command_input() { return commands_; }
+  TripleBuffer<FlightTelemetry>& telemetry_output() { return telemetry_; }
+  void set_time_source(std::function<std::uint64_t()> now_us) { time_source_ = std::move(now_us); }
+
   void tick();  // one control period
   // Runs for `seconds`, calling `observer` after every tick.
   void run(double seconds, const std::function<void(const Simulation&)>& observer = {});
@@ -108,6 +115,7 @@ class Simulation {
   std::uint64_t tick_count_ = 0;
   Random wind_rng_;
   Vec3 gust_;
+  std::function<std::uint64_t()> time_source_;
 };
 
 // Applies the vehicle file's parameter overrides; throws std::runtime_error on an unknown name

@@ -1,0 +1,115 @@
+#include "swiftlet/ground/ground_link.h"
+
+#include <cstring>
+
+namespace swiftlet::ground {
+
+using namespace swiftlet::link;
+
+GroundLink::GroundLink(hal::Udp& udp, const MessageAuthenticator& mac, const hal::Endpoint& drone,
+                       std::uint64_t counter_start)
+    : udp_(udp), mac_(mac), drone_(drone), counter_(counter_start) {}
+
+bool GroundLink::send(MessageType type, const std::uint8_t* payload, std::size_t size,
+                      std::uint64_t now_us) {
+  const std::size_t framed = frame(type, ++sequence_, static_cast<std::uint32_t>(now_us), payload,
+                                   size, true, tx_, sizeof tx_);
+  if (framed == 0) return false;
+  const std::size_t total = sign(tx_, framed, ++counter_, mac_);
+  if (!udp_.send(drone_, tx_, total)) {
+    ++stats_.send_failures;
+    return false;
+  }
+  ++stats_.sent;
+  return true;
+}
+
+bool GroundLink::send_command(const CommandMessage& c, std::uint64_t now_us) {
+  std::uint8_t p[kCommandPayloadSize];
+  return encode(c, p, sizeof p) > 0 && send(MessageType::kCommand, p, sizeof p, now_us);
+}
+
+bool GroundLink::send_heartbeat(std::uint64_t now_us) {
+  HeartbeatMessage h;
+  h.role = 1;
+  h.uptime_ms = static_cast<std::uint32_t>(now_us / 1000);
+  std::uint8_t p[16];
+  const std::size_t n = encode(h, p, sizeof p);
+  return n > 0 && send(MessageType::kHeartbeat, p, n, now_us);
+}
+
+bool GroundLink::get_param(const char* name, std::uint64_t now_us) {
+  ParamGetMessage g;
+  std::strncpy(g.name, name, kMaxNameLength);
+  std::uint8_t p[64];
+  const std::size_t n = encode(g, p, sizeof p);
+  return n > 0 && send(MessageType::kParamGet, p, n, now_us);
+}
+
+bool GroundLink::set_param(const char* name, float value, std::uint64_t now_us) {
+  ParamSetMessage s;
+  std::strncpy(s.name, name, kMaxNameLength);
+  s.value = value;
+  std::uint8_t p[64];
+  const std::size_t n = encode(s, p, sizeof p);
+  return n > 0 && send(MessageType::kParamSet, p, n, now_us);
+}
+
+bool GroundLink::list_params(std::uint64_t now_us) { return send(MessageType::kParamList, nullptr, 0, now_us); }
+
+void GroundLink::reject(LinkError e) {
+  ++stats_.rejected;
+  ++stats_.by_reason[static_cast<std::size_t>(e)];
+}
+
+int GroundLink::poll() {
+  int accepted = 0;
+  hal::Endpoint from;
+  for (;;) {
+    const std::size_t n = udp_.receive(rx_, kMaxPacket, from);
+    if (n == 0) break;
+    if (n > kMaxPacket) {
+      reject(LinkError::kTooLong);
+      continue;
+    }
+    Header h;
+    LinkError e = parse_header(rx_, n, h);
+    if (e == LinkError::kOk) e = verify(rx_, n, h, mac_, window_);  // drone packets are always signed
+    if (e != LinkError::kOk) {
+      reject(e);
+      continue;
+    }
+    const std::uint8_t* payload = rx_ + kHeaderSize;
+    if (h.type == MessageType::kTelemetry) {
+      TelemetryMessage t;
+      e = decode(payload, h.payload_length, t);
+      if (e == LinkError::kOk) {
+        telemetry_ = t;
+        ++stats_.telemetry;
+      }
+    } else if (h.type == MessageType::kParamValue) {
+      ParamValueMessage v;
+      e = decode(payload, h.payload_length, v);
+      if (e == LinkError::kOk) params_.push_back(v);
+    } else if (h.type == MessageType::kStatusText || h.type == MessageType::kHeartbeat) {
+      e = LinkError::kOk;  // accepted, nothing to keep yet
+    } else {
+      e = LinkError::kUnknownType;
+    }
+    if (e != LinkError::kOk) {
+      reject(e);
+      continue;
+    }
+    ++stats_.received;
+    ++accepted;
+  }
+  return accepted;
+}
+
+std::vector<ParamValueMessage> GroundLink::take_param_values() {
+  std::vector<ParamValueMessage> out;
+  out.swap(params_);
+  return out;
+}
+
+}  // namespace swiftlet::ground

@@ -1,0 +1,47 @@
+// RealtimeDrone: the simulated drone on the network, behaving as the ESP32-S3 will: it listens
+// for the link on UDP (14650 by default), flies the simulation in real time with the control
+// loop at ctl.rate_hz, and sends telemetry back.
+//
+// Dual threads (default, the seed paper's dual-core split): the control thread, pinned to CPU 1,
+// sleeps to absolute deadlines (clock_nanosleep TIMER_ABSTIME) and runs one tick plus the
+// parameter service per period; the comms thread, on CPU 0, polls the link. Single thread: one
+// loop does both, as the paper's single-core baseline. They share only the wait-free buffers.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swiftlet/hal/udp.h"
+#include "swiftlet/link/drone_link.h"
+#include "swiftlet/sim/simulation.h"
+
+namespace swiftlet::sim {
+
+struct RealtimeOptions {
+  hal::Endpoint bind{0x7f000001, 14650};
+  bool dual_threads = true;
+  float telemetry_hz = 50.0f;
+  double duration_s = 0.0;  // 0: until stopped
+  std::string key_path;     // empty: the default key file (created if absent)
+  SimConfig sim;
+  // A synthetic video-like load on the comms side (bytes per second sent to the peer), for the
+  // loop-jitter experiment: 25 FPS x 20 KB = 500 000.
+  double comms_load_bytes_per_s = 0.0;
+};
+
+struct RealtimeSummary {
+  std::uint64_t ticks = 0;
+  double seconds = 0.0;
+  double achieved_rate_hz = 0.0;
+  std::uint32_t jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;  // whole run
+  std::uint32_t overruns = 0;
+  link::DroneLinkStats link;
+  std::string error;  // non-empty: it could not start
+};
+
+// Runs until `stop` becomes true or the duration elapses.
+RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& options, std::atomic<bool>& stop);
+
+}  // namespace swiftlet::sim

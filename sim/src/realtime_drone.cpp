@@ -1,0 +1,159 @@
+#include "swiftlet/sim/realtime_drone.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <pthread.h>
+#include <sched.h>
+#include <thread>
+
+#include "hmac_authenticator.h"
+#include "key_file.h"
+#include "udp_socket.h"
+
+namespace swiftlet::sim {
+
+namespace {
+
+std::uint64_t monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec);
+}
+
+void sleep_until_ns(std::uint64_t t) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(t / 1'000'000'000ull);
+  ts.tv_nsec = static_cast<long>(t % 1'000'000'000ull);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+// Real-time priority for the control thread where allowed (root or CAP_SYS_NICE): without it
+// the kernel's wake-up latency, not the flight code, dominates the jitter. Best effort.
+bool make_realtime(int priority) {
+  sched_param p{};
+  p.sched_priority = priority;
+  return pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+}
+
+bool pin_to_cpu(std::size_t cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
+}
+
+std::uint32_t percentile(std::vector<std::uint32_t> v, double p) {
+  if (v.empty()) return 0;
+  const auto k = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
+                                                           std::ceil(p * static_cast<double>(v.size())) - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::atomic<bool>& stop) {
+  RealtimeSummary summary;
+  ports::LinkKey key{};
+  const std::string key_path = o.key_path.empty() ? ports::default_key_path() : o.key_path;
+  if (!ports::load_key(key_path, true, key, summary.error)) return summary;
+  ports::PosixUdp udp;
+  if (!udp.open(o.bind)) {
+    summary.error = udp.error();
+    return summary;
+  }
+  const ports::HmacAuthenticator mac(key);
+
+  Simulation sim(v, o.sim);
+  sim.set_link(false);  // commands come from the network now
+  const std::uint64_t t0 = monotonic_ns();
+  // The flight core's clock: microseconds since start, offset so that 0 never occurs.
+  auto now_us = [t0] { return 1'000'000ull + (monotonic_ns() - t0) / 1000ull; };
+  sim.set_time_source(now_us);
+
+  link::ParamRequestQueue requests;
+  link::ParamReplyQueue replies;
+  link::DroneLinkSettings ls;
+  ls.telemetry_hz = o.telemetry_hz;
+  ls.counter_start = ports::host_counter_start();
+  link::DroneLink drone_link(udp, mac, sim.command_input(), sim.telemetry_output(), requests, replies, ls);
+
+  const std::uint64_t period_ns = static_cast<std::uint64_t>(1e9 / static_cast<double>(sim.control_rate_hz()));
+  const std::uint64_t end_ns = o.duration_s > 0.0 ? t0 + static_cast<std::uint64_t>(o.duration_s * 1e9) : ~0ull;
+  std::vector<std::uint32_t> jitter;
+  jitter.reserve(o.duration_s > 0.0 ? static_cast<std::size_t>(o.duration_s * sim.control_rate_hz()) + 16 : 1 << 20);
+  std::uint64_t last_tick = 0;
+  std::vector<std::uint8_t> load(1000, 0x55);
+  double load_credit = 0.0;
+
+  auto comms_step = [&](std::uint64_t ns) {
+    drone_link.poll(now_us(), sim.model().battery_voltage());
+    if (o.comms_load_bytes_per_s > 0.0 && drone_link.peer().valid()) {
+      load_credit += o.comms_load_bytes_per_s * 1e-3;  // called about every millisecond
+      while (load_credit >= static_cast<double>(load.size())) {
+        udp.send(drone_link.peer(), load.data(), load.size());  // like video chunks
+        load_credit -= static_cast<double>(load.size());
+      }
+    }
+    (void)ns;
+  };
+  auto control_step = [&](std::uint64_t deadline) {
+    const std::uint64_t start = monotonic_ns();
+    if (last_tick != 0) {
+      const std::uint64_t period = start - last_tick;
+      const std::uint64_t dev = period > period_ns ? period - period_ns : period_ns - period;
+      jitter.push_back(static_cast<std::uint32_t>(std::min<std::uint64_t>(dev / 1000, 0xFFFFFFFFu)));
+    }
+    last_tick = start;
+    sim.tick();
+    link::serve_parameters(requests, replies, sim.controller().parameters());
+    if (monotonic_ns() > deadline + period_ns) ++summary.overruns;
+  };
+
+  if (o.dual_threads) {
+    std::atomic<bool> done{false};
+    std::thread control([&] {
+      pin_to_cpu(1);
+      make_realtime(80);
+      std::uint64_t deadline = monotonic_ns() + period_ns;
+      while (!stop.load() && deadline < end_ns) {
+        sleep_until_ns(deadline);
+        control_step(deadline);
+        deadline += period_ns;
+        const std::uint64_t now = monotonic_ns();
+        if (now > deadline + period_ns) deadline = now + period_ns;  // fell far behind: resync
+      }
+      done.store(true);
+    });
+    pin_to_cpu(0);
+    while (!done.load()) {
+      comms_step(monotonic_ns());
+      udp.wait_readable(1);  // wakes on a datagram or after 1 ms
+    }
+    control.join();
+  } else {
+    make_realtime(80);
+    std::uint64_t deadline = monotonic_ns() + period_ns;
+    while (!stop.load() && deadline < end_ns) {
+      sleep_until_ns(deadline);
+      control_step(deadline);
+      comms_step(monotonic_ns());
+      deadline += period_ns;
+      const std::uint64_t now = monotonic_ns();
+      if (now > deadline + period_ns) deadline = now + period_ns;
+    }
+  }
+
+  summary.ticks = sim.ticks();
+  summary.seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
+  summary.achieved_rate_hz = summary.seconds > 0 ? static_cast<double>(summary.ticks) / summary.seconds : 0.0;
+  summary.jitter_p50_us = percentile(jitter, 0.50);
+  summary.jitter_p99_us = percentile(jitter, 0.99);
+  summary.jitter_max_us = jitter.empty() ? 0 : *std::max_element(jitter.begin(), jitter.end());
+  summary.link = drone_link.stats();
+  return summary;
+}
+
+}  // namespace swiftlet::sim

@@ -1,0 +1,357 @@
+// `swiftlet sim` (the simulated drone on the network) and `swiftlet link ...` (a scriptable
+// ground client for a real or simulated drone).
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hmac_authenticator.h"
+#include "key_file.h"
+#include "swiftlet/ground/ground_link.h"
+#include "swiftlet/math/angle.h"
+#include "swiftlet/math/euler.h"
+#include "swiftlet/sim/realtime_drone.h"
+#include "udp_socket.h"
+
+namespace swiftlet::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+std::uint64_t now_us() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                        std::chrono::steady_clock::now().time_since_epoch())
+                                        .count());
+}
+
+[[noreturn]] void fail(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  throw CLI::RuntimeError(1);
+}
+
+// --- swiftlet sim ----------------------------------------------------------------------------
+
+struct SimOptions {
+  std::string address = "127.0.0.1:14650";
+  std::string vehicle = "micro_s3_cam";
+  std::string threads = "dual";
+  std::string key;
+  std::string mount = "hover";
+  float telemetry_hz = 50.0f;
+  double duration = 0.0;
+  double load = 0.0;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+void run_sim(const SimOptions& o) {
+  sim::RealtimeOptions r;
+  if (!ports::parse_endpoint(o.address, 14650, r.bind)) fail("bad --address '" + o.address + "'");
+  r.dual_threads = o.threads == "dual";
+  r.telemetry_hz = o.telemetry_hz;
+  r.duration_s = o.duration;
+  r.key_path = o.key;
+  r.sim.seed = o.seed;
+  r.sim.mount = o.mount == "rig" ? sim::Mount::kRig : sim::Mount::kFree;
+  r.comms_load_bytes_per_s = o.load;
+  const sim::Vehicle v = sim::load_vehicle(sim::preset_path(o.vehicle));
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::cerr << "swiftlet sim: " << v.name << " listening on " << ports::to_string(r.bind) << " ("
+            << o.threads << " thread" << (r.dual_threads ? "s" : "") << "), Ctrl-C to stop\n";
+  const sim::RealtimeSummary s = sim::run_realtime(v, r, g_stop);
+  if (!s.error.empty()) fail(s.error);
+  nlohmann::json j = {{"ticks", s.ticks},
+                      {"seconds", s.seconds},
+                      {"rate_hz", s.achieved_rate_hz},
+                      {"jitter_p50_us", s.jitter_p50_us},
+                      {"jitter_p99_us", s.jitter_p99_us},
+                      {"jitter_max_us", s.jitter_max_us},
+                      {"overruns", s.overruns},
+                      {"threads", o.threads},
+                      {"received", s.link.received},
+                      {"rejected", s.link.rejected},
+                      {"telemetry_sent", s.link.telemetry_sent}};
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("ran %.1f s: %.2f Hz, jitter p50 %u us, p99 %u us, max %u us, %u overruns; link: %u "
+                "accepted, %u rejected, %u telemetry sent\n",
+                s.seconds, s.achieved_rate_hz, s.jitter_p50_us, s.jitter_p99_us, s.jitter_max_us,
+                s.overruns, s.link.received, s.link.rejected, s.link.telemetry_sent);
+  }
+}
+
+// --- swiftlet link ---------------------------------------------------------------------------
+
+struct LinkOptions {
+  std::string address = "127.0.0.1:14650";
+  std::string key;
+  double timeout = 2.0;
+  std::string name;
+  float value = 0.0f;
+  std::string script;
+  std::string record;
+  bool json = false;
+};
+
+struct Client {
+  ports::PosixUdp udp;
+  ports::LinkKey key{};
+  std::unique_ptr<ports::HmacAuthenticator> mac;
+  std::unique_ptr<ground::GroundLink> link;
+
+  explicit Client(const LinkOptions& o) {
+    hal::Endpoint drone;
+    if (!ports::parse_endpoint(o.address, 14650, drone)) fail("bad --address '" + o.address + "'");
+    std::string error;
+    if (!ports::load_key(o.key.empty() ? ports::default_key_path() : o.key, false, key, error)) fail(error);
+    if (!udp.open({0, 0})) fail(udp.error());
+    mac = std::make_unique<ports::HmacAuthenticator>(key);
+    link = std::make_unique<ground::GroundLink>(udp, *mac, drone, ports::host_counter_start());
+  }
+  // Polls for up to `seconds`, calling `each` every ~10 ms; stops early when it returns true.
+  bool wait(double seconds, const std::function<bool()>& done) {
+    const std::uint64_t end = now_us() + static_cast<std::uint64_t>(seconds * 1e6);
+    while (now_us() < end && !g_stop.load()) {
+      udp.wait_readable(10);
+      link->poll();
+      if (done()) return true;
+    }
+    return false;
+  }
+  void no_answer(const LinkOptions& o) {
+    const auto& s = link->stats();
+    fail("no answer from " + o.address + " within " + std::to_string(o.timeout) + " s" +
+         (s.by_reason[static_cast<std::size_t>(link::LinkError::kBadSignature)] > 0
+              ? " (its packets fail the signature check: wrong key?)"
+              : " (is it running, and paired with this key?)"));
+  }
+};
+
+void print_status(const link::TelemetryMessage& t, bool json) {
+  const FlightTelemetry& f = t.flight;
+  const EulerZyx e = euler_from_quaternion(f.attitude);
+  if (json) {
+    std::cout << nlohmann::json{{"state", to_string(f.state)},
+                                {"arm_refusal", to_string(f.arm_refusal)},
+                                {"failsafe", to_string(f.failsafe_phase)},
+                                {"roll_deg", rad_to_deg(e.roll)},
+                                {"pitch_deg", rad_to_deg(e.pitch)},
+                                {"yaw_deg", rad_to_deg(e.yaw)},
+                                {"loop_rate_hz", f.loop.rate_hz},
+                                {"jitter_p99_us", f.loop.jitter_p99_us},
+                                {"battery_v", t.battery_v},
+                                {"link_rejected", t.link.rejected}}
+                     .dump()
+              << "\n";
+    return;
+  }
+  std::printf("%s%s%s  roll %.1f  pitch %.1f  yaw %.1f deg  loop %.1f Hz (jitter p99 %u us)  "
+              "battery %.2f V  rejected %u\n",
+              to_string(f.state), f.state == FlightState::kDisarmed ? ", refusal: " : "",
+              f.state == FlightState::kDisarmed ? to_string(f.arm_refusal) : "", rad_to_deg(e.roll),
+              rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.loop.rate_hz, f.loop.jitter_p99_us,
+              t.battery_v, t.link.rejected);
+}
+
+void run_status(const LinkOptions& o) {
+  Client c(o);
+  c.link->send_heartbeat(now_us());  // proves the key: the drone then sends telemetry here
+  if (!c.wait(o.timeout, [&] { return c.link->has_telemetry(); })) c.no_answer(o);
+  print_status(c.link->telemetry(), o.json);
+}
+
+void print_params(const std::vector<link::ParamValueMessage>& values, bool json) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const auto& v : values) {
+    if (json) {
+      all.push_back({{"name", v.name}, {"value", v.value}, {"result", to_string(v.result)}});
+    } else if (v.result == ParamError::kOk) {
+      std::printf("%-22s %g\n", v.name, static_cast<double>(v.value));
+    } else {
+      std::printf("%-22s %g  (%s)\n", v.name, static_cast<double>(v.value), to_string(v.result));
+    }
+  }
+  if (json) std::cout << all.dump() << "\n";
+}
+
+void run_param(const LinkOptions& o, const std::string& action) {
+  Client c(o);
+  const std::uint64_t t = now_us();
+  if (action == "get") c.link->get_param(o.name.c_str(), t);
+  if (action == "set") c.link->set_param(o.name.c_str(), o.value, t);
+  if (action == "list") c.link->list_params(t);
+  std::vector<link::ParamValueMessage> got;
+  const std::size_t want = action == "list" ? static_cast<std::size_t>(kParamCount) : 1;
+  c.wait(o.timeout, [&] {
+    for (auto& v : c.link->take_param_values()) got.push_back(v);
+    return got.size() >= want;
+  });
+  if (got.empty()) c.no_answer(o);
+  print_params(got, o.json);
+  for (const auto& v : got) {
+    if (v.result != ParamError::kOk) throw CLI::RuntimeError(1);
+  }
+}
+
+struct ScriptRow {
+  double t;
+  link::CommandMessage c;
+};
+
+std::vector<ScriptRow> load_script(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail(path + ": cannot open script");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("t,throttle,roll,pitch,yaw,arm,mode", 0) != 0) {
+    fail(path + ":1: header must be t,throttle,roll,pitch,yaw,arm,mode");
+  }
+  std::vector<ScriptRow> rows;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream f(line);
+    ScriptRow r{};
+    char sep = 0;
+    int arm = 0;
+    std::string mode;
+    if (!(f >> r.t >> sep >> r.c.throttle >> sep >> r.c.roll >> sep >> r.c.pitch >> sep >> r.c.yaw >>
+          sep >> arm >> sep) ||
+        !std::getline(f, mode)) {
+      fail(path + ":" + std::to_string(n) + ": expected t,throttle,roll,pitch,yaw,arm,mode");
+    }
+    if (r.c.throttle < 0 || r.c.throttle > 1 || std::abs(r.c.roll) > 1 || std::abs(r.c.pitch) > 1 ||
+        std::abs(r.c.yaw) > 1 || (arm != 0 && arm != 1) || (mode != "angle" && mode != "rate") ||
+        (!rows.empty() && r.t < rows.back().t)) {
+      fail(path + ":" + std::to_string(n) + ": value out of range (sticks -1..1, throttle 0..1, arm 0/1, mode angle/rate, t increasing)");
+    }
+    r.c.arm = arm == 1;
+    r.c.mode = mode == "rate" ? FlightMode::kRate : FlightMode::kAngle;
+    rows.push_back(r);
+  }
+  if (rows.empty()) fail(path + ": no rows");
+  return rows;
+}
+
+void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
+  Client c(o);
+  std::ofstream rec;
+  if (!o.record.empty()) {
+    rec.open(o.record);
+    if (!rec) fail(o.record + ": cannot write");
+    rec << "t,state,refusal,roll_deg,pitch_deg,yaw_deg,p,q,r,throttle,m1,m2,m3,m4,loop_hz,jitter_p99_us,rejected\n";
+  }
+  std::signal(SIGINT, on_signal);
+  const std::uint64_t start = now_us();
+  std::size_t row = 0;
+  std::uint32_t last_tick = 0;
+  const double end_t = script.back().t;
+  std::uint64_t next_send = start;
+  while (!g_stop.load()) {
+    const double t = static_cast<double>(now_us() - start) * 1e-6;
+    if (t > end_t) break;
+    while (row + 1 < script.size() && script[row + 1].t <= t) ++row;
+    if (now_us() >= next_send) {  // 50 Hz of commands, like a transmitter
+      c.link->send_command(script[row].c, now_us());
+      next_send += 20000;
+    }
+    c.udp.wait_readable(2);
+    c.link->poll();
+    if (rec && c.link->has_telemetry() && c.link->telemetry().flight.tick != last_tick) {
+      const link::TelemetryMessage& m = c.link->telemetry();
+      const FlightTelemetry& f = m.flight;
+      last_tick = f.tick;
+      const EulerZyx e = euler_from_quaternion(f.attitude);
+      rec << t << ',' << to_string(f.state) << ',' << to_string(f.arm_refusal) << ',' << rad_to_deg(e.roll)
+          << ',' << rad_to_deg(e.pitch) << ',' << rad_to_deg(e.yaw) << ',' << f.rate_dps[0] << ','
+          << f.rate_dps[1] << ',' << f.rate_dps[2] << ',' << f.throttle << ',' << f.motors.command[0]
+          << ',' << f.motors.command[1] << ',' << f.motors.command[2] << ',' << f.motors.command[3]
+          << ',' << f.loop.rate_hz << ',' << f.loop.jitter_p99_us << ',' << m.link.rejected << '\n';
+    }
+  }
+  if (!c.link->has_telemetry()) c.no_answer(o);
+  print_status(c.link->telemetry(), o.json);
+}
+
+}  // namespace
+
+void add_link_commands(CLI::App& app) {
+  // swiftlet sim: no sub-command runs the drone; `replay` is registered by sim_commands.cpp.
+  CLI::App* sim = group(app, "sim", "the simulator");
+  sim->require_subcommand(0, 1);
+  auto so = std::make_shared<SimOptions>();
+  sim->add_option("--address", so->address, "UDP address to listen on (ip[:port])");
+  sim->add_option("--vehicle", so->vehicle, "vehicle file or preset name");
+  sim->add_option("--threads", so->threads, "dual (control on CPU 1, comms on CPU 0) or single")
+      ->check(CLI::IsMember({"dual", "single"}));
+  sim->add_option("--key", so->key, "link key file (default ~/.config/swiftlet/link.key, created if absent)");
+  sim->add_option("--mount", so->mount, "hover or rig")->check(CLI::IsMember({"hover", "rig"}));
+  sim->add_option("--telemetry-hz", so->telemetry_hz, "telemetry rate")->check(CLI::Range(1.0f, 200.0f));
+  sim->add_option("--duration", so->duration, "stop after S seconds (default: Ctrl-C)")->check(CLI::Range(0.0, 1e7));
+  sim->add_option("--comms-load", so->load, "synthetic video-like load on the comms side, bytes/s")
+      ->check(CLI::Range(0.0, 1e8));
+  sim->add_option("--seed", so->seed, "sensor noise seed");
+  sim->add_flag("--json", so->json, "print the exit summary as JSON");
+  sim->callback([sim, so] {
+    if (sim->get_subcommands().empty()) run_sim(*so);
+  });
+
+  CLI::App* link = group(app, "link", "talk to a drone (real or `swiftlet sim`)");
+  auto lo = std::make_shared<LinkOptions>();
+  auto common = [lo](CLI::App* c) {
+    c->add_option("--address", lo->address, "drone address (ip[:port], default 127.0.0.1:14650)");
+    c->add_option("--key", lo->key, "link key file");
+    c->add_option("--timeout", lo->timeout, "seconds to wait for an answer")->check(CLI::Range(0.1, 60.0));
+    c->add_flag("--json", lo->json, "JSON output");
+  };
+  auto* status = link->add_subcommand("status", "state, attitude and loop rate");
+  common(status);
+  status->callback([lo] { run_status(*lo); });
+  auto* param = link->add_subcommand("param", "parameters");
+  param->require_subcommand(1);
+  auto* get = param->add_subcommand("get", "read one parameter");
+  common(get);
+  get->add_option("name", lo->name)->required();
+  get->callback([lo] { run_param(*lo, "get"); });
+  auto* set = param->add_subcommand("set", "write one parameter (read back)");
+  common(set);
+  set->add_option("name", lo->name)->required();
+  set->add_option("value", lo->value)->required();
+  set->callback([lo] { run_param(*lo, "set"); });
+  auto* list = param->add_subcommand("list", "every parameter and its value");
+  common(list);
+  list->callback([lo] { run_param(*lo, "list"); });
+  auto* fly = link->add_subcommand("fly", "fly a set-point script, recording telemetry");
+  common(fly);
+  fly->add_option("--script", lo->script, "CSV t,throttle,roll,pitch,yaw,arm,mode")->required();
+  fly->add_option("--record", lo->record, "telemetry CSV");
+  fly->callback([lo] { run_fly(*lo, load_script(lo->script)); });
+  for (const char* which : {"arm", "disarm"}) {
+    auto* cmd = link->add_subcommand(which, std::string(which) + ", then stop sending (the drone's failsafe lands an armed drone)");
+    common(cmd);
+    const bool arming = std::string(which) == "arm";
+    cmd->callback([lo, arming] {
+      link::CommandMessage off, on;
+      on.arm = true;
+      std::vector<ScriptRow> s = arming ? std::vector<ScriptRow>{{0.0, off}, {0.3, on}, {1.5, on}}
+                                        : std::vector<ScriptRow>{{0.0, off}, {1.0, off}};
+      run_fly(*lo, s);
+    });
+  }
+}
+
+}  // namespace swiftlet::cli

@@ -1,0 +1,35 @@
+#!/bin/sh
+# End-to-end over loopback: `swiftlet sim` as the drone, `swiftlet link` as the ground client.
+# Checks status, a parameter write read back, a refused write, a wrong key, and a scripted
+# flight that arms, then the drone's own failsafe once the script (and the commands) stop.
+# usage: link_loopback.sh SWIFTLET
+set -u
+bin=$1
+dir=$(mktemp -d)
+port=$(( 20000 + $$ % 20000 ))
+addr="127.0.0.1:$port"
+trap 'kill $sim 2>/dev/null; rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$bin" sim --address "$addr" --key "$dir/key" --duration 14 --json > "$dir/sim.json" 2> "$dir/sim.err" &
+sim=$!
+for i in 1 2 3 4 5 6 7 8 9 10; do [ -f "$dir/key" ] && break; sleep 0.2; done
+sleep 0.5
+A="--address $addr --key $dir/key"
+
+"$bin" link status $A | grep -q "DISARMED" || fail "status"
+"$bin" link param set ang.roll.kp 4.25 $A | grep -q "4.25" || fail "param set"
+"$bin" link param get ang.roll.kp $A | grep -q "4.25" || fail "param read-back"
+if "$bin" link param set mix.idle 0.9 $A > "$dir/refused" 2>&1; then fail "out-of-range set accepted"; fi
+grep -q "outside the parameter's range" "$dir/refused" || fail "refusal reason"
+head -c 32 /dev/urandom | od -An -tx1 | tr -d ' \n' > "$dir/wrong"; echo >> "$dir/wrong"; chmod 600 "$dir/wrong"
+if "$bin" link status --address "$addr" --key "$dir/wrong" --timeout 0.5 2> "$dir/wrongkey"; then fail "wrong key answered"; fi
+
+printf 't,throttle,roll,pitch,yaw,arm,mode\n0,0,0,0,0,0,angle\n1.4,0,0,0,0,1,angle\n1.8,0.75,0,0,0,1,angle\n3.5,0.75,0,0,0,1,angle\n' > "$dir/script.csv"
+"$bin" link fly --script "$dir/script.csv" --record "$dir/rec.csv" $A > /dev/null || fail "fly"
+grep -q ",ARMED," "$dir/rec.csv" || fail "never armed"
+sleep 1.2  # commands stopped: the drone must be in failsafe now
+"$bin" link status $A | grep -q "FAILSAFE" || fail "no failsafe after the link went quiet"
+wait $sim
+grep -q '"rejected":' "$dir/sim.json" || fail "sim summary"
+echo "link loopback: ok ($(cat "$dir/sim.json"))"
