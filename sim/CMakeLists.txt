@@ -41,3 +41,11 @@ add_library(swiftlet_sim_realtime STATIC src/realtime_drone.cpp)
 target_link_libraries(swiftlet_sim_realtime PUBLIC swiftlet_sim swiftlet_ports_posix swiftlet_ports_mbedtls
                                             Threads::Threads)
 swiftlet_host_warnings(swiftlet_sim_realtime)
+
+if(SWIFTLET_BUILD_TESTS)
+  add_executable(sim_realtime_tests tests/realtime_test.cpp)
+  target_link_libraries(sim_realtime_tests PRIVATE swiftlet_sim_realtime swiftlet_ground GTest::gtest_main)
+  target_compile_definitions(sim_realtime_tests PRIVATE SWIFTLET_VEHICLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
+  swiftlet_host_warnings(sim_realtime_tests)
+  gtest_discover_tests(sim_realtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL ON TIMEOUT 60)
+endif()

@@ -13,13 +13,13 @@
 
 namespace swiftlet::sim {
 
-namespace {
-
 std::uint64_t monotonic_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec);
 }
+
+namespace {
 
 void sleep_until_ns(std::uint64_t t) {
   timespec ts{};
@@ -65,6 +65,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     return summary;
   }
   const ports::HmacAuthenticator mac(key);
+  if (o.ready != nullptr) o.ready->store(true);
 
   Simulation sim(v, o.sim);
   sim.set_link(false);  // commands come from the network now
@@ -109,6 +110,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     last_tick = start;
     sim.tick();
     link::serve_parameters(requests, replies, sim.controller().parameters());
+    if (o.on_tick) o.on_tick(sim.controller().telemetry().command_sequence, monotonic_ns());
     if (monotonic_ns() > deadline + period_ns) ++summary.overruns;
   };
 
@@ -153,6 +155,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   summary.jitter_p99_us = percentile(jitter, 0.99);
   summary.jitter_max_us = jitter.empty() ? 0 : *std::max_element(jitter.begin(), jitter.end());
   summary.link = drone_link.stats();
+  if (o.keep_jitter_series) summary.jitter_series = std::move(jitter);
   return summary;
 }
 

@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
+#include "swiftlet/sim/random.h"
 #include "swiftlet/sim/scripted_pilot.h"
 #include "swiftlet/sim/simulation.h"
 
@@ -73,6 +75,49 @@ TEST(ClosedLoop, LinkLossFailsafeBringsAHoveringVehicleDownAndDisarms) {
   EXPECT_EQ(sim.controller().state(), FlightState::kDisarmed);
   EXPECT_EQ(sim.controller().state_machine().last_disarm(), DisarmReason::kLanded);
   EXPECT_LT(rad_to_deg(tilt_angle(sim.model().state().attitude)), 1.0f);  // upright
+}
+
+// Link loss at a random moment of a hover with small stick movements, over many seeds: every run
+// levels within 0.5 s of entering failsafe, descends, lands, and disarms upright.
+TEST(ClosedLoop, LinkLossAtARandomMomentAlwaysEndsLandedAndUpright) {
+  float worst_tilt = 0.0f;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SimConfig c;
+    c.seed = seed;
+    c.wind.gust_sigma = 0.3f;
+    Simulation sim(micro(), c);
+    Pilot pilot(sim);
+    pilot.arm();
+    Random rng(seed, 99);
+    const double cut = 3.0 + 3.0 * static_cast<double>(rng.uniform());
+    pilot.fly(cut, [&] {  // gentle +-3 deg stick movements while hovering
+      pilot.cmd.roll = 0.1f * std::sin(static_cast<float>(sim.time()) * 2.0f);
+      pilot.cmd.pitch = 0.1f * std::cos(static_cast<float>(sim.time()) * 1.3f);
+    });
+    const double cut_at = sim.time();
+    sim.set_link(false);
+    double failsafe_at = -1.0;
+    float tilt_after_half_second = 0.0f;
+    bool landed = false;
+    sim.run(30.0, [&](const Simulation& s) {
+      if (failsafe_at < 0 && s.controller().state() == FlightState::kFailsafe) failsafe_at = s.time();
+      if (failsafe_at > 0 && s.time() > failsafe_at + 0.5 && !s.model().on_ground()) {
+        tilt_after_half_second = std::max(tilt_after_half_second, rad_to_deg(tilt_angle(s.model().state().attitude)));
+      }
+      landed = landed || s.model().on_ground();
+    });
+    EXPECT_GT(failsafe_at, cut_at + 0.49) << "seed " << seed;  // fs.timeout 0.5 s
+    EXPECT_LT(failsafe_at, cut_at + 0.51) << "seed " << seed;
+    // "Level": within 3 deg (the estimate's residual after the stick movements, in gusts).
+    EXPECT_LT(tilt_after_half_second, 3.0f) << "seed " << seed;
+    worst_tilt = std::max(worst_tilt, tilt_after_half_second);
+    EXPECT_TRUE(landed) << "seed " << seed;
+    EXPECT_EQ(sim.controller().state(), FlightState::kDisarmed) << "seed " << seed;
+    EXPECT_EQ(sim.controller().state_machine().last_disarm(), DisarmReason::kLanded) << "seed " << seed;
+    EXPECT_LT(rad_to_deg(tilt_angle(sim.model().state().attitude)), 1.0f) << "seed " << seed;
+  }
+  RecordProperty("worst_tilt_after_0_5s_deg", std::to_string(worst_tilt));
+  std::printf("worst tilt 0.5 s into failsafe over 20 seeds: %.2f deg\n", static_cast<double>(worst_tilt));
 }
 
 TEST(ClosedLoop, OnTheRigTheControllerHoldsLevelAgainstAnImpulse) {

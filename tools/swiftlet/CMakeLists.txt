@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(swiftlet
   ahrs_eval_command.cpp
   experiment_command.cpp
+  link_bench.cpp
   link_commands.cpp
   main.cpp
   params_command.cpp

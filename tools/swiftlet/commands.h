@@ -1,6 +1,9 @@
 // Subcommands of the `swiftlet` command-line tool, one registration function each.
 #pragma once
 
+#include <iostream>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::cli {
@@ -20,5 +23,11 @@ void add_ahrs_eval_command(CLI::App& app);
 void add_sim_commands(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_link_commands(CLI::App& app);
+void add_link_bench_command(CLI::App& app);
+
+[[noreturn]] inline void fail_with(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  throw CLI::RuntimeError(1);
+}
 
 }  // namespace swiftlet::cli

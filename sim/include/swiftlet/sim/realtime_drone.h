@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ struct RealtimeOptions {
   // A synthetic video-like load on the comms side (bytes per second sent to the peer), for the
   // loop-jitter experiment: 25 FPS x 20 KB = 500 000.
   double comms_load_bytes_per_s = 0.0;
+  bool keep_jitter_series = false;  // fill RealtimeSummary::jitter_series (one value per tick)
+  // Called on the control thread after every tick with the sequence number of the command the
+  // tick flew and the monotonic time (ns): for measuring command-to-motor latency.
+  std::function<void(std::uint32_t, std::uint64_t)> on_tick;
+  std::atomic<bool>* ready = nullptr;  // set true once the socket is bound
 };
 
 struct RealtimeSummary {
@@ -38,8 +44,11 @@ struct RealtimeSummary {
   std::uint32_t jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;  // whole run
   std::uint32_t overruns = 0;
   link::DroneLinkStats link;
+  std::vector<std::uint32_t> jitter_series;  // us, when keep_jitter_series
   std::string error;  // non-empty: it could not start
 };
+
+std::uint64_t monotonic_ns();
 
 // Runs until `stop` becomes true or the duration elapses.
 RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& options, std::atomic<bool>& stop);
