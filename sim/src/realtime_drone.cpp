@@ -29,6 +29,15 @@ void sleep_until_ns(std::uint64_t t) {
   }
 }
 
+// Sleeps to `spin_ns` before the deadline, then spins: the kernel's wake-up latency on a shared
+// host is hundreds of microseconds at p99, a spin on the dedicated control CPU is not. (On the
+// S3 the control task is woken by a hardware timer instead.)
+void wait_until_ns(std::uint64_t deadline, std::uint64_t spin_ns) {
+  if (deadline > spin_ns) sleep_until_ns(deadline - spin_ns);
+  while (monotonic_ns() < deadline) {
+  }
+}
+
 // Real-time priority for the control thread where allowed (root or CAP_SYS_NICE): without it
 // the kernel's wake-up latency, not the flight code, dominates the jitter. Best effort.
 bool make_realtime(int priority) {
@@ -121,7 +130,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
       make_realtime(80);
       std::uint64_t deadline = monotonic_ns() + period_ns;
       while (!stop.load() && deadline < end_ns) {
-        sleep_until_ns(deadline);
+        wait_until_ns(deadline, o.spin_us * 1000ull);
         control_step(deadline);
         deadline += period_ns;
         const std::uint64_t now = monotonic_ns();
@@ -139,7 +148,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     make_realtime(80);
     std::uint64_t deadline = monotonic_ns() + period_ns;
     while (!stop.load() && deadline < end_ns) {
-      sleep_until_ns(deadline);
+      wait_until_ns(deadline, o.spin_us * 1000ull);
       control_step(deadline);
       comms_step(monotonic_ns());
       deadline += period_ns;

@@ -161,8 +161,8 @@ void run(const Options& o) {
        << "set datafile separator ','\nset key top right\nset grid\nset logscale y\nset yrange [1:*]\n"
        << "set xlabel 'control iteration'\nset ylabel '|period - 2500 us| (us)'\n"
        << "set title 'loop jitter with telemetry 200 Hz + 25 FPS x 20 KB video load'\n"
-       << "plot '" << o.out << "/jitter.csv' using 1:($4+1) with dots title 'dual (control on CPU 1)', "
-       << "'' using 1:($5+1) with dots title 'single thread'\n";
+       << "plot '" << o.out << "/jitter.csv' using 1:($4+1) with points pt 7 ps 0.5 lc rgb '#1f77b4' title 'dual (control on CPU 1)', "
+       << "'' using 1:($5+1) with points pt 7 ps 0.5 lc rgb '#d62728' title 'single thread'\n";
     gp.close();
     if (std::system(("gnuplot '" + o.out + "/jitter.gp' 2>/dev/null").c_str()) != 0) {
       std::cerr << "note: gnuplot missing or failed; no plot\n";

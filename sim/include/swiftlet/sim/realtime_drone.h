@@ -30,6 +30,7 @@ struct RealtimeOptions {
   // A synthetic video-like load on the comms side (bytes per second sent to the peer), for the
   // loop-jitter experiment: 25 FPS x 20 KB = 500 000.
   double comms_load_bytes_per_s = 0.0;
+  std::uint32_t spin_us = 500;  // sleep until this long before each deadline, then spin (0: sleep only)
   bool keep_jitter_series = false;  // fill RealtimeSummary::jitter_series (one value per tick)
   // Called on the control thread after every tick with the sequence number of the command the
   // tick flew and the monotonic time (ns): for measuring command-to-motor latency.
