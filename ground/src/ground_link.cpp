@@ -8,14 +8,13 @@ using namespace swiftlet::link;
 
 GroundLink::GroundLink(hal::Udp& udp, const MessageAuthenticator& mac, const hal::Endpoint& drone,
                        std::uint64_t counter_start)
-    : udp_(udp), mac_(mac), drone_(drone), counter_(counter_start) {}
+    : udp_(udp), mac_(mac), drone_(drone), sealer_(mac, counter_start) {}
 
 bool GroundLink::send(MessageType type, const std::uint8_t* payload, std::size_t size,
                       std::uint64_t now_us) {
-  const std::size_t framed = frame(type, ++sequence_, static_cast<std::uint32_t>(now_us), payload,
-                                   size, true, tx_, sizeof tx_);
-  if (framed == 0) return false;
-  const std::size_t total = sign(tx_, framed, ++counter_, mac_);
+  const std::size_t total =
+      sealer_.seal(type, payload, size, static_cast<std::uint32_t>(now_us), tx_, sizeof tx_);
+  if (total == 0) return false;
   if (!udp_.send(drone_, tx_, total)) {
     ++stats_.send_failures;
     return false;

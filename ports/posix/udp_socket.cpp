@@ -56,6 +56,9 @@ bool PosixUdp::open(const hal::Endpoint& local) {
     error_ = std::string("socket: ") + std::strerror(errno);
     return false;
   }
+  // A deeper receive queue (256 KiB) rides out bursts while the comms thread is busy.
+  const int rcvbuf = 256 * 1024;
+  setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
   const sockaddr_in a = to_sockaddr(local);
   if (bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
     error_ = "bind " + to_string(local) + ": " + std::strerror(errno);

@@ -27,10 +27,10 @@ DroneLink::DroneLink(hal::Udp& udp, const MessageAuthenticator& mac,
       telemetry_(telemetry),
       requests_(requests),
       replies_(replies),
-      s_(settings) {
+      s_(settings),
+      sealer_(mac, settings.counter_start) {
   const float hz = settings.telemetry_hz > 0.0f ? settings.telemetry_hz : 50.0f;
   telemetry_period_us_ = static_cast<std::uint64_t>(1.0e6f / hz);
-  tx_counter_ = settings.counter_start;
 }
 
 void DroneLink::reject(LinkError e) {
@@ -42,10 +42,9 @@ bool DroneLink::send(MessageType type, const std::uint8_t* payload, std::size_t 
                      std::uint64_t now_us) {
   const hal::Endpoint to = s_.ground.valid() ? s_.ground : peer_;
   if (!to.valid()) return false;
-  const std::size_t framed = frame(type, ++tx_sequence_, static_cast<std::uint32_t>(now_us), payload,
-                                   size, true, tx_, sizeof tx_);
-  if (framed == 0) return false;
-  const std::size_t total = sign(tx_, framed, ++tx_counter_, mac_);
+  const std::size_t total =
+      sealer_.seal(type, payload, size, static_cast<std::uint32_t>(now_us), tx_, sizeof tx_);
+  if (total == 0) return false;
   if (!udp_.send(to, tx_, total)) {
     ++stats_.send_failures;
     return false;

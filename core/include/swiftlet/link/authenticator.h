@@ -39,6 +39,25 @@ class ReplayWindow {
 std::size_t sign(std::uint8_t* packet, std::size_t size, std::uint64_t counter,
                  const MessageAuthenticator& mac);
 
+// PacketSealer: one sender's outgoing packets -- frame, next sequence number, next counter, tag.
+// Counters continue from `counter_start` (see DroneLinkSettings::counter_start).
+class PacketSealer {
+ public:
+  PacketSealer(const MessageAuthenticator& mac, std::uint64_t counter_start)
+      : mac_(mac), counter_(counter_start) {}
+  // Returns the datagram size, 0 when it does not fit `capacity`.
+  std::size_t seal(MessageType type, const std::uint8_t* payload, std::size_t size,
+                   std::uint32_t timestamp_us, std::uint8_t* out, std::size_t capacity) {
+    const std::size_t framed = frame(type, ++sequence_, timestamp_us, payload, size, true, out, capacity);
+    return framed == 0 ? 0 : sign(out, framed, ++counter_, mac_);
+  }
+
+ private:
+  const MessageAuthenticator& mac_;
+  std::uint64_t counter_;
+  std::uint32_t sequence_ = 0;
+};
+
 // Verifies a parsed datagram: signature (constant-time compare), then the replay window, which
 // it updates on success. Unsigned packets give kUnsigned.
 LinkError verify(const std::uint8_t* packet, std::size_t size, const Header& header,

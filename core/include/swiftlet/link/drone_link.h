@@ -83,8 +83,7 @@ class DroneLink {
   std::uint64_t next_telemetry_us_ = 0;
   std::uint64_t telemetry_period_us_ = 20000;
   std::uint64_t last_command_us_ = 0;
-  std::uint32_t tx_sequence_ = 0;
-  std::uint64_t tx_counter_ = 0;
+  PacketSealer sealer_;
   int listing_next_ = -1;  // ParamList in progress: next index to request (-1: none)
   FlightTelemetry latest_;
   std::uint8_t rx_[kMaxPacket + 1];

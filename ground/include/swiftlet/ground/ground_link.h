@@ -49,8 +49,7 @@ class GroundLink {
   const link::MessageAuthenticator& mac_;
   hal::Endpoint drone_;
   link::ReplayWindow window_;
-  std::uint64_t counter_;
-  std::uint32_t sequence_ = 0;
+  link::PacketSealer sealer_;
   GroundLinkStats stats_;
   link::TelemetryMessage telemetry_;
   std::vector<link::ParamValueMessage> params_;
