@@ -148,6 +148,7 @@ TEST(DroneLink, TelemetryGoesOutAtItsRateSignedAndDecodable) {
     Header h;
     ASSERT_EQ(parse_header(d.bytes.data(), d.bytes.size(), h), LinkError::kOk);
     ASSERT_EQ(verify(d.bytes.data(), d.bytes.size(), h, mac, w), LinkError::kOk);
+    if (h.type != MessageType::kTelemetry) continue;
     EXPECT_LE(d.bytes.size(), kMaxTelemetryPacket);
     EXPECT_EQ(d.peer, kGround);
     TelemetryMessage m;
@@ -160,6 +161,37 @@ TEST(DroneLink, TelemetryGoesOutAtItsRateSignedAndDecodable) {
   EXPECT_EQ(r.link.stats().telemetry_sent, 50u);
 }
 
+TEST(DroneLink, StateChangesAndRefusalsAreToldInWordsAndHeartbeatsComeEachSecond) {
+  Rig r;
+  r.deliver(r.ground.command(CommandMessage{}));
+  FlightTelemetry f;
+  r.telemetry.write(f);
+  r.link.poll(0);
+  f.arm_refusal = ArmRefusal::kTiltTooHigh;
+  r.telemetry.write(f);
+  r.link.poll(100'000);
+  f.state = FlightState::kArmed;
+  f.arm_refusal = ArmRefusal::kNone;
+  r.telemetry.write(f);
+  for (std::uint64_t t = 200'000; t <= 3'000'000; t += 20'000) r.link.poll(t);
+  std::vector<std::string> texts;
+  int heartbeats = 0;
+  for (const Datagram& d : r.udp.sent) {
+    Header h;
+    ASSERT_EQ(parse_header(d.bytes.data(), d.bytes.size(), h), LinkError::kOk);
+    if (h.type == MessageType::kHeartbeat) ++heartbeats;
+    if (h.type != MessageType::kStatusText) continue;
+    StatusTextMessage m;
+    ASSERT_EQ(decode(d.bytes.data() + kHeaderSize, h.payload_length, m), LinkError::kOk);
+    texts.emplace_back(m.text);
+  }
+  ASSERT_EQ(texts.size(), 3u);
+  EXPECT_EQ(texts[0], "DISARMED");
+  EXPECT_EQ(texts[1], "arming refused: tilted too far");
+  EXPECT_EQ(texts[2], "ARMED");
+  EXPECT_EQ(heartbeats, 4);  // at 0, 1, 2 and 3 s
+}
+
 TEST(DroneLink, NoTelemetryBeforeAnAuthenticatedPeerUnlessAGroundIsConfigured) {
   Rig r;
   for (std::uint64_t t = 0; t < 200'000; t += 1000) r.link.poll(t);
@@ -168,7 +200,9 @@ TEST(DroneLink, NoTelemetryBeforeAnAuthenticatedPeerUnlessAGroundIsConfigured) {
   fixed.ground = kGround;
   Rig r2(fixed);
   for (std::uint64_t t = 0; t < 200'000; t += 1000) r2.link.poll(t);
-  EXPECT_EQ(r2.udp.sent.size(), 10u);
+  std::size_t telemetry = 0;
+  for (const Datagram& d : r2.udp.sent) telemetry += d.bytes[3] == static_cast<std::uint8_t>(MessageType::kTelemetry);
+  EXPECT_EQ(telemetry, 10u);
 }
 
 TEST(DroneLink, ParametersAreSetAndReadThroughTheControlTask) {
@@ -214,7 +248,7 @@ TEST(DroneLink, SigningCountersContinueFromTheConfiguredStart) {
   s.ground = kGround;
   Rig r(s);
   r.link.poll(0);
-  ASSERT_EQ(r.udp.sent.size(), 1u);
+  ASSERT_GE(r.udp.sent.size(), 1u);
   const auto& b = r.udp.sent[0].bytes;
   ByteReader counter(b.data() + b.size() - kAuthSize, 8);
   EXPECT_EQ(counter.u64(), (std::uint64_t{5} << 40) + 1);

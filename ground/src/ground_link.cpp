@@ -90,8 +90,14 @@ int GroundLink::poll() {
       ParamValueMessage v;
       e = decode(payload, h.payload_length, v);
       if (e == LinkError::kOk) params_.push_back(v);
-    } else if (h.type == MessageType::kStatusText || h.type == MessageType::kHeartbeat) {
-      e = LinkError::kOk;  // accepted, nothing to keep yet
+    } else if (h.type == MessageType::kStatusText) {
+      StatusTextMessage t;
+      e = decode(payload, h.payload_length, t);
+      if (e == LinkError::kOk) texts_.push_back(t);
+    } else if (h.type == MessageType::kHeartbeat) {
+      HeartbeatMessage hb;
+      e = decode(payload, h.payload_length, hb);
+      if (e == LinkError::kOk) ++heartbeats_;
     } else {
       e = LinkError::kUnknownType;
     }
@@ -103,6 +109,12 @@ int GroundLink::poll() {
     ++accepted;
   }
   return accepted;
+}
+
+std::vector<StatusTextMessage> GroundLink::take_status_texts() {
+  std::vector<StatusTextMessage> out;
+  out.swap(texts_);
+  return out;
 }
 
 std::vector<ParamValueMessage> GroundLink::take_param_values() {

@@ -87,6 +87,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   link::ParamReplyQueue replies;
   link::DroneLinkSettings ls;
   ls.telemetry_hz = o.telemetry_hz;
+  ls.ground = o.ground;
   ls.counter_start = ports::host_counter_start();
   link::DroneLink drone_link(udp, mac, sim.command_input(), sim.telemetry_output(), requests, replies, ls);
 
@@ -120,6 +121,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     sim.tick();
     link::serve_parameters(requests, replies, sim.controller().parameters());
     if (o.on_tick) o.on_tick(sim.controller().telemetry().command_sequence, monotonic_ns());
+    if (o.observe) o.observe(sim);
     if (monotonic_ns() > deadline + period_ns) ++summary.overruns;
   };
 

@@ -46,6 +46,7 @@ std::uint64_t now_us() {
 
 struct SimOptions {
   std::string address = "127.0.0.1:14650";
+  std::string ground;
   std::string vehicle = "micro_s3_cam";
   std::string threads = "dual";
   std::string key;
@@ -60,6 +61,7 @@ struct SimOptions {
 void run_sim(const SimOptions& o) {
   sim::RealtimeOptions r;
   if (!ports::parse_endpoint(o.address, 14650, r.bind)) fail("bad --address '" + o.address + "'");
+  if (!o.ground.empty() && !ports::parse_endpoint(o.ground, 14650, r.ground)) fail("bad --ground '" + o.ground + "'");
   r.dual_threads = o.threads == "dual";
   r.telemetry_hz = o.telemetry_hz;
   r.duration_s = o.duration;
@@ -271,6 +273,7 @@ void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
     }
     c.udp.wait_readable(2);
     c.link->poll();
+    for (const auto& text : c.link->take_status_texts()) std::cerr << "drone: " << text.text << "\n";
     if (rec && c.link->has_telemetry() && c.link->telemetry().flight.tick != last_tick) {
       const link::TelemetryMessage& m = c.link->telemetry();
       const FlightTelemetry& f = m.flight;
@@ -296,6 +299,7 @@ void add_link_commands(CLI::App& app) {
   auto so = std::make_shared<SimOptions>();
   sim->add_option("--address", so->address, "UDP address to listen on (ip[:port])");
   sim->add_option("--vehicle", so->vehicle, "vehicle file or preset name");
+  sim->add_option("--ground", so->ground, "send telemetry to this ground station (ip:port) instead of the last authenticated sender");
   sim->add_option("--threads", so->threads, "dual (control on CPU 1, comms on CPU 0) or single")
       ->check(CLI::IsMember({"dual", "single"}));
   sim->add_option("--key", so->key, "link key file (default ~/.config/swiftlet/link.key, created if absent)");

@@ -1,6 +1,7 @@
 #include "swiftlet/link/drone_link.h"
 
 #include <cstring>
+#include <initializer_list>
 
 namespace swiftlet::link {
 
@@ -119,7 +120,46 @@ void DroneLink::handle(const std::uint8_t* data, std::size_t size, const hal::En
       return reject(LinkError::kUnknownType);  // drone -> ground messages are not accepted here
   }
   ++stats_.received;
-  if (h.is_signed()) peer_ = from;  // answers go to whoever proved the key
+  if (h.is_signed()) {  // answers go to whoever proved the key
+    if (!(from == peer_)) reported_ = false;  // a new ground station hears the state afresh
+    peer_ = from;
+  }
+}
+
+void DroneLink::send_text(std::uint8_t severity, const char* a, const char* b, std::uint64_t now_us) {
+  StatusTextMessage t;
+  t.severity = severity;
+  std::size_t n = 0;
+  for (const char* part : {a, b}) {
+    for (; *part != '\0' && n < kMaxStatusText; ++part) t.text[n++] = *part;
+  }
+  t.text[n] = '\0';
+  std::uint8_t payload[kMaxStatusText + 2];
+  const std::size_t size = encode(t, payload, sizeof payload);
+  if (size > 0) send(MessageType::kStatusText, payload, size, now_us);
+}
+
+// Tells the ground station, in words, what changed: every state change, and each new reason an
+// arming attempt is refused (syslog severities: 4 warning, 6 info).
+void DroneLink::report_state_changes(std::uint64_t now_us) {
+  const FlightTelemetry& f = latest_;
+  if (!reported_ || f.state != reported_state_) {
+    if (f.state == FlightState::kDisarmed && f.last_disarm != DisarmReason::kNone) {
+      send_text(6, "DISARMED: ", to_string(f.last_disarm), now_us);
+    } else if (f.state == FlightState::kFailsafe) {
+      send_text(4, "FAILSAFE: ", "command link lost, levelling and descending", now_us);
+    } else {
+      send_text(6, to_string(f.state), "", now_us);
+    }
+    reported_state_ = f.state;
+  }
+  const bool refused = f.state == FlightState::kDisarmed && f.arm_refusal != ArmRefusal::kNone &&
+                       f.arm_refusal != ArmRefusal::kNoLink;
+  if (refused && (!reported_ || f.arm_refusal != reported_refusal_)) {
+    send_text(4, "arming refused: ", to_string(f.arm_refusal), now_us);
+  }
+  reported_refusal_ = refused ? f.arm_refusal : ArmRefusal::kNone;
+  reported_ = true;
 }
 
 void DroneLink::continue_listing() {
@@ -155,6 +195,7 @@ void DroneLink::poll(std::uint64_t now_us, float battery_v) {
     next_telemetry_us_ = now_us - next_telemetry_us_ > telemetry_period_us_ ? now_us + telemetry_period_us_
                                                                               : next_telemetry_us_ + telemetry_period_us_;
     telemetry_.read(latest_);
+    if (peer_.valid() || s_.ground.valid()) report_state_changes(now_us);
     TelemetryMessage t;
     t.flight = latest_;
     t.battery_v = battery_v;
@@ -165,6 +206,16 @@ void DroneLink::poll(std::uint64_t now_us, float battery_v) {
     std::uint8_t buf[kTelemetryPayloadSize];
     const std::size_t n = encode(t, buf, sizeof buf);
     if (n > 0 && send(MessageType::kTelemetry, buf, n, now_us)) ++stats_.telemetry_sent;
+  }
+  if (now_us >= next_heartbeat_us_ && (peer_.valid() || s_.ground.valid())) {
+    next_heartbeat_us_ = now_us + 1'000'000;
+    HeartbeatMessage hb;
+    hb.role = 0;
+    hb.state = static_cast<std::uint8_t>(latest_.state);
+    hb.uptime_ms = static_cast<std::uint32_t>(now_us / 1000);
+    std::uint8_t buf[8];
+    const std::size_t n = encode(hb, buf, sizeof buf);
+    if (n > 0) send(MessageType::kHeartbeat, buf, n, now_us);
   }
 }
 

@@ -3,7 +3,8 @@
 // and dispatching every datagram, counting each rejection by reason -- publishes the newest
 // command to the control task through the wait-free buffer (feeding the failsafe timer with its
 // arrival time), forwards parameter requests through a wait-free queue, and sends telemetry at
-// its rate and parameter answers to the last authenticated sender.
+// its rate, parameter answers, a heartbeat each second and a StatusText whenever the flight
+// state changes or arming is refused, to the last authenticated sender.
 //
 // The parameter table belongs to the control task: ParameterService (below) serves the queue
 // there, a few requests per tick, so gains change between control steps, never during one.
@@ -69,6 +70,8 @@ class DroneLink {
   void reject(LinkError e);
   bool send(MessageType type, const std::uint8_t* payload, std::size_t size, std::uint64_t now_us);
   void continue_listing();
+  void report_state_changes(std::uint64_t now_us);
+  void send_text(std::uint8_t severity, const char* a, const char* b, std::uint64_t now_us);
 
   hal::Udp& udp_;
   const MessageAuthenticator& mac_;
@@ -85,6 +88,10 @@ class DroneLink {
   std::uint64_t last_command_us_ = 0;
   PacketSealer sealer_;
   int listing_next_ = -1;  // ParamList in progress: next index to request (-1: none)
+  std::uint64_t next_heartbeat_us_ = 0;
+  bool reported_ = false;  // a state has been reported to the current peer
+  FlightState reported_state_ = FlightState::kDisarmed;
+  ArmRefusal reported_refusal_ = ArmRefusal::kNone;
   FlightTelemetry latest_;
   std::uint8_t rx_[kMaxPacket + 1];
   std::uint8_t tx_[kMaxPacket];

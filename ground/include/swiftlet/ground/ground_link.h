@@ -39,6 +39,8 @@ class GroundLink {
   bool has_telemetry() const { return stats_.telemetry > 0; }
   const link::TelemetryMessage& telemetry() const { return telemetry_; }
   std::vector<link::ParamValueMessage> take_param_values();
+  std::vector<link::StatusTextMessage> take_status_texts();
+  std::uint32_t heartbeats() const { return heartbeats_; }
   const GroundLinkStats& stats() const { return stats_; }
 
  private:
@@ -53,6 +55,8 @@ class GroundLink {
   GroundLinkStats stats_;
   link::TelemetryMessage telemetry_;
   std::vector<link::ParamValueMessage> params_;
+  std::vector<link::StatusTextMessage> texts_;
+  std::uint32_t heartbeats_ = 0;
   std::uint8_t rx_[link::kMaxPacket + 1];
   std::uint8_t tx_[link::kMaxPacket];
 };

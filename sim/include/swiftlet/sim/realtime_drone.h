@@ -22,6 +22,7 @@ namespace swiftlet::sim {
 
 struct RealtimeOptions {
   hal::Endpoint bind{0x7f000001, 14650};
+  hal::Endpoint ground;  // fixed ground station for telemetry; invalid: the last authenticated sender
   bool dual_threads = true;
   float telemetry_hz = 50.0f;
   double duration_s = 0.0;  // 0: until stopped
@@ -35,6 +36,8 @@ struct RealtimeOptions {
   // Called on the control thread after every tick with the sequence number of the command the
   // tick flew and the monotonic time (ns): for measuring command-to-motor latency.
   std::function<void(std::uint32_t, std::uint64_t)> on_tick;
+  // Called on the control thread after every tick with the simulation (tests read the truth).
+  std::function<void(const Simulation&)> observe;
   std::atomic<bool>* ready = nullptr;  // set true once the socket is bound
 };
 
