@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <pthread.h>
+#include <sched.h>
 #include <thread>
 #include <vector>
 
@@ -30,6 +32,7 @@ struct Options {
   bool json = false;
   std::string out;
   std::string vehicle = "micro_s3_cam";
+  bool skip_jitter = false;
 };
 
 std::uint64_t pct(std::vector<std::uint64_t> v, double p) {
@@ -77,6 +80,11 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
   while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
 
+  // The client stands in for a ground station on another machine: keep it off the control CPU.
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  CPU_SET(0, &cpus);
+  pthread_setaffinity_np(pthread_self(), sizeof cpus, &cpus);
   ports::LinkKey key{};
   std::string error;
   ports::load_key(key_path, false, key, error);
@@ -135,6 +143,7 @@ void run(const Options& o) {
                         {"dual_loaded", true, true}, {"single_loaded", false, true}};
   std::vector<std::pair<std::string, sim::RealtimeSummary>> results;
   for (const Case& c : cases) {
+    if (o.skip_jitter) break;
     const Run r = fly(v, key, static_cast<std::uint16_t>(port + 1 + results.size()), c.dual,
                       c.loaded ? 200.0f : 50.0f, c.loaded ? 500'000.0 : 0.0, o.seconds, 50.0, true);
     j["jitter"][c.name] = {{"p50_us", r.drone.jitter_p50_us}, {"p99_us", r.drone.jitter_p99_us},
@@ -142,7 +151,7 @@ void run(const Options& o) {
                            {"overruns", r.drone.overruns}};
     results.emplace_back(c.name, r.drone);
   }
-  if (!o.out.empty()) {
+  if (!o.out.empty() && !results.empty()) {
     std::filesystem::create_directories(o.out);
     std::ofstream csv(o.out + "/jitter.csv");
     csv << "tick";
@@ -196,6 +205,7 @@ void add_link_bench_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "directory for jitter.csv, jitter.png and summary.json");
   cmd->add_option("--vehicle", o->vehicle, "vehicle file or preset name");
   cmd->add_flag("--json", o->json, "print the summary as JSON");
+  cmd->add_flag("--skip-jitter", o->skip_jitter, "only latency and telemetry rate (one run)");
   cmd->callback([o] { run(*o); });
 }
 
