@@ -55,6 +55,7 @@ struct SimOptions {
   double duration = 0.0;
   double load = 0.0;
   std::uint64_t seed = 1;
+  float rate_hz = 0.0f;  // 0: the vehicle's ctl.rate_hz (400 by default)
   bool json = false;
 };
 
@@ -69,7 +70,8 @@ void run_sim(const SimOptions& o) {
   r.sim.seed = o.seed;
   r.sim.mount = o.mount == "rig" ? sim::Mount::kRig : sim::Mount::kFree;
   r.comms_load_bytes_per_s = o.load;
-  const sim::Vehicle v = sim::load_vehicle(sim::preset_path(o.vehicle));
+  sim::Vehicle v = sim::load_vehicle(sim::preset_path(o.vehicle));
+  if (o.rate_hz > 0.0f) v.parameters["ctl.rate_hz"] = o.rate_hz;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::cerr << "swiftlet sim: " << v.name << " listening on " << ports::to_string(r.bind) << " ("
@@ -249,18 +251,55 @@ std::vector<ScriptRow> load_script(const std::string& path) {
   return rows;
 }
 
+// Telemetry to CSV, one row per new snapshot.
+struct TelemetryRecorder {
+  std::ofstream file;
+  std::uint32_t last_tick = 0;
+  explicit TelemetryRecorder(const std::string& path) {
+    if (path.empty()) return;
+    file.open(path);
+    if (!file) fail(path + ": cannot write");
+    file << "t,state,refusal,roll_deg,pitch_deg,yaw_deg,p,q,r,throttle,m1,m2,m3,m4,loop_hz,jitter_p99_us,rejected\n";
+  }
+  void add(double t, const ground::GroundLink& link) {
+    if (!file || !link.has_telemetry() || link.telemetry().flight.tick == last_tick) return;
+    const link::TelemetryMessage& m = link.telemetry();
+    const FlightTelemetry& f = m.flight;
+    last_tick = f.tick;
+    const EulerZyx e = euler_from_quaternion(f.attitude);
+    file << t << ',' << to_string(f.state) << ',' << to_string(f.arm_refusal) << ',' << rad_to_deg(e.roll)
+         << ',' << rad_to_deg(e.pitch) << ',' << rad_to_deg(e.yaw) << ',' << f.rate_dps[0] << ','
+         << f.rate_dps[1] << ',' << f.rate_dps[2] << ',' << f.throttle << ',' << f.motors.command[0] << ','
+         << f.motors.command[1] << ',' << f.motors.command[2] << ',' << f.motors.command[3] << ','
+         << f.loop.rate_hz << ',' << f.loop.jitter_p99_us << ',' << m.link.rejected << '\n';
+  }
+};
+
+void run_record(const LinkOptions& o) {
+  Client c(o);
+  TelemetryRecorder rec(o.record);
+  std::signal(SIGINT, on_signal);
+  const std::uint64_t start = now_us();
+  std::uint64_t next_heartbeat = start;
+  while (!g_stop.load() && now_us() - start < static_cast<std::uint64_t>(o.value * 1e6f)) {
+    if (now_us() >= next_heartbeat) {  // proves the key so the drone sends telemetry here
+      c.link->send_heartbeat(now_us());
+      next_heartbeat += 500'000;
+    }
+    c.udp.wait_readable(5);
+    c.link->poll();
+    rec.add(static_cast<double>(now_us() - start) * 1e-6, *c.link);
+  }
+  if (!c.link->has_telemetry()) c.no_answer(o);
+  std::cerr << "recorded " << c.link->stats().telemetry << " telemetry packets to " << o.record << "\n";
+}
+
 void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
   Client c(o);
-  std::ofstream rec;
-  if (!o.record.empty()) {
-    rec.open(o.record);
-    if (!rec) fail(o.record + ": cannot write");
-    rec << "t,state,refusal,roll_deg,pitch_deg,yaw_deg,p,q,r,throttle,m1,m2,m3,m4,loop_hz,jitter_p99_us,rejected\n";
-  }
+  TelemetryRecorder rec(o.record);
   std::signal(SIGINT, on_signal);
   const std::uint64_t start = now_us();
   std::size_t row = 0;
-  std::uint32_t last_tick = 0;
   const double end_t = script.back().t;
   std::uint64_t next_send = start;
   while (!g_stop.load()) {
@@ -274,17 +313,7 @@ void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
     c.udp.wait_readable(2);
     c.link->poll();
     for (const auto& text : c.link->take_status_texts()) std::cerr << "drone: " << text.text << "\n";
-    if (rec && c.link->has_telemetry() && c.link->telemetry().flight.tick != last_tick) {
-      const link::TelemetryMessage& m = c.link->telemetry();
-      const FlightTelemetry& f = m.flight;
-      last_tick = f.tick;
-      const EulerZyx e = euler_from_quaternion(f.attitude);
-      rec << t << ',' << to_string(f.state) << ',' << to_string(f.arm_refusal) << ',' << rad_to_deg(e.roll)
-          << ',' << rad_to_deg(e.pitch) << ',' << rad_to_deg(e.yaw) << ',' << f.rate_dps[0] << ','
-          << f.rate_dps[1] << ',' << f.rate_dps[2] << ',' << f.throttle << ',' << f.motors.command[0]
-          << ',' << f.motors.command[1] << ',' << f.motors.command[2] << ',' << f.motors.command[3]
-          << ',' << f.loop.rate_hz << ',' << f.loop.jitter_p99_us << ',' << m.link.rejected << '\n';
-    }
+    rec.add(t, *c.link);
   }
   if (!c.link->has_telemetry()) c.no_answer(o);
   print_status(c.link->telemetry(), o.json);
@@ -309,6 +338,7 @@ void add_link_commands(CLI::App& app) {
   sim->add_option("--comms-load", so->load, "synthetic video-like load on the comms side, bytes/s")
       ->check(CLI::Range(0.0, 1e8));
   sim->add_option("--seed", so->seed, "sensor noise seed");
+  sim->add_option("--rate", so->rate_hz, "control loop rate, Hz (default 400)")->check(CLI::Range(100.0f, 2000.0f));
   sim->add_flag("--json", so->json, "print the exit summary as JSON");
   sim->callback([sim, so] {
     if (sim->get_subcommands().empty()) run_sim(*so);
@@ -344,6 +374,11 @@ void add_link_commands(CLI::App& app) {
   fly->add_option("--script", lo->script, "CSV t,throttle,roll,pitch,yaw,arm,mode")->required();
   fly->add_option("--record", lo->record, "telemetry CSV");
   fly->callback([lo] { run_fly(*lo, load_script(lo->script)); });
+  auto* record = link->add_subcommand("record", "record telemetry to CSV without sending commands");
+  common(record);
+  record->add_option("--out", lo->record, "telemetry CSV")->required();
+  record->add_option("--seconds", lo->value, "how long")->required()->check(CLI::Range(0.1f, 86400.0f));
+  record->callback([lo] { run_record(*lo); });
   for (const char* which : {"arm", "disarm"}) {
     auto* cmd = link->add_subcommand(which, std::string(which) + ", then stop sending (the drone's failsafe lands an armed drone)");
     common(cmd);

@@ -30,6 +30,8 @@ printf 't,throttle,roll,pitch,yaw,arm,mode\n0,0,0,0,0,0,angle\n1.4,0,0,0,0,1,ang
 grep -q ",ARMED," "$dir/rec.csv" || fail "never armed"
 sleep 1.2  # commands stopped: the drone must be in failsafe now
 "$bin" link status $A | grep -q "FAILSAFE" || fail "no failsafe after the link went quiet"
+"$bin" link record --out "$dir/rec2.csv" --seconds 1 $A 2> /dev/null || fail "record"
+[ "$(wc -l < "$dir/rec2.csv")" -gt 30 ] || fail "record wrote too few rows"
 wait $sim
 grep -q '"rejected":' "$dir/sim.json" || fail "sim summary"
 echo "link loopback: ok ($(cat "$dir/sim.json"))"
