@@ -27,7 +27,7 @@ if(SWIFTLET_BUILD_TESTS)
     tests/experiments_test.cpp
     tests/vehicle_test.cpp
   )
-  target_link_libraries(sim_tests PRIVATE swiftlet_sim GTest::gtest_main)
+  target_link_libraries(sim_tests PRIVATE swiftlet_sim swiftlet_core_testing GTest::gtest_main)
   target_compile_definitions(sim_tests PRIVATE
     SWIFTLET_VEHICLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
   swiftlet_host_warnings(sim_tests)

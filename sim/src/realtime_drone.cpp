@@ -9,6 +9,7 @@
 
 #include "hmac_authenticator.h"
 #include "key_file.h"
+#include "swiftlet/sim/response_metrics.h"
 #include "udp_socket.h"
 
 namespace swiftlet::sim {
@@ -53,13 +54,6 @@ bool pin_to_cpu(std::size_t cpu) {
   return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
 }
 
-std::uint32_t percentile(std::vector<std::uint32_t> v, double p) {
-  if (v.empty()) return 0;
-  const auto k = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
-                                                           std::ceil(p * static_cast<double>(v.size())) - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
 
 }  // namespace
 
@@ -162,8 +156,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   summary.ticks = sim.ticks();
   summary.seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
   summary.achieved_rate_hz = summary.seconds > 0 ? static_cast<double>(summary.ticks) / summary.seconds : 0.0;
-  summary.jitter_p50_us = percentile(jitter, 0.50);
-  summary.jitter_p99_us = percentile(jitter, 0.99);
+  summary.jitter_p50_us = nearest_rank(jitter, 0.50);
+  summary.jitter_p99_us = nearest_rank(jitter, 0.99);
   summary.jitter_max_us = jitter.empty() ? 0 : *std::max_element(jitter.begin(), jitter.end());
   summary.link = drone_link.stats();
   if (o.keep_jitter_series) summary.jitter_series = std::move(jitter);

@@ -19,17 +19,23 @@
 namespace swiftlet::sim {
 namespace {
 
+// A fresh link key in its own temporary directory; returns the key file's path.
+std::string fresh_key(const std::string& name, ports::LinkKey& key) {
+  const std::string dir = ::testing::TempDir() + name;
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/key";
+  std::filesystem::remove(path);
+  std::string error;
+  EXPECT_TRUE(ports::load_key(path, true, key, error)) << error;
+  return path;
+}
+
 // A flood of garbage datagrams at the drone's port while a ground station keeps commanding:
 // the control loop keeps >= 99 % of its rate, every garbage packet is rejected and counted, and
 // the real commands still arrive.
 TEST(Realtime, GarbageFloodDoesNotSlowTheControlLoop) {
-  const std::string dir = ::testing::TempDir() + "swiftlet_flood";
-  std::filesystem::create_directories(dir);
-  const std::string key_path = dir + "/key";
-  std::filesystem::remove(key_path);
   ports::LinkKey key{};
-  std::string error;
-  ASSERT_TRUE(ports::load_key(key_path, true, key, error)) << error;
+  const std::string key_path = fresh_key("swiftlet_flood", key);
 
   RealtimeOptions o;
   o.bind = {0x7f000001, static_cast<std::uint16_t>(40000 + getpid() % 10000)};
@@ -74,7 +80,7 @@ TEST(Realtime, GarbageFloodDoesNotSlowTheControlLoop) {
   // socket (a flood thread competes with the comms thread for a core), which the link tolerates.
   EXPECT_GE(s.link.received, 75u);
   EXPECT_GT(client.stats().telemetry, 100u);
-  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
 }
 
 // A relay between ground station and drone that can cut the link: what a Wi-Fi dropout does.
@@ -114,13 +120,8 @@ struct Relay {
 // failsafe 0.5 s later, levels, descends, lands and disarms upright. Three seeds (each a real
 // 10-15 s flight); the lockstep test in closed_loop_test.cpp covers twenty.
 TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
-  const std::string dir = ::testing::TempDir() + "swiftlet_relay";
-  std::filesystem::create_directories(dir);
-  const std::string key_path = dir + "/key";
-  std::filesystem::remove(key_path);
   ports::LinkKey key{};
-  std::string error;
-  ASSERT_TRUE(ports::load_key(key_path, true, key, error)) << error;
+  const std::string key_path = fresh_key("swiftlet_relay", key);
   const Vehicle v = load_vehicle(preset_path("micro_s3_cam"));
   const float hover_stick =
       (std::sqrt(v.mass * 9.80665f / (4.0f * v.thrust_coefficient)) / v.omega_max - 0.05f) / 0.95f;
@@ -188,7 +189,7 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
     EXPECT_TRUE(on_ground.load()) << "seed " << seed;
     EXPECT_LT(tilt.load(), 1.0f) << "seed " << seed;
   }
-  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "swiftlet/testing/temp_file.h"
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -9,11 +11,6 @@
 namespace swiftlet::sim {
 namespace {
 
-std::string write(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << body;
-  return path;
-}
 
 TEST(Replay, FullThrottleClimbsAndZeroFalls) {
   std::string csv = "t,m1,m2,m3,m4\n";
@@ -23,7 +20,7 @@ TEST(Replay, FullThrottleClimbsAndZeroFalls) {
     csv += std::to_string(t) + "," + std::to_string(u) + "," + std::to_string(u) + "," +
            std::to_string(u) + "," + std::to_string(u) + "\n";
   }
-  const auto samples = load_motor_csv(write("motors.csv", csv));
+  const auto samples = load_motor_csv(testing::write_temp_file("motors.csv", csv));
   ASSERT_EQ(samples.size(), 201u);
   Vehicle v = load_vehicle(preset_path("micro_s3_cam"));
   std::ostringstream out;
@@ -49,7 +46,7 @@ TEST(Replay, FullThrottleClimbsAndZeroFalls) {
 TEST(Replay, BadLogsAreRejectedWithTheLine) {
   auto error = [](const std::string& body) {
     try {
-      load_motor_csv(write("bad.csv", body));
+      load_motor_csv(testing::write_temp_file("bad.csv", body));
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "swiftlet/testing/temp_file.h"
+
 #include <fstream>
 #include <stdexcept>
 
@@ -10,11 +12,6 @@
 namespace swiftlet::sim {
 namespace {
 
-std::string write(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << body;
-  return path;
-}
 
 class Presets : public ::testing::TestWithParam<const char*> {};
 
@@ -39,7 +36,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, Presets,
 TEST(VehicleFile, ErrorsNameTheFileAndField) {
   auto message = [](const std::string& body) {
     try {
-      load_vehicle(write("v.json", body));
+      load_vehicle(testing::write_temp_file("v.json", body));
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }

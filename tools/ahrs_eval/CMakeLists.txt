@@ -7,7 +7,7 @@ swiftlet_warnings(swiftlet_ahrs_eval)
 if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(ahrs_eval_tests tests/broad_trial_test.cpp tests/broad_score_test.cpp)
-  target_link_libraries(ahrs_eval_tests PRIVATE swiftlet_ahrs_eval GTest::gtest_main)
+  target_link_libraries(ahrs_eval_tests PRIVATE swiftlet_ahrs_eval swiftlet_core_testing GTest::gtest_main)
   # The shared data sits beside the checkout; tests skip with a message when it is absent.
   target_compile_definitions(ahrs_eval_tests PRIVATE
     SWIFTLET_BROAD_DIR="${CMAKE_SOURCE_DIR}/../shared/data/broad")

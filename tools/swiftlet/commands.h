@@ -1,6 +1,7 @@
 // Subcommands of the `swiftlet` command-line tool, one registration function each.
 #pragma once
 
+#include <functional>
 #include <iostream>
 #include <string>
 
@@ -25,9 +26,25 @@ void add_experiment_command(CLI::App& app);
 void add_link_commands(CLI::App& app);
 void add_link_bench_command(CLI::App& app);
 
+// Prints "error: ..." and exits the command with status 1.
 [[noreturn]] inline void fail_with(const std::string& message) {
   std::cerr << "error: " << message << "\n";
   throw CLI::RuntimeError(1);
+}
+
+// A sub-command callback whose library errors (std::runtime_error from loaders and parsers)
+// become a plain "error: ..." and exit status 1.
+template <typename Fn>
+std::function<void()> guarded(Fn fn) {
+  return [fn] {
+    try {
+      fn();
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      fail_with(e.what());
+    }
+  };
 }
 
 }  // namespace swiftlet::cli

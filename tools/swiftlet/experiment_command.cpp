@@ -270,15 +270,10 @@ void add_experiment_command(CLI::App& app) {
     cmd->add_flag("--no-tune", o->no_tune, "only the default gains");
     cmd->add_option("--out", o->out, "directory for CSV, plots and report.md");
     cmd->add_flag("--json", o->json, "print the summary as JSON");
-    cmd->callback([o, scenario] {
+    cmd->callback(guarded([o, scenario] {
       o->scenario = scenario;
-      try {
-        run(*o);
-      } catch (const std::exception& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        throw CLI::RuntimeError(1);
-      }
-    });
+      run(*o);
+    }));
   }
 }
 

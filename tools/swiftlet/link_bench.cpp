@@ -21,6 +21,7 @@
 #include "key_file.h"
 #include "swiftlet/ground/ground_link.h"
 #include "swiftlet/sim/realtime_drone.h"
+#include "swiftlet/sim/response_metrics.h"
 #include "udp_socket.h"
 
 namespace swiftlet::cli {
@@ -35,13 +36,6 @@ struct Options {
   bool skip_jitter = false;
 };
 
-std::uint64_t pct(std::vector<std::uint64_t> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
-                                                           std::ceil(p * static_cast<double>(v.size())) - 1));
-  return v[i];
-}
 
 struct Run {
   sim::RealtimeSummary drone;
@@ -133,8 +127,8 @@ void run(const Options& o) {
   const Run lat = fly(v, key, port, true, 50.0f, 0.0, o.seconds, 100.0, false);
   const double telemetry_hz = lat.telemetry / (o.seconds - 1.0);
   nlohmann::json j;
-  j["latency_us"] = {{"p50", pct(lat.latency_us, 0.5)}, {"p99", pct(lat.latency_us, 0.99)},
-                     {"max", pct(lat.latency_us, 1.0)}, {"samples", lat.latency_us.size()}};
+  j["latency_us"] = {{"p50", sim::nearest_rank(lat.latency_us, 0.5)}, {"p99", sim::nearest_rank(lat.latency_us, 0.99)},
+                     {"max", sim::nearest_rank(lat.latency_us, 1.0)}, {"samples", lat.latency_us.size()}};
   j["telemetry_hz"] = telemetry_hz;
 
   // 2. Jitter: dual vs single, with and without telemetry at 200 Hz + 25 FPS x 20 KB of video.
@@ -184,9 +178,9 @@ void run(const Options& o) {
     return;
   }
   std::printf("command -> motors latency over loopback: p50 %llu us, p99 %llu us, max %llu us (%zu commands)\n",
-              static_cast<unsigned long long>(pct(lat.latency_us, 0.5)),
-              static_cast<unsigned long long>(pct(lat.latency_us, 0.99)),
-              static_cast<unsigned long long>(pct(lat.latency_us, 1.0)), lat.latency_us.size());
+              static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 0.5)),
+              static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 0.99)),
+              static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 1.0)), lat.latency_us.size());
   std::printf("telemetry: %.2f Hz (target 50)\n", telemetry_hz);
   std::printf("| control loop | rate Hz | jitter p50 us | p99 us | max us | overruns |\n|---|---|---|---|---|---|\n");
   for (const auto& [name, s] : results) {

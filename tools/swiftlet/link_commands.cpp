@@ -37,11 +37,6 @@ std::uint64_t now_us() {
                                         .count());
 }
 
-[[noreturn]] void fail(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  throw CLI::RuntimeError(1);
-}
-
 // --- swiftlet sim ----------------------------------------------------------------------------
 
 struct SimOptions {
@@ -61,8 +56,8 @@ struct SimOptions {
 
 void run_sim(const SimOptions& o) {
   sim::RealtimeOptions r;
-  if (!ports::parse_endpoint(o.address, 14650, r.bind)) fail("bad --address '" + o.address + "'");
-  if (!o.ground.empty() && !ports::parse_endpoint(o.ground, 14650, r.ground)) fail("bad --ground '" + o.ground + "'");
+  if (!ports::parse_endpoint(o.address, 14650, r.bind)) fail_with("bad --address '" + o.address + "'");
+  if (!o.ground.empty() && !ports::parse_endpoint(o.ground, 14650, r.ground)) fail_with("bad --ground '" + o.ground + "'");
   r.dual_threads = o.threads == "dual";
   r.telemetry_hz = o.telemetry_hz;
   r.duration_s = o.duration;
@@ -77,7 +72,7 @@ void run_sim(const SimOptions& o) {
   std::cerr << "swiftlet sim: " << v.name << " listening on " << ports::to_string(r.bind) << " ("
             << o.threads << " thread" << (r.dual_threads ? "s" : "") << "), Ctrl-C to stop\n";
   const sim::RealtimeSummary s = sim::run_realtime(v, r, g_stop);
-  if (!s.error.empty()) fail(s.error);
+  if (!s.error.empty()) fail_with(s.error);
   nlohmann::json j = {{"ticks", s.ticks},
                       {"seconds", s.seconds},
                       {"rate_hz", s.achieved_rate_hz},
@@ -120,10 +115,10 @@ struct Client {
 
   explicit Client(const LinkOptions& o) {
     hal::Endpoint drone;
-    if (!ports::parse_endpoint(o.address, 14650, drone)) fail("bad --address '" + o.address + "'");
+    if (!ports::parse_endpoint(o.address, 14650, drone)) fail_with("bad --address '" + o.address + "'");
     std::string error;
-    if (!ports::load_key(o.key.empty() ? ports::default_key_path() : o.key, false, key, error)) fail(error);
-    if (!udp.open({0, 0})) fail(udp.error());
+    if (!ports::load_key(o.key.empty() ? ports::default_key_path() : o.key, false, key, error)) fail_with(error);
+    if (!udp.open({0, 0})) fail_with(udp.error());
     mac = std::make_unique<ports::HmacAuthenticator>(key);
     link = std::make_unique<ground::GroundLink>(udp, *mac, drone, ports::host_counter_start());
   }
@@ -139,7 +134,7 @@ struct Client {
   }
   void no_answer(const LinkOptions& o) {
     const auto& s = link->stats();
-    fail("no answer from " + o.address + " within " + std::to_string(o.timeout) + " s" +
+    fail_with("no answer from " + o.address + " within " + std::to_string(o.timeout) + " s" +
          (s.by_reason[static_cast<std::size_t>(link::LinkError::kBadSignature)] > 0
               ? " (its packets fail the signature check: wrong key?)"
               : " (is it running, and paired with this key?)"));
@@ -219,11 +214,11 @@ struct ScriptRow {
 
 std::vector<ScriptRow> load_script(const std::string& path) {
   std::ifstream in(path);
-  if (!in) fail(path + ": cannot open script");
+  if (!in) fail_with(path + ": cannot open script");
   std::string line;
   std::getline(in, line);
   if (line.rfind("t,throttle,roll,pitch,yaw,arm,mode", 0) != 0) {
-    fail(path + ":1: header must be t,throttle,roll,pitch,yaw,arm,mode");
+    fail_with(path + ":1: header must be t,throttle,roll,pitch,yaw,arm,mode");
   }
   std::vector<ScriptRow> rows;
   for (int n = 2; std::getline(in, line); ++n) {
@@ -236,18 +231,18 @@ std::vector<ScriptRow> load_script(const std::string& path) {
     if (!(f >> r.t >> sep >> r.c.throttle >> sep >> r.c.roll >> sep >> r.c.pitch >> sep >> r.c.yaw >>
           sep >> arm >> sep) ||
         !std::getline(f, mode)) {
-      fail(path + ":" + std::to_string(n) + ": expected t,throttle,roll,pitch,yaw,arm,mode");
+      fail_with(path + ":" + std::to_string(n) + ": expected t,throttle,roll,pitch,yaw,arm,mode");
     }
     if (r.c.throttle < 0 || r.c.throttle > 1 || std::abs(r.c.roll) > 1 || std::abs(r.c.pitch) > 1 ||
         std::abs(r.c.yaw) > 1 || (arm != 0 && arm != 1) || (mode != "angle" && mode != "rate") ||
         (!rows.empty() && r.t < rows.back().t)) {
-      fail(path + ":" + std::to_string(n) + ": value out of range (sticks -1..1, throttle 0..1, arm 0/1, mode angle/rate, t increasing)");
+      fail_with(path + ":" + std::to_string(n) + ": value out of range (sticks -1..1, throttle 0..1, arm 0/1, mode angle/rate, t increasing)");
     }
     r.c.arm = arm == 1;
     r.c.mode = mode == "rate" ? FlightMode::kRate : FlightMode::kAngle;
     rows.push_back(r);
   }
-  if (rows.empty()) fail(path + ": no rows");
+  if (rows.empty()) fail_with(path + ": no rows");
   return rows;
 }
 
@@ -258,7 +253,7 @@ struct TelemetryRecorder {
   explicit TelemetryRecorder(const std::string& path) {
     if (path.empty()) return;
     file.open(path);
-    if (!file) fail(path + ": cannot write");
+    if (!file) fail_with(path + ": cannot write");
     file << "t,state,refusal,roll_deg,pitch_deg,yaw_deg,p,q,r,throttle,m1,m2,m3,m4,loop_hz,jitter_p99_us,rejected\n";
   }
   void add(double t, const ground::GroundLink& link) {
@@ -340,9 +335,9 @@ void add_link_commands(CLI::App& app) {
   sim->add_option("--seed", so->seed, "sensor noise seed");
   sim->add_option("--rate", so->rate_hz, "control loop rate, Hz (default 400)")->check(CLI::Range(100.0f, 2000.0f));
   sim->add_flag("--json", so->json, "print the exit summary as JSON");
-  sim->callback([sim, so] {
+  sim->callback(guarded([sim, so] {
     if (sim->get_subcommands().empty()) run_sim(*so);
-  });
+  }));
 
   CLI::App* link = group(app, "link", "talk to a drone (real or `swiftlet sim`)");
   auto lo = std::make_shared<LinkOptions>();

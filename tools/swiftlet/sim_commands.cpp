@@ -107,14 +107,7 @@ void add_sim_commands(CLI::App& app) {
   replay->add_option("--out", ro->out, "state CSV (default: standard output)");
   replay->add_option("--physics-hz", ro->physics_hz, "physics rate")->check(CLI::Range(100.0f, 100000.0f));
   replay->add_option("--altitude", ro->altitude, "start this high above the ground, m")->check(CLI::Range(0.0f, 10000.0f));
-  replay->callback([ro] {
-    try {
-      run_replay(*ro);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      throw CLI::RuntimeError(1);
-    }
-  });
+  replay->callback(guarded([ro] { run_replay(*ro); }));
 
   CLI::App* bench = group(app, "bench", "benchmarks");
   auto bo = std::make_shared<BenchOptions>();
@@ -123,14 +116,7 @@ void add_sim_commands(CLI::App& app) {
   sitl->add_option("--repeat", bo->repeat, "runs (the median is reported)")->check(CLI::Range(1, 100));
   sitl->add_option("--vehicle", bo->vehicle, "vehicle file or preset name");
   sitl->add_flag("--json", bo->json, "print one JSON object");
-  sitl->callback([bo] {
-    try {
-      run_bench(*bo);
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      throw CLI::RuntimeError(1);
-    }
-  });
+  sitl->callback(guarded([bo] { run_bench(*bo); }));
 }
 
 }  // namespace swiftlet::cli

@@ -53,6 +53,16 @@ bool DroneLink::send(MessageType type, const std::uint8_t* payload, std::size_t 
   return true;
 }
 
+void DroneLink::queue_request(ParamRequest::Kind kind, std::uint16_t index, const char* name,
+                              float value) {
+  ParamRequest r;
+  r.kind = kind;
+  r.index = index;
+  copy_name(r.name, name);
+  r.value = value;
+  if (!requests_.push(r)) ++stats_.param_requests_dropped;
+}
+
 void DroneLink::handle(const std::uint8_t* data, std::size_t size, const hal::Endpoint& from,
                        std::uint64_t now_us) {
   Header h;
@@ -88,22 +98,14 @@ void DroneLink::handle(const std::uint8_t* data, std::size_t size, const hal::En
       ParamGetMessage g;
       e = decode(payload, h.payload_length, g);
       if (e != LinkError::kOk) return reject(e);
-      ParamRequest r;
-      r.kind = ParamRequest::Kind::kGet;
-      r.index = g.index;
-      copy_name(r.name, g.name);
-      if (!requests_.push(r)) ++stats_.param_requests_dropped;
+      queue_request(ParamRequest::Kind::kGet, g.index, g.name, 0.0f);
       break;
     }
     case MessageType::kParamSet: {
       ParamSetMessage m;
       e = decode(payload, h.payload_length, m);
       if (e != LinkError::kOk) return reject(e);
-      ParamRequest r;
-      r.kind = ParamRequest::Kind::kSet;
-      copy_name(r.name, m.name);
-      r.value = m.value;
-      if (!requests_.push(r)) ++stats_.param_requests_dropped;
+      queue_request(ParamRequest::Kind::kSet, 0xFFFF, m.name, m.value);
       break;
     }
     case MessageType::kParamList:

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "swiftlet/testing/temp_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,11 +16,6 @@ namespace {
 constexpr const char* kHeader = "t,gx,gy,gz,ax,ay,az,mx,my,mz,qw,qx,qy,qz,movement";
 
 // Writes `body` to a temporary CSV and returns its path.
-std::string write_csv(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << body;
-  return path;
-}
 
 std::string row(double t, const char* imu = "0.01,0.02,0.03,0.1,0.2,9.8,20,0,-40",
                 const char* ref = "1,0,0,0", int movement = 1) {
@@ -29,7 +26,7 @@ std::string row(double t, const char* imu = "0.01,0.02,0.03,0.1,0.2,9.8,20,0,-40
 
 TEST(BroadCsv, ReadsSamplesRateAndMask) {
   const std::string path =
-      write_csv("ok.csv", std::string("# trial; sampling_rate_hz=200.0; units\n") + kHeader +
+      testing::write_temp_file("ok.csv", std::string("# trial; sampling_rate_hz=200.0; units\n") + kHeader +
                               "\n" + row(0.0, "0.01,0.02,0.03,0.1,0.2,9.8,20,0,-40", "nan,nan,nan,nan", 0) +
                               row(0.005) + row(0.010));
   const LoadResult r = load_broad_csv(path);
@@ -45,7 +42,7 @@ TEST(BroadCsv, ReadsSamplesRateAndMask) {
 }
 
 TEST(BroadCsv, ColumnsMayComeInAnyOrder) {
-  const std::string path = write_csv(
+  const std::string path = testing::write_temp_file(
       "order.csv", "movement,t,qw,qx,qy,qz,gx,gy,gz,ax,ay,az,mx,my,mz\n"
                    "1,0,1,0,0,0,0.5,0,0,0,0,9.8,1,0,0\n1,0.01,1,0,0,0,0.5,0,0,0,0,9.8,1,0,0\n");
   const LoadResult r = load_broad_csv(path);
@@ -55,7 +52,7 @@ TEST(BroadCsv, ColumnsMayComeInAnyOrder) {
 }
 
 TEST(BroadCsv, NanSensorRowsAreCountedAndNotFed) {
-  const std::string path = write_csv(
+  const std::string path = testing::write_temp_file(
       "nan.csv", std::string(kHeader) + "\n" + row(0) + row(0.01, "nan,0,0,0,0,9.8,1,0,0") + row(0.02));
   const LoadResult r = load_broad_csv(path);
   ASSERT_TRUE(r.ok) << r.error;
@@ -72,7 +69,7 @@ struct BadCase {
 class BroadCsvErrors : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BroadCsvErrors, GiveAClearMessage) {
-  const LoadResult r = load_broad_csv(write_csv(std::string(GetParam().name) + ".csv", GetParam().body));
+  const LoadResult r = load_broad_csv(testing::write_temp_file(std::string(GetParam().name) + ".csv", GetParam().body));
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find(GetParam().message), std::string::npos) << r.error;
   EXPECT_TRUE(r.trial.samples.empty() || !r.ok);

@@ -70,6 +70,7 @@ class DroneLink {
   void reject(LinkError e);
   bool send(MessageType type, const std::uint8_t* payload, std::size_t size, std::uint64_t now_us);
   void continue_listing();
+  void queue_request(ParamRequest::Kind kind, std::uint16_t index, const char* name, float value);
   void report_state_changes(std::uint64_t now_us);
   void send_text(std::uint8_t severity, const char* a, const char* b, std::uint64_t now_us);
 

@@ -16,6 +16,9 @@
 //   IAE, ITAE     of (y - y_pre)
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace swiftlet::sim {
@@ -34,6 +37,17 @@ struct DisturbanceMetrics {
   double iae = 0, itae = 0;
   int oscillations = 0;
 };
+
+// Nearest-rank percentile (p in [0, 1]) of a sample: the smallest value with at least p of the
+// samples at or below it. Empty input gives 0.
+template <typename T>
+T nearest_rank(std::vector<T> v, double p) {
+  if (v.empty()) return T{};
+  const double rank = std::ceil(p * static_cast<double>(v.size()));
+  const auto k = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(v.size()))) - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
 
 StepMetrics step_metrics(const Series& s, double t0, double t_end, double y0, double reference);
 DisturbanceMetrics disturbance_metrics(const Series& s, double t0, double t_end);
