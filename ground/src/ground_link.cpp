@@ -72,8 +72,7 @@ int GroundLink::poll() {
       continue;
     }
     Header h;
-    LinkError e = parse_header(rx_, n, h);
-    if (e == LinkError::kOk) e = verify(rx_, n, h, mac_, window_);  // drone packets are always signed
+    LinkError e = admit(rx_, n, mac_, window_, true, h);  // drone packets are always signed
     if (e != LinkError::kOk) {
       reject(e);
       continue;

@@ -47,4 +47,12 @@ LinkError verify(const std::uint8_t* packet, std::size_t size, const Header& hea
   return LinkError::kOk;
 }
 
+LinkError admit(const std::uint8_t* packet, std::size_t size, const MessageAuthenticator& mac,
+                ReplayWindow& window, bool require_signing, Header& header) {
+  const LinkError e = parse_header(packet, size, header);
+  if (e != LinkError::kOk) return e;
+  if (header.is_signed()) return verify(packet, size, header, mac, window);
+  return require_signing ? LinkError::kUnsigned : LinkError::kOk;
+}
+
 }  // namespace swiftlet::link

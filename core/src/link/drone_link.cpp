@@ -66,14 +66,8 @@ void DroneLink::queue_request(ParamRequest::Kind kind, std::uint16_t index, cons
 void DroneLink::handle(const std::uint8_t* data, std::size_t size, const hal::Endpoint& from,
                        std::uint64_t now_us) {
   Header h;
-  LinkError e = parse_header(data, size, h);
+  LinkError e = admit(data, size, mac_, window_, s_.require_signing, h);
   if (e != LinkError::kOk) return reject(e);
-  if (h.is_signed()) {
-    e = verify(data, size, h, mac_, window_);
-    if (e != LinkError::kOk) return reject(e);
-  } else if (s_.require_signing) {
-    return reject(LinkError::kUnsigned);
-  }
   const std::uint8_t* payload = data + kHeaderSize;
   switch (h.type) {
     case MessageType::kCommand: {

@@ -63,4 +63,9 @@ class PacketSealer {
 LinkError verify(const std::uint8_t* packet, std::size_t size, const Header& header,
                  const MessageAuthenticator& mac, ReplayWindow& window);
 
+// Admits one received datagram, the policy both ends share: parse the header, then verify() a
+// signed datagram; an unsigned one passes only when `require_signing` is false.
+LinkError admit(const std::uint8_t* packet, std::size_t size, const MessageAuthenticator& mac,
+                ReplayWindow& window, bool require_signing, Header& header);
+
 }  // namespace swiftlet::link

@@ -6,7 +6,7 @@
 // its rate, parameter answers, a heartbeat each second and a StatusText whenever the flight
 // state changes or arming is refused, to the last authenticated sender.
 //
-// The parameter table belongs to the control task: ParameterService (below) serves the queue
+// The parameter table belongs to the control task: serve_parameters() (below) serves the queue
 // there, a few requests per tick, so gains change between control steps, never during one.
 #pragma once
 
