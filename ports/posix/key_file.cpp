@@ -61,7 +61,8 @@ std::string default_key_path() {
   return std::string(home != nullptr ? home : ".") + "/.config/swiftlet/link.key";
 }
 
-bool load_key(const std::string& path, bool create, LinkKey& key, std::string& error) {
+bool load_key(const std::string& given_path, bool create, LinkKey& key, std::string& error) {
+  const std::string path = given_path.empty() ? default_key_path() : given_path;
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) {
     if (errno == ENOENT && create) return create_key(path, key, error);

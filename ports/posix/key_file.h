@@ -15,7 +15,8 @@ std::string default_key_path();
 
 // Reads the key, or creates it (from /dev/urandom, mode 0600, parent directories 0700) when the
 // file does not exist and `create` is true. Refuses a key file that group or others can read, a
-// malformed one, or one it cannot read. Returns false with `error` set.
+// malformed one, or one it cannot read. An empty `path` means default_key_path(). Returns false
+// with `error` set.
 bool load_key(const std::string& path, bool create, LinkKey& key, std::string& error);
 
 // Where a host sender's signing counters start: microseconds since 1970 x 1024, so that any

@@ -47,6 +47,8 @@ bool make_realtime(int priority) {
   return pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
 }
 
+}  // namespace
+
 bool pin_to_cpu(std::size_t cpu) {
   cpu_set_t set;
   CPU_ZERO(&set);
@@ -54,14 +56,10 @@ bool pin_to_cpu(std::size_t cpu) {
   return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
 }
 
-
-}  // namespace
-
 RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::atomic<bool>& stop) {
   RealtimeSummary summary;
   ports::LinkKey key{};
-  const std::string key_path = o.key_path.empty() ? ports::default_key_path() : o.key_path;
-  if (!ports::load_key(key_path, true, key, summary.error)) return summary;
+  if (!ports::load_key(o.key_path, true, key, summary.error)) return summary;
   ports::PosixUdp udp;
   if (!udp.open(o.bind)) {
     summary.error = udp.error();
@@ -93,7 +91,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   std::vector<std::uint8_t> load(1000, 0x55);
   double load_credit = 0.0;
 
-  auto comms_step = [&](std::uint64_t ns) {
+  auto comms_step = [&] {
     drone_link.poll(now_us(), sim.model().battery_voltage());
     if (o.comms_load_bytes_per_s > 0.0 && drone_link.peer().valid()) {
       load_credit += o.comms_load_bytes_per_s * 1e-3;  // called about every millisecond
@@ -102,7 +100,6 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
         load_credit -= static_cast<double>(load.size());
       }
     }
-    (void)ns;
   };
   auto control_step = [&](std::uint64_t deadline) {
     const std::uint64_t start = monotonic_ns();
@@ -118,6 +115,11 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     if (o.observe) o.observe(sim);
     if (monotonic_ns() > deadline + period_ns) ++summary.overruns;
   };
+  // The next tick's deadline; after falling more than a period behind, resync to now.
+  auto next_deadline = [&](std::uint64_t deadline) {
+    const std::uint64_t now = monotonic_ns();
+    return now > deadline + 2 * period_ns ? now + period_ns : deadline + period_ns;
+  };
 
   if (o.dual_threads) {
     std::atomic<bool> done{false};
@@ -128,15 +130,13 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
       while (!stop.load() && deadline < end_ns) {
         wait_until_ns(deadline, o.spin_us * 1000ull);
         control_step(deadline);
-        deadline += period_ns;
-        const std::uint64_t now = monotonic_ns();
-        if (now > deadline + period_ns) deadline = now + period_ns;  // fell far behind: resync
+        deadline = next_deadline(deadline);
       }
       done.store(true);
     });
     pin_to_cpu(0);
     while (!done.load()) {
-      comms_step(monotonic_ns());
+      comms_step();
       udp.wait_readable(1);  // wakes on a datagram or after 1 ms
     }
     control.join();
@@ -146,10 +146,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     while (!stop.load() && deadline < end_ns) {
       wait_until_ns(deadline, o.spin_us * 1000ull);
       control_step(deadline);
-      comms_step(monotonic_ns());
-      deadline += period_ns;
-      const std::uint64_t now = monotonic_ns();
-      if (now > deadline + period_ns) deadline = now + period_ns;
+      comms_step();
+      deadline = next_deadline(deadline);
     }
   }
 

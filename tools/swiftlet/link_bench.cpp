@@ -9,8 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <pthread.h>
-#include <sched.h>
 #include <thread>
 #include <vector>
 
@@ -75,10 +73,7 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
 
   // The client stands in for a ground station on another machine: keep it off the control CPU.
-  cpu_set_t cpus;
-  CPU_ZERO(&cpus);
-  CPU_SET(0, &cpus);
-  pthread_setaffinity_np(pthread_self(), sizeof cpus, &cpus);
+  sim::pin_to_cpu(0);
   ports::LinkKey key{};
   std::string error;
   ports::load_key(key_path, false, key, error);

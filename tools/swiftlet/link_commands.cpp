@@ -1,7 +1,6 @@
 // `swiftlet sim` (the simulated drone on the network) and `swiftlet link ...` (a scriptable
 // ground client for a real or simulated drone).
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -31,11 +30,7 @@ namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 
-std::uint64_t now_us() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-                                        std::chrono::steady_clock::now().time_since_epoch())
-                                        .count());
-}
+std::uint64_t now_us() { return sim::monotonic_ns() / 1000; }
 
 // --- swiftlet sim ----------------------------------------------------------------------------
 
@@ -117,7 +112,7 @@ struct Client {
     hal::Endpoint drone;
     if (!ports::parse_endpoint(o.address, 14650, drone)) fail_with("bad --address '" + o.address + "'");
     std::string error;
-    if (!ports::load_key(o.key.empty() ? ports::default_key_path() : o.key, false, key, error)) fail_with(error);
+    if (!ports::load_key(o.key, false, key, error)) fail_with(error);
     if (!udp.open({0, 0})) fail_with(udp.error());
     mac = std::make_unique<ports::HmacAuthenticator>(key);
     link = std::make_unique<ground::GroundLink>(udp, *mac, drone, ports::host_counter_start());
