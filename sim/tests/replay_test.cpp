@@ -45,12 +45,7 @@ TEST(Replay, FullThrottleClimbsAndZeroFalls) {
 
 TEST(Replay, BadLogsAreRejectedWithTheLine) {
   auto error = [](const std::string& body) {
-    try {
-      load_motor_csv(testing::write_temp_file("bad.csv", body));
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing::load_error("bad.csv", body, [](const std::string& path) { load_motor_csv(path); });
   };
   EXPECT_NE(error("time,a,b\n").find("header must be"), std::string::npos);
   EXPECT_NE(error("t,m1,m2,m3,m4\n0,0.1,0.1\n").find(":2: expected 5 fields"), std::string::npos);

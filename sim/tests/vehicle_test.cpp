@@ -35,12 +35,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, Presets,
 
 TEST(VehicleFile, ErrorsNameTheFileAndField) {
   auto message = [](const std::string& body) {
-    try {
-      load_vehicle(testing::write_temp_file("v.json", body));
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing::load_error("v.json", body, [](const std::string& path) { load_vehicle(path); });
   };
   EXPECT_NE(message("{").find("not valid JSON"), std::string::npos);
   EXPECT_NE(message("{}").find("'mass': missing"), std::string::npos);
