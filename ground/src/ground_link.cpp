@@ -37,9 +37,20 @@ bool GroundLink::send_heartbeat(std::uint64_t now_us) {
   return n > 0 && send(MessageType::kHeartbeat, p, n, now_us);
 }
 
+namespace {
+template <typename T>
+void keep(std::vector<T>& backlog, const T& item, std::uint32_t& dropped) {
+  if (backlog.size() < GroundLink::kMaxBacklog) {
+    backlog.push_back(item);
+  } else {
+    ++dropped;
+  }
+}
+}  // namespace
+
 bool GroundLink::get_param(const char* name, std::uint64_t now_us) {
   ParamGetMessage g;
-  std::strncpy(g.name, name, kMaxNameLength);
+  if (!copy_name(g.name, name)) return false;
   std::uint8_t p[64];
   const std::size_t n = encode(g, p, sizeof p);
   return n > 0 && send(MessageType::kParamGet, p, n, now_us);
@@ -47,7 +58,7 @@ bool GroundLink::get_param(const char* name, std::uint64_t now_us) {
 
 bool GroundLink::set_param(const char* name, float value, std::uint64_t now_us) {
   ParamSetMessage s;
-  std::strncpy(s.name, name, kMaxNameLength);
+  if (!copy_name(s.name, name)) return false;
   s.value = value;
   std::uint8_t p[64];
   const std::size_t n = encode(s, p, sizeof p);
@@ -88,11 +99,11 @@ int GroundLink::poll() {
     } else if (h.type == MessageType::kParamValue) {
       ParamValueMessage v;
       e = decode(payload, h.payload_length, v);
-      if (e == LinkError::kOk) params_.push_back(v);
+      if (e == LinkError::kOk) keep(params_, v, stats_.dropped);
     } else if (h.type == MessageType::kStatusText) {
       StatusTextMessage t;
       e = decode(payload, h.payload_length, t);
-      if (e == LinkError::kOk) texts_.push_back(t);
+      if (e == LinkError::kOk) keep(texts_, t, stats_.dropped);
     } else if (h.type == MessageType::kHeartbeat) {
       HeartbeatMessage hb;
       e = decode(payload, h.payload_length, hb);

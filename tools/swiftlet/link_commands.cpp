@@ -186,9 +186,14 @@ void print_params(const std::vector<link::ParamValueMessage>& values, bool json)
 void run_param(const LinkOptions& o, const std::string& action) {
   Client c(o);
   const std::uint64_t t = now_us();
-  if (action == "get") c.link->get_param(o.name.c_str(), t);
-  if (action == "set") c.link->set_param(o.name.c_str(), o.value, t);
-  if (action == "list") c.link->list_params(t);
+  const bool sent = action == "get"   ? c.link->get_param(o.name.c_str(), t)
+                    : action == "set" ? c.link->set_param(o.name.c_str(), o.value, t)
+                                      : c.link->list_params(t);
+  if (!sent && c.link->stats().send_failures > 0) fail_with("could not send to " + o.address);
+  if (!sent) {
+    fail_with("'" + o.name + "': parameter names are at most " + std::to_string(link::kMaxNameLength) +
+              " characters (swiftlet link param list shows them)");
+  }
   std::vector<link::ParamValueMessage> got;
   const std::size_t want = action == "list" ? static_cast<std::size_t>(kParamCount) : 1;
   c.wait(o.timeout, [&] {

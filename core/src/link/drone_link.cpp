@@ -7,15 +7,6 @@ namespace swiftlet::link {
 
 namespace {
 constexpr int kMaxDatagramsPerPoll = 256;  // keeps telemetry on time under a flood
-
-void copy_name(char* dst, const char* src) {
-  std::size_t n = 0;
-  while (n < kMaxNameLength && src[n] != '\0') {
-    dst[n] = src[n];
-    ++n;
-  }
-  dst[n] = '\0';
-}
 }  // namespace
 
 DroneLink::DroneLink(hal::Udp& udp, const MessageAuthenticator& mac,

@@ -71,6 +71,14 @@ LinkError finish(const ByteReader& r) {
 
 }  // namespace
 
+bool copy_name(char (&dst)[kMaxNameLength + 1], const char* name) {
+  const std::size_t n = bounded_length(name, kMaxNameLength + 1);
+  if (n > kMaxNameLength) return false;
+  std::memcpy(dst, name, n);
+  dst[n] = '\0';
+  return true;
+}
+
 const char* to_string(LinkError e) {
   switch (e) {
     case LinkError::kOk: return "ok";

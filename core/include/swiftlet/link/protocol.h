@@ -130,6 +130,10 @@ struct TelemetryMessage {
   LinkStats link;
 };
 
+// Copies a parameter name into a message field; false (dst untouched) when it is longer than
+// kMaxNameLength, since a truncated name would name another parameter or none.
+bool copy_name(char (&dst)[kMaxNameLength + 1], const char* name);
+
 // Payload encoders: return the payload size, 0 if it does not fit.
 std::size_t encode(const CommandMessage& m, std::uint8_t* out, std::size_t capacity);
 std::size_t encode(const HeartbeatMessage& m, std::uint8_t* out, std::size_t capacity);

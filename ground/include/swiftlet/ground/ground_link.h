@@ -18,6 +18,7 @@ struct GroundLinkStats {
   std::uint32_t received = 0, rejected = 0;
   std::array<std::uint32_t, link::kLinkErrorCount> by_reason{};
   std::uint32_t telemetry = 0;
+  std::uint32_t dropped = 0;  // accepted but discarded: the caller had not taken the backlog
 };
 
 class GroundLink {
@@ -29,9 +30,14 @@ class GroundLink {
 
   bool send_command(const link::CommandMessage& c, std::uint64_t now_us);
   bool send_heartbeat(std::uint64_t now_us);
+  // False (and nothing sent) for a name longer than link::kMaxNameLength.
   bool get_param(const char* name, std::uint64_t now_us);
   bool set_param(const char* name, float value, std::uint64_t now_us);
   bool list_params(std::uint64_t now_us);
+
+  // Parameter values and status texts wait here until taken, at most this many of each; a
+  // caller that never takes them loses what arrives beyond that, counted in stats().dropped.
+  static constexpr std::size_t kMaxBacklog = 1024;
 
   // Takes in every pending datagram. Returns how many were accepted.
   int poll();
