@@ -66,7 +66,7 @@ bool load_key(const std::string& given_path, bool create, LinkKey& key, std::str
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) {
     if (errno == ENOENT && create) return create_key(path, key, error);
-    error = path + ": " + std::strerror(errno) + (create ? "" : " (create it with `swiftlet key`)");
+    error = path + ": " + std::strerror(errno) + (create ? "" : " (`swiftlet sim` creates it on first run; for a real drone, copy its paired key here)");
     return false;
   }
   if ((st.st_mode & 077) != 0) {
