@@ -22,6 +22,13 @@ add_library(swiftlet_core STATIC
   src/flight/flight_state.cpp
   src/params/parameters.cpp
   src/timing/loop_stats.cpp
+  src/video/chunker.cpp
+  src/video/erasure_code.cpp
+  src/video/jpeg_header.cpp
+  src/video/resync_index.cpp
+  src/video/scan_decoder.cpp
+  src/video/video_chunk.cpp
+  src/video/video_streamer.cpp
 )
 target_include_directories(swiftlet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(swiftlet_core PUBLIC cxx_std_20)

@@ -1,13 +1,25 @@
-# The ground station (host): the link client now; video, HTTP/WebSocket and bridges later.
-add_library(swiftlet_ground STATIC src/ground_link.cpp)
+# The ground station (host): the link client and the video receiver; HTTP/WebSocket and bridges
+# later.
+add_library(swiftlet_ground STATIC
+  src/concealment.cpp
+  src/frame_decoder.cpp
+  src/frame_reassembler.cpp
+  src/ground_link.cpp
+  src/video_receiver.cpp
+)
 target_include_directories(swiftlet_ground PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swiftlet_ground PUBLIC swiftlet_core)
+target_link_libraries(swiftlet_ground PUBLIC swiftlet_core swiftlet_ports_libjpeg)
 swiftlet_host_warnings(swiftlet_ground)
 
 if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  add_executable(ground_tests tests/ground_link_test.cpp)
-  target_link_libraries(ground_tests PRIVATE swiftlet_ground swiftlet_core_testing GTest::gtest_main)
+  add_executable(ground_tests
+    tests/ground_link_test.cpp
+    tests/jpeg_scan_test.cpp
+    tests/video_chunk_test.cpp
+    tests/video_receiver_test.cpp
+  )
+  target_link_libraries(ground_tests PRIVATE swiftlet_ground swiftlet_sim swiftlet_core_testing GTest::gtest_main)
   swiftlet_host_warnings(ground_tests)
   include(GoogleTest)
   gtest_discover_tests(ground_tests DISCOVERY_TIMEOUT 60)

@@ -26,3 +26,12 @@ if(SWIFTLET_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(ports_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# libjpeg-turbo (Debian libjpeg62-turbo-dev): encoding for the simulated camera, decoding and
+# coefficient rendering for the ground station, the oracle for the video tests.
+find_package(JPEG REQUIRED)
+add_library(swiftlet_ports_libjpeg STATIC libjpeg/jpeg_codec.cpp)
+target_include_directories(swiftlet_ports_libjpeg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/libjpeg)
+target_link_libraries(swiftlet_ports_libjpeg PUBLIC swiftlet_core PRIVATE JPEG::JPEG)
+swiftlet_host_warnings(swiftlet_ports_libjpeg)
+target_compile_options(swiftlet_ports_libjpeg PRIVATE -Wno-old-style-cast -Wno-clobbered)

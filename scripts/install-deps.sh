@@ -8,6 +8,9 @@ packages=(
   cmake ninja-build g++ make
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libmbedtls-dev
   valgrind
+  # video: libjpeg-turbo (simulated camera, ground decoding), GStreamer as the RTP/JPEG peer
+  libjpeg62-turbo-dev
+  gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-bad
   # fuzzing the link decoders (libFuzzer)
   clang libclang-rt-14-dev
   # plots of the control experiments

@@ -3,6 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(swiftlet_sim STATIC
+  src/camera_scene.cpp
   src/experiments.cpp
   src/imu_model.cpp
   src/quad_model.cpp
@@ -12,7 +13,7 @@ add_library(swiftlet_sim STATIC
   src/vehicle.cpp
 )
 target_include_directories(swiftlet_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swiftlet_sim PUBLIC swiftlet_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(swiftlet_sim PUBLIC swiftlet_core swiftlet_ports_libjpeg PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet_sim PRIVATE
   SWIFTLET_VEHICLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
 swiftlet_host_warnings(swiftlet_sim)

@@ -56,7 +56,8 @@ TEST(Protocol, EveryMalformedHeaderHasItsError) {
   EXPECT_EQ(with(2, 2), LinkError::kBadVersion);
   EXPECT_EQ(with(3, 0), LinkError::kUnknownType);
   EXPECT_EQ(with(3, 200), LinkError::kUnknownType);
-  EXPECT_EQ(with(3, 9), LinkError::kReservedType);  // video chunk: the video issue's
+  EXPECT_EQ(with(3, 9), LinkError::kOk);  // video chunk (its payload: video_chunk.h)
+  EXPECT_EQ(with(3, 10), LinkError::kUnknownType);
   EXPECT_EQ(with(4, 0x80), LinkError::kBadFlags);
   EXPECT_EQ(with(5, 1), LinkError::kBadFlags);
   EXPECT_EQ(with(4, kFlagSigned), LinkError::kTooShort);  // signed but no auth trailer

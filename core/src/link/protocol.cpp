@@ -107,8 +107,7 @@ LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out) 
   if (r.u16() != kMagic) return LinkError::kBadMagic;
   if (r.u8() != kVersion) return LinkError::kBadVersion;
   const std::uint8_t type = r.u8();
-  if (type == static_cast<std::uint8_t>(MessageType::kVideoChunk)) return LinkError::kReservedType;
-  if (type < 1 || type > 8) return LinkError::kUnknownType;
+  if (type < 1 || type > static_cast<std::uint8_t>(MessageType::kVideoChunk)) return LinkError::kUnknownType;
   const std::uint8_t flags = r.u8();
   const std::uint8_t reserved = r.u8();
   if ((flags & ~kFlagSigned) != 0 || reserved != 0) return LinkError::kBadFlags;

@@ -35,7 +35,7 @@ enum class MessageType : std::uint8_t {
   kParamList = 6,
   kHeartbeat = 7,
   kStatusText = 8,
-  kVideoChunk = 9,  // reserved for the video issue: rejected by this decoder
+  kVideoChunk = 9,  // to the video port; payload codec in swiftlet/video/video_chunk.h
 };
 
 inline constexpr std::uint8_t kFlagSigned = 0x01;

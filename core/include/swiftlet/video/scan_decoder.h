@@ -1,0 +1,76 @@
+// Huffman decoding of a baseline JPEG scan, MCU by MCU, from any known position (T.81 F.2.2).
+// The drone's JPEG scanner runs it without keeping AC coefficients to find where each chunk's
+// first MCU begins; the ground station runs it from those positions to decode every received
+// chunk on its own. Bounded: fixed state, no heap, never reads at or past `end`.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "swiftlet/video/jpeg_header.h"
+
+namespace swiftlet::video {
+
+// A bit position in the frame: raw byte offset (stuffing bytes counted) and bit, 0 = MSB.
+struct ScanPosition {
+  std::uint32_t byte = 0;
+  std::uint8_t bit = 0;
+  bool operator==(const ScanPosition&) const = default;
+};
+
+enum class McuStatus : std::uint8_t {
+  kOk = 0,
+  kEndOfData,  // the MCU runs past the available bytes (a missing chunk, or a truncated frame)
+  kCorrupt,    // an invalid code, a coefficient index past 63, a DC value out of range, ...
+  kEndOfScan,  // every MCU of the image has been decoded
+};
+
+using CoefficientBlock = std::int16_t[64];  // quantised, natural order
+
+class ScanDecoder {
+ public:
+  // Decodes from data[0, end): the frame's bytes, of which only [0, end) are available.
+  ScanDecoder(const JpegHeader& header, const std::uint8_t* data, std::size_t end);
+
+  // Starts at MCU `mcu` whose first bit is at `start`, with the DC predictors as they were
+  // before it (null: zeros, the start of the scan or of a restart interval).
+  void seek(ScanPosition start, std::uint32_t mcu, const std::int16_t* dc_predictors);
+  void seek_to_scan_start() { seek({header_.scan_offset, 0}, 0, nullptr); }
+
+  // Decodes the next MCU. `blocks` (blocks_per_mcu blocks) receives its coefficients when not
+  // null; null skips the AC values (the scanner's fast path). `start` (optional) receives the
+  // position of the MCU's first bit, after any restart marker before it.
+  McuStatus decode_mcu(CoefficientBlock* blocks, ScanPosition* start = nullptr);
+
+  std::uint32_t next_mcu() const { return mcu_; }
+  const std::int16_t* dc_predictors() const { return dc_; }
+  ScanPosition position() const;
+
+ private:
+  void fill();
+  void consume(int n) { bits_ -= n; }
+  std::uint32_t peek(int n) const {
+    return static_cast<std::uint32_t>(acc_ >> (bits_ - n)) & ((1u << n) - 1u);
+  }
+  int decode_symbol(const HuffmanTable& t);
+  bool real_bits_exhausted() const { return bits_ < padded_bits_; }
+  McuStatus process_restart();
+
+  const JpegHeader& header_;
+  const std::uint8_t* data_;
+  std::size_t end_;
+
+  std::size_t next_byte_ = 0;  // next raw byte to load
+  std::uint64_t acc_ = 0;      // the low bits_ bits are unread, oldest first
+  int bits_ = 0;
+  int padded_bits_ = 0;        // zero bits appended past the data or a marker
+  bool at_marker_ = false;     // loading stopped at a marker (next_byte_ points at its 0xFF)
+  std::uint32_t loaded_ = 0;   // bytes loaded, padding included
+  std::uint32_t raw_offset_[8] = {};  // raw offsets of the last 8 loaded bytes
+
+  std::uint32_t mcu_ = 0;
+  bool skip_restart_ = false;  // the MCU we seeked to was recorded after its restart marker
+  std::int16_t dc_[kMaxComponents] = {};
+};
+
+}  // namespace swiftlet::video

@@ -1,0 +1,156 @@
+#include "swiftlet/video/scan_decoder.h"
+
+#include <cstring>
+
+namespace swiftlet::video {
+
+namespace {
+
+// T.81 F.2.2.1 EXTEND: the s-bit magnitude v as a signed value.
+inline int extend(std::uint32_t v, int s) {
+  const int x = static_cast<int>(v);
+  return x < (1 << (s - 1)) ? x - (1 << s) + 1 : x;
+}
+
+// An 8-bit baseline DC coefficient has magnitude category <= 11, so |DC| <= 2047 (T.81 F.1.2.1).
+inline constexpr int kMaxDc = 2047;
+
+}  // namespace
+
+ScanDecoder::ScanDecoder(const JpegHeader& header, const std::uint8_t* data, std::size_t end)
+    : header_(header), data_(data), end_(end) {}
+
+void ScanDecoder::seek(ScanPosition start, std::uint32_t mcu, const std::int16_t* dc_predictors) {
+  next_byte_ = start.byte;
+  acc_ = 0;
+  bits_ = 0;
+  padded_bits_ = 0;
+  at_marker_ = false;
+  loaded_ = 0;
+  mcu_ = mcu;
+  skip_restart_ = true;
+  for (int c = 0; c < kMaxComponents; ++c) dc_[c] = dc_predictors ? dc_predictors[c] : 0;
+  fill();
+  consume(start.bit & 7);
+}
+
+void ScanDecoder::fill() {
+  while (bits_ <= 56) {
+    std::uint32_t byte = 0;
+    std::uint32_t raw = static_cast<std::uint32_t>(next_byte_);
+    bool real = false;
+    if (!at_marker_ && next_byte_ < end_) {
+      const std::uint8_t b = data_[next_byte_];
+      if (b != 0xFF) {
+        byte = b;
+        next_byte_ += 1;
+        real = true;
+      } else if (next_byte_ + 1 < end_ && data_[next_byte_ + 1] == 0x00) {
+        byte = 0xFF;  // stuffed (B.1.1.5)
+        next_byte_ += 2;
+        real = true;
+      } else if (next_byte_ + 1 < end_) {
+        at_marker_ = true;  // a marker ends the entropy-coded segment
+      }
+      // else: an 0xFF as the last available byte; whether it is data cannot be known yet
+    }
+    acc_ = (acc_ << 8) | byte;
+    bits_ += 8;
+    if (!real) padded_bits_ += 8;
+    raw_offset_[loaded_ & 7] = raw;
+    ++loaded_;
+  }
+}
+
+ScanPosition ScanDecoder::position() const {
+  const std::uint32_t consumed = loaded_ * 8u - static_cast<std::uint32_t>(bits_);
+  const std::uint32_t index = consumed / 8u;
+  return {raw_offset_[index & 7], static_cast<std::uint8_t>(consumed % 8u)};
+}
+
+int ScanDecoder::decode_symbol(const HuffmanTable& t) {
+  if (bits_ < 32) fill();
+  const std::uint16_t entry = t.lookup[peek(kHuffmanLookupBits)];
+  if (entry != 0) {
+    consume(entry >> 8);
+    return entry & 0xFF;
+  }
+  const std::uint32_t window = peek(16);
+  for (int length = kHuffmanLookupBits + 1; length <= 16; ++length) {
+    const auto code = static_cast<std::int32_t>(window >> (16 - length));
+    if (code <= t.max_code[length]) {
+      const std::int32_t index = code + t.value_offset[length];
+      if (index < 0 || index > 255) return -1;
+      consume(length);
+      return t.symbols[index];
+    }
+  }
+  return -1;  // no code of any length matches: corrupt data
+}
+
+McuStatus ScanDecoder::process_restart() {
+  // The encoder pads to a byte boundary with 1-bits, then writes RSTn (T.81 F.1.2.3); what is
+  // left of the current byte must be padding and the next thing a marker.
+  if (bits_ < 32) fill();
+  const int real = bits_ - padded_bits_;
+  if (!at_marker_) return next_byte_ >= end_ ? McuStatus::kEndOfData : McuStatus::kCorrupt;
+  if (real >= 8) return McuStatus::kCorrupt;
+  if (next_byte_ + 1 >= end_) return McuStatus::kEndOfData;
+  const std::uint32_t interval = mcu_ / header_.restart_interval;
+  const auto expected = static_cast<std::uint8_t>(0xD0 + ((interval - 1u) & 7u));
+  if (data_[next_byte_ + 1] != expected) return McuStatus::kCorrupt;
+  seek({static_cast<std::uint32_t>(next_byte_ + 2), 0}, mcu_, nullptr);
+  return McuStatus::kOk;
+}
+
+McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start) {
+  if (mcu_ >= header_.mcu_count) return McuStatus::kEndOfScan;
+  if (header_.restart_interval != 0 && mcu_ != 0 && mcu_ % header_.restart_interval == 0 &&
+      !skip_restart_) {
+    const McuStatus s = process_restart();
+    if (s != McuStatus::kOk) return s;
+  }
+  skip_restart_ = false;
+  if (real_bits_exhausted()) return McuStatus::kEndOfData;
+  if (start) *start = position();
+
+  for (int b = 0; b < header_.blocks_per_mcu; ++b) {
+    const int c = header_.block_component[b];
+    const JpegComponent& component = header_.components[c];
+    std::int16_t* out = blocks ? blocks[b] : nullptr;
+    if (out) std::memset(out, 0, sizeof(CoefficientBlock));
+
+    const int dc_size = decode_symbol(header_.dc[component.dc_table]);
+    if (dc_size < 0 || dc_size > 11) return McuStatus::kCorrupt;
+    int dc = dc_[c];
+    if (dc_size > 0) {
+      dc += extend(peek(dc_size), dc_size);
+      consume(dc_size);
+    }
+    if (dc < -kMaxDc || dc > kMaxDc) return McuStatus::kCorrupt;
+    dc_[c] = static_cast<std::int16_t>(dc);
+    if (out) out[0] = static_cast<std::int16_t>(dc);
+
+    const HuffmanTable& ac = header_.ac[component.ac_table];
+    for (int k = 1; k < 64;) {
+      const int rs = decode_symbol(ac);
+      if (rs < 0) return McuStatus::kCorrupt;
+      const int run = rs >> 4, size = rs & 15;
+      if (size == 0) {
+        if (run != 15) break;  // end of block
+        k += 16;               // ZRL
+        continue;
+      }
+      k += run;
+      if (k > 63 || size > 10) return McuStatus::kCorrupt;
+      if (out) out[kZigZagToNatural[k]] = static_cast<std::int16_t>(extend(peek(size), size));
+      consume(size);
+      ++k;
+    }
+    if (real_bits_exhausted()) return McuStatus::kEndOfData;
+  }
+  ++mcu_;
+  return McuStatus::kOk;
+}
+
+}  // namespace swiftlet::video

@@ -1,0 +1,253 @@
+#include "swiftlet/ground/concealment.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace swiftlet::ground {
+
+const char* to_string(Concealment c) {
+  switch (c) {
+    case Concealment::kPaper: return "paper";
+    case Concealment::kPrevious: return "previous";
+    case Concealment::kMotion: return "motion";
+  }
+  return "?";
+}
+
+bool parse_concealment(const char* name, Concealment& out) {
+  for (Concealment c : {Concealment::kPaper, Concealment::kPrevious, Concealment::kMotion}) {
+    if (std::strcmp(name, to_string(c)) == 0) {
+      out = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+// Integer luma (BT.601 weights 0.299/0.587/0.114 in 1/256) of a whole image.
+void luma_plane(const jpeg::Image& im, std::vector<std::uint8_t>& out) {
+  const std::size_t n = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height);
+  out.resize(n);
+  const std::uint8_t* p = im.rgb.data();
+  for (std::size_t i = 0; i < n; ++i, p += 3) {
+    out[i] = static_cast<std::uint8_t>((77u * p[0] + 150u * p[1] + 29u * p[2]) >> 8);
+  }
+}
+
+struct Planes {
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> cur, prev;
+  int at(const std::vector<std::uint8_t>& p, int x, int y) const {
+    x = std::clamp(x, 0, w - 1);
+    y = std::clamp(y, 0, h - 1);
+    return p[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+  }
+};
+
+// Sum of absolute luma differences between the current MCU at (x0, y0) and the previous
+// frame displaced by (dx, dy), over every `step`-th pixel.
+int block_sad(const Planes& p, int x0, int y0, int bw, int bh, int dx, int dy, int step) {
+  int sad = 0;
+  for (int y = 0; y < bh; y += step)
+    for (int x = 0; x < bw; x += step)
+      sad += std::abs(p.at(p.cur, x0 + x, y0 + y) - p.at(p.prev, x0 + x + dx, y0 + y + dy));
+  return sad;
+}
+
+MotionVector search(const Planes& p, int x0, int y0, int bw, int bh, MotionVector centre, int rx,
+                    int ry, int step, int pixel_step, int* best_sad = nullptr) {
+  MotionVector best = centre;
+  int best_cost = block_sad(p, x0, y0, bw, bh, centre.dx, centre.dy, pixel_step);
+  for (int dy = centre.dy - ry; dy <= centre.dy + ry; dy += step) {
+    for (int dx = centre.dx - rx; dx <= centre.dx + rx; dx += step) {
+      const int cost = block_sad(p, x0, y0, bw, bh, dx, dy, pixel_step);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = {dx, dy};
+      }
+    }
+  }
+  if (best_sad) *best_sad = best_cost;
+  return best;
+}
+
+bool same_size(const jpeg::Image& a, const jpeg::Image& b) {
+  return a.width == b.width && a.height == b.height && a.rgb.size() == b.rgb.size() && !b.empty();
+}
+
+void copy_block(jpeg::Image& dst, const jpeg::Image& src, int x0, int y0, int bw, int bh, MotionVector v) {
+  const int x1 = std::min(x0 + bw, dst.width), y1 = std::min(y0 + bh, dst.height);
+  for (int y = y0; y < y1; ++y) {
+    const int sy = std::clamp(y + v.dy, 0, src.height - 1);
+    for (int x = x0; x < x1; ++x) {
+      const int sx = std::clamp(x + v.dx, 0, src.width - 1);
+      const std::size_t d = (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x)) * 3;
+      const std::size_t s = (static_cast<std::size_t>(sy) * static_cast<std::size_t>(src.width) + static_cast<std::size_t>(sx)) * 3;
+      std::memcpy(&dst.rgb[d], &src.rgb[s], 3);
+    }
+  }
+}
+
+}  // namespace
+
+std::uint32_t Concealer::conceal(DecodedFrame& frame, const jpeg::Image& previous) {
+  const std::uint32_t lost = frame.mcu_count() - frame.mcus_decoded;
+  if (lost == 0 || frame.image.empty()) return 0;
+  const bool have_previous = same_size(frame.image, previous);
+  if (mode_ == Concealment::kPaper || !have_previous) {
+    fill_paper(frame);
+  } else if (mode_ == Concealment::kPrevious) {
+    fill_previous(frame, previous);
+  } else {
+    fill_motion(frame, previous);
+  }
+  return lost;
+}
+
+void Concealer::fill_paper(DecodedFrame& f) const {
+  jpeg::Image& im = f.image;
+  const int bw = f.mcu_width, bh = f.mcu_height;
+  for (std::uint32_t m = 0; m < f.mcu_count(); ++m) {
+    if (f.mcu_ok[m]) continue;
+    const int x0 = static_cast<int>(m % f.mcus_x) * bw, y0 = static_cast<int>(m / f.mcus_x) * bh;
+    for (int y = y0; y < std::min(y0 + bh, im.height); ++y)
+      for (int x = x0; x < std::min(x0 + bw, im.width); ++x)
+        std::memset(&im.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 3], 128, 3);
+  }
+  // Gaussian blur (5-tap binomial 1 4 6 4 1, separable) over each lost MCU and a 4-pixel margin,
+  // reading from a copy, so the grey patch fades into its surroundings.
+  const jpeg::Image src = im;
+  constexpr int kMargin = 4;
+  constexpr int kTaps[5] = {1, 4, 6, 4, 1};
+  auto px = [&](int x, int y, int c) {
+    x = std::clamp(x, 0, im.width - 1);
+    y = std::clamp(y, 0, im.height - 1);
+    return static_cast<int>(src.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 3 + static_cast<std::size_t>(c)]);
+  };
+  for (std::uint32_t m = 0; m < f.mcu_count(); ++m) {
+    if (f.mcu_ok[m]) continue;
+    const int x0 = static_cast<int>(m % f.mcus_x) * bw, y0 = static_cast<int>(m / f.mcus_x) * bh;
+    for (int y = std::max(0, y0 - kMargin); y < std::min(im.height, y0 + bh + kMargin); ++y) {
+      for (int x = std::max(0, x0 - kMargin); x < std::min(im.width, x0 + bw + kMargin); ++x) {
+        for (int c = 0; c < 3; ++c) {
+          int sum = 0;
+          for (int j = 0; j < 5; ++j)
+            for (int i = 0; i < 5; ++i) sum += kTaps[j] * kTaps[i] * px(x + i - 2, y + j - 2, c);
+          im.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 3 + static_cast<std::size_t>(c)] =
+              static_cast<std::uint8_t>((sum + 128) / 256);
+        }
+      }
+    }
+  }
+}
+
+void Concealer::fill_previous(DecodedFrame& f, const jpeg::Image& previous) const {
+  for (std::uint32_t m = 0; m < f.mcu_count(); ++m) {
+    if (f.mcu_ok[m]) continue;
+    copy_block(f.image, previous, static_cast<int>(m % f.mcus_x) * f.mcu_width,
+               static_cast<int>(m / f.mcus_x) * f.mcu_height, f.mcu_width, f.mcu_height, {});
+  }
+}
+
+void Concealer::fill_motion(DecodedFrame& f, const jpeg::Image& previous) {
+  Planes p;
+  p.w = f.image.width;
+  p.h = f.image.height;
+  luma_plane(f.image, p.cur);
+  luma_plane(previous, p.prev);
+  const int bw = f.mcu_width, bh = f.mcu_height;
+  auto origin_x = [&](std::uint32_t m) { return static_cast<int>(m % f.mcus_x) * bw; };
+  auto origin_y = [&](std::uint32_t m) { return static_cast<int>(m / f.mcus_x) * bh; };
+
+  // Global motion: block matching of textured received MCUs on a sparse grid (a coarse search
+  // at 2-pixel steps on every other pixel, refined at full resolution, also tried around last
+  // frame's vector), then the component-wise median, robust to moving objects.
+  std::vector<int> xs, ys;
+  constexpr int kRangeX = 24, kRangeY = 16;
+  for (int my = 1; my < f.mcus_y; my += 3) {
+    for (int mx = 1; mx < f.mcus_x; mx += 3) {
+      const std::uint32_t m = static_cast<std::uint32_t>(my) * f.mcus_x + static_cast<std::uint32_t>(mx);
+      if (!f.mcu_ok[m]) continue;
+      const int x0 = origin_x(m), y0 = origin_y(m);
+      int lo = 255, hi = 0;
+      for (int y = 0; y < bh; y += 2)
+        for (int x = 0; x < bw; x += 2) {
+          const int v = p.at(p.cur, x0 + x, y0 + y);
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+      if (hi - lo < 24) continue;  // flat: any vector matches
+      int coarse_cost = 0, predicted_cost = 0;
+      MotionVector v = search(p, x0, y0, bw, bh, {}, kRangeX, kRangeY, 2, 2, &coarse_cost);
+      const MotionVector w = search(p, x0, y0, bw, bh, global_, 1, 1, 1, 2, &predicted_cost);
+      if (predicted_cost <= coarse_cost) v = w;
+      v = search(p, x0, y0, bw, bh, v, 1, 1, 1, 1);
+      xs.push_back(v.dx);
+      ys.push_back(v.dy);
+    }
+  }
+  if (!xs.empty()) {
+    std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(xs.size() / 2), xs.end());
+    std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(ys.size() / 2), ys.end());
+    global_ = {xs[xs.size() / 2], ys[ys.size() / 2]};
+  }
+
+  // Per lost MCU: candidates {global, zero, the received neighbours' own vectors}, scored by
+  // how well the displaced block's outer edge continues the received pixels next to it.
+  std::vector<MotionVector> local(f.mcu_count());
+  std::vector<std::uint8_t> have_local(f.mcu_count(), 0);
+  auto local_vector = [&](std::uint32_t m) {
+    if (!have_local[m]) {
+      local[m] = search(p, origin_x(m), origin_y(m), bw, bh, global_, 3, 3, 1, 1);
+      have_local[m] = 1;
+    }
+    return local[m];
+  };
+  auto boundary_cost = [&](std::uint32_t m, MotionVector v, bool up, bool down, bool left, bool right) {
+    const int x0 = origin_x(m), y0 = origin_y(m);
+    int cost = 0;
+    for (int x = 0; x < bw; ++x) {
+      if (up) cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + v.dy) - p.at(p.cur, x0 + x, y0 - 1));
+      if (down) cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + bh - 1 + v.dy) - p.at(p.cur, x0 + x, y0 + bh));
+    }
+    for (int y = 0; y < bh; ++y) {
+      if (left) cost += std::abs(p.at(p.prev, x0 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 - 1, y0 + y));
+      if (right) cost += std::abs(p.at(p.prev, x0 + bw - 1 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 + bw, y0 + y));
+    }
+    return cost;
+  };
+
+  const jpeg::Image& src = previous;
+  for (std::uint32_t m = 0; m < f.mcu_count(); ++m) {
+    if (f.mcu_ok[m]) continue;
+    const std::uint32_t mx = m % f.mcus_x, my = m / f.mcus_x;
+    const bool up = my > 0 && f.mcu_ok[m - f.mcus_x];
+    const bool down = my + 1 < f.mcus_y && f.mcu_ok[m + f.mcus_x];
+    const bool left = mx > 0 && f.mcu_ok[m - 1];
+    const bool right = mx + 1 < f.mcus_x && f.mcu_ok[m + 1];
+    MotionVector best = global_;
+    if (up || down || left || right) {
+      MotionVector candidates[6] = {global_, {}, global_, global_, global_, global_};
+      int n = 2;
+      if (up) candidates[n++] = local_vector(m - f.mcus_x);
+      if (down) candidates[n++] = local_vector(m + f.mcus_x);
+      if (left) candidates[n++] = local_vector(m - 1);
+      if (right) candidates[n++] = local_vector(m + 1);
+      int best_cost = boundary_cost(m, best, up, down, left, right);
+      for (int i = 1; i < n; ++i) {
+        const int cost = boundary_cost(m, candidates[i], up, down, left, right);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = candidates[i];
+        }
+      }
+    }
+    copy_block(f.image, src, origin_x(m), origin_y(m), bw, bh, best);
+  }
+}
+
+}  // namespace swiftlet::ground

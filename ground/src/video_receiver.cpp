@@ -1,0 +1,82 @@
+#include "swiftlet/ground/video_receiver.h"
+
+#include <algorithm>
+
+#include "swiftlet/video/video_chunk.h"
+
+namespace swiftlet::ground {
+
+VideoReceiver::VideoReceiver(VideoReceiverSettings settings)
+    : reassembler_(settings.reassembly), concealer_(settings.concealment) {}
+
+void VideoReceiver::on_datagram(const std::uint8_t* data, std::size_t size, std::uint64_t now_us) {
+  ++stats_.datagrams;
+  link::Header h;
+  link::LinkError e = link::parse_header(data, size, h);
+  if (e == link::LinkError::kOk && h.type != link::MessageType::kVideoChunk) e = link::LinkError::kUnknownType;
+  video::VideoChunkMessage chunk;
+  if (e == link::LinkError::kOk) e = video::decode(data + link::kHeaderSize, h.payload_length, chunk);
+  if (e != link::LinkError::kOk) {
+    ++stats_.malformed;
+    ++stats_.malformed_by_reason[static_cast<std::size_t>(e)];
+    return;
+  }
+  reassembler_.add(chunk, now_us);
+}
+
+bool VideoReceiver::poll(std::uint64_t now_us, bool all) {
+  if (all) reassembler_.flush(now_us);
+  bool any = false;
+  while (reassembler_.pop(assembled_, now_us)) {
+    show(assembled_, now_us);
+    any = any || shown_.frame_id == assembled_.frame_id;
+  }
+  return any;
+}
+
+void VideoReceiver::show(const AssembledFrame& frame, std::uint64_t now_us) {
+  // Frames that never produced a chunk are gaps in the ID sequence.
+  if (any_shown_) {
+    const auto gap = static_cast<std::int32_t>(frame.frame_id - last_frame_id_);
+    if (gap > 1) stats_.frames_dropped += static_cast<std::uint32_t>(gap - 1);
+  }
+  if (!decoder_.decode(frame, decoded_)) {
+    ++stats_.frames_dropped;
+    return;
+  }
+  const std::uint32_t concealed = concealer_.conceal(decoded_, shown_.image);
+  std::swap(shown_.image, decoded_.image);
+  shown_.frame_id = frame.frame_id;
+  shown_.capture_us = frame.capture_us;
+  shown_.first_chunk_us = frame.first_arrival_us;
+  shown_.shown_us = now_us;
+  shown_.mcus = decoded_.mcu_count();
+  shown_.mcus_concealed = concealed;
+  any_shown_ = true;
+  last_frame_id_ = frame.frame_id;
+  ++stats_.frames_shown;
+  if (concealed == 0) {
+    ++stats_.frames_complete;
+  } else {
+    ++stats_.frames_concealed;
+  }
+  stats_.mcus_shown += shown_.mcus;
+  stats_.mcus_concealed += concealed;
+  const std::uint64_t latency = now_us - frame.first_arrival_us;
+  if (latencies_.size() < kLatencyWindow) {
+    latencies_.push_back(latency);
+  } else {
+    latencies_[latency_next_] = latency;
+    latency_next_ = (latency_next_ + 1) % kLatencyWindow;
+  }
+}
+
+std::uint64_t VideoReceiver::latency_percentile_us(double p) const {
+  if (latencies_.empty()) return 0;
+  std::vector<std::uint64_t> v = latencies_;
+  const auto i = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
+  return v[i];
+}
+
+}  // namespace swiftlet::ground
