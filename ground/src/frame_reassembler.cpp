@@ -68,6 +68,10 @@ ChunkVerdict FrameReassembler::add(const VideoChunkMessage& c, std::uint64_t now
   }
   Slot* s = find_or_start(c, now_us);
   if (!s) return ChunkVerdict::kLate;
+  for (Slot& older : slots_) {
+    if (!newer(c.frame_id, older.frame.frame_id)) break;
+    if (older.newer_seen_us == 0) older.newer_seen_us = now_us == 0 ? 1 : now_us;
+  }
   const AssembledFrame& f = s->frame;
   if (f.data_chunks != c.data_chunks || f.parity_chunks != c.parity_chunks ||
       f.chunk_size != c.chunk_size || f.frame_length != c.frame_length || f.flags != c.flags ||
@@ -151,7 +155,11 @@ void FrameReassembler::finish(Slot& s, std::uint64_t now_us) {
 }
 
 bool FrameReassembler::pop(AssembledFrame& out, std::uint64_t now_us) {
-  while (!slots_.empty() && now_us - slots_.front().frame.first_arrival_us >= settings_.deadline_us) {
+  auto due = [&](const Slot& s) {
+    return now_us - s.frame.first_arrival_us >= settings_.deadline_us ||
+           (s.newer_seen_us != 0 && now_us - s.newer_seen_us >= settings_.grace_us);
+  };
+  while (!slots_.empty() && due(slots_.front())) {
     finish(slots_.front(), now_us);
     ++stats_.frames_by_deadline;
     slots_.pop_front();

@@ -9,8 +9,9 @@ add_executable(swiftlet
   main.cpp
   params_command.cpp
   sim_commands.cpp
+  video_bench_command.cpp
 )
-target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground swiftlet_video_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
 swiftlet_host_warnings(swiftlet)
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   swiftlet::cli::add_experiment_command(app);
   swiftlet::cli::add_link_commands(app);
   swiftlet::cli::add_link_bench_command(app);
+  swiftlet::cli::add_video_bench_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -16,6 +16,7 @@ namespace swiftlet::video {
 struct ChunkerSettings {
   std::uint16_t chunk_size = kDefaultChunkSize;
   std::uint8_t parity_chunks = 0;  // m per frame; 0 = no erasure code
+  bool resync_points = true;       // false: no side-information (only for comparisons)
 };
 
 struct ChunkerStats {

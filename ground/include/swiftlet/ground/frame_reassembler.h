@@ -18,6 +18,9 @@ namespace swiftlet::ground {
 struct ReassemblySettings {
   std::size_t max_frames = 6;         // in flight
   std::uint64_t deadline_us = 80000;  // after the frame's first chunk (two frames at 25 FPS)
+  // An incomplete frame also finishes this long after a newer frame's first chunk: the sender
+  // has moved on, and only reordering within a few packets can still bring its chunks.
+  std::uint64_t grace_us = 6000;
 };
 
 // A frame as it left reassembly: its bytes (zeros where chunks are missing) and what arrived.
@@ -53,7 +56,7 @@ struct ReassemblyStats {
   std::uint32_t chunks = 0, duplicates = 0, late = 0, inconsistent = 0;
   std::uint32_t frames_finished = 0;
   std::uint32_t frames_complete = 0;    // every data chunk (after parity)
-  std::uint32_t frames_by_deadline = 0; // finished incomplete by the deadline
+  std::uint32_t frames_by_deadline = 0; // finished incomplete by the deadline or the grace
   std::uint32_t frames_evicted = 0;     // finished incomplete to make room
   std::uint32_t chunks_rebuilt = 0;     // by the erasure code
   std::uint32_t frames_discarded = 0;   // finished but never taken by pop() (bounded backlog)
@@ -78,7 +81,7 @@ class FrameReassembler {
     AssembledFrame frame;
     std::vector<std::uint8_t> symbols;  // (k + m) symbols of kResyncFieldSize + chunk_size
     std::vector<std::uint8_t> got;      // per symbol
-    bool finished = false;
+    std::uint64_t newer_seen_us = 0;  // first chunk of a newer frame, 0 = none yet
   };
   Slot* find_or_start(const video::VideoChunkMessage& c, std::uint64_t now_us);
   void finish(Slot& s, std::uint64_t now_us);

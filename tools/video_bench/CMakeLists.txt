@@ -1,0 +1,14 @@
+# The video benchmark's harness: loss model, scoring, the GStreamer peer (`swiftlet bench video`).
+add_library(swiftlet_video_bench STATIC loss_model.cpp video_bench.cpp)
+target_include_directories(swiftlet_video_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swiftlet_video_bench PUBLIC swiftlet_ground swiftlet_sim swiftlet_sim_realtime)
+swiftlet_host_warnings(swiftlet_video_bench)
+
+if(SWIFTLET_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_executable(video_bench_tests tests/video_bench_test.cpp)
+  target_link_libraries(video_bench_tests PRIVATE swiftlet_video_bench GTest::gtest_main)
+  swiftlet_host_warnings(video_bench_tests)
+  include(GoogleTest)
+  gtest_discover_tests(video_bench_tests DISCOVERY_TIMEOUT 60)
+endif()

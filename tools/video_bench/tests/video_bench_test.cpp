@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "loss_model.h"
+#include "video_bench.h"
+
+namespace swiftlet::videobench {
+namespace {
+
+TEST(LossModel, RandomLossHitsItsRateAndRepeatsPerSeed) {
+  LossModel m;
+  m.loss = 0.1;
+  m.seed = 4;
+  const auto a = relay_order(m, 100000), b = relay_order(m, 100000);
+  EXPECT_EQ(a, b);
+  EXPECT_NEAR(1.0 - static_cast<double>(a.size()) / 100000.0, 0.1, 0.005);
+  m.seed = 5;
+  EXPECT_NE(relay_order(m, 100000), a);
+}
+
+TEST(LossModel, BurstsHaveTheirMeanLengthAndRate) {
+  LossModel m;
+  m.kind = LossModel::Kind::kBurst;
+  m.loss = 0.05;
+  m.mean_burst = 4.0;
+  const auto kept = relay_order(m, 200000);
+  std::size_t bursts = 0, lost = 0;
+  std::size_t expected = 0;
+  for (std::size_t i : kept) {
+    if (i > expected) {
+      ++bursts;
+      lost += i - expected;
+    }
+    expected = i + 1;
+  }
+  EXPECT_NEAR(static_cast<double>(lost) / 200000.0, 0.05, 0.01);
+  EXPECT_NEAR(static_cast<double>(lost) / static_cast<double>(bursts), 4.0, 0.4);
+}
+
+TEST(LossModel, ReorderingLosesNothingAndMovesPacketsAFewPlaces) {
+  LossModel m;
+  m.reorder = 0.05;
+  const auto kept = relay_order(m, 10000);
+  ASSERT_EQ(kept.size(), 10000u);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const long d = static_cast<long>(kept[i]) - static_cast<long>(i);
+    EXPECT_LE(std::labs(d), 3);
+    moved += d != 0 ? 1 : 0;
+  }
+  EXPECT_GT(moved, 200u);
+}
+
+TEST(Scoring, PsnrOfKnownDifference) {
+  jpeg::Image a, b;
+  a.width = b.width = 4;
+  a.height = b.height = 1;
+  a.rgb.assign(12, 100);
+  b.rgb.assign(12, 110);  // MSE 100 -> 10 log10(65025 / 100) = 28.13 dB
+  EXPECT_NEAR(psnr_rgb(a, b), 28.131, 0.001);
+  EXPECT_EQ(psnr_rgb(a, a), 99.0);
+}
+
+TEST(VideoBench, SwiftletAtNoLossShowsEveryFrameExactly) {
+  const Sequence seq = synthetic_sequence(6, 50);
+  SwiftletOptions o;
+  o.repeats = 1;
+  const Result r = run_swiftlet(seq, LossModel{}, o);
+  EXPECT_EQ(r.frames_shown, 6u);
+  EXPECT_EQ(r.frames_exact, 6u);
+  EXPECT_GT(r.display_psnr, 25.0);
+  EXPECT_EQ(r.concealed_percent, 0.0);
+  EXPECT_EQ(r.packets, r.packets_delivered);
+}
+
+TEST(VideoBench, ConcealmentBeatsHoldingTheLastFrameUnderLoss) {
+  const Sequence seq = synthetic_sequence(20, 50);
+  LossModel loss;
+  loss.loss = 0.1;
+  SwiftletOptions o;
+  o.repeats = 1;
+  const Result motion = run_swiftlet(seq, loss, o);
+  o.resync_points = false;
+  o.concealment = ground::Concealment::kPrevious;
+  const Result first_gap = run_swiftlet(seq, loss, o);
+  EXPECT_EQ(motion.frames_shown, 20u);
+  EXPECT_GT(motion.display_psnr, first_gap.display_psnr + 2.0);
+}
+
+TEST(VideoBench, GstreamerPeerDropsFramesWithAnyLoss) {
+  if (!gstreamer_available()) GTEST_SKIP() << "GStreamer (gstreamer1.0-plugins-good/-bad) not installed";
+  const Sequence seq = synthetic_sequence(12, 50);
+  GstreamerOptions g;
+  g.work_dir = ::testing::TempDir() + "/swiftlet-gst-test";
+  g.measure_throughput = false;
+  const Result clean = run_gstreamer(seq, LossModel{}, g);
+  EXPECT_EQ(clean.frames_shown, 12u);
+  LossModel loss;
+  loss.loss = 0.2;
+  const Result lossy = run_gstreamer(seq, loss, g);
+  EXPECT_LT(lossy.frames_shown, 6u);  // (1 - 0.2)^22: almost every frame has a lost packet
+}
+
+}  // namespace
+}  // namespace swiftlet::videobench

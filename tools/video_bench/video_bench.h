@@ -1,0 +1,66 @@
+// `swiftlet bench video`: one JPEG sequence, one seeded loss pattern, two receivers.
+//   Swiftlet  chunker -> lossy relay -> VideoReceiver (resync decoding, concealment), in process
+//   GStreamer rtpjpegpay -> the same relay -> rtpjpegdepay (gst-launch-1.0; files carry the RTP
+//             packets, RFC 4571 framing, so no socket can add its own losses)
+// and scores what a viewer would see: every frame slot shows the newest frame delivered for it
+// or before it (hold last frame; mid-grey before the first), PSNR against the originals.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "jpeg_codec.h"
+#include "loss_model.h"
+#include "swiftlet/ground/concealment.h"
+
+namespace swiftlet::videobench {
+
+struct Sequence {
+  std::string name;
+  std::vector<std::vector<std::uint8_t>> jpegs;
+  std::vector<jpeg::Image> originals;  // ground truth (lossless renders, or the JPEGs' decode)
+};
+
+// The synthetic panning sequence (sim::render_panning_frame), encoded like the OV5640.
+Sequence synthetic_sequence(int frames, int quality);
+// Every *.jpg / *.jpeg in `dir`, in name order; the originals are their own decodes. Throws
+// std::runtime_error on an empty folder or an undecodable file.
+Sequence load_sequence(const std::string& dir);
+
+double psnr_rgb(const jpeg::Image& a, const jpeg::Image& b);
+
+struct Result {
+  std::string receiver;        // e.g. "swiftlet motion", "gstreamer rtpjpegdepay"
+  std::string loss;            // LossModel::label()
+  std::size_t slots = 0;
+  std::size_t frames_shown = 0;  // distinct frames displayed
+  std::size_t frames_exact = 0;  // shown with nothing concealed
+  double display_psnr = 0.0;     // mean over slots, hold-last
+  double worst_psnr = 0.0;
+  double concealed_percent = 0.0;
+  std::size_t packets = 0, packets_delivered = 0;
+  double airtime_overhead = 0.0;  // bytes sent / JPEG bytes - 1
+  double frames_per_second = 0.0; // receiver throughput, one core, median of the repeats
+  double latency_p50_ms = 0.0;    // receive-to-display, Swiftlet only
+};
+
+struct SwiftletOptions {
+  ground::Concealment concealment = ground::Concealment::kMotion;
+  bool resync_points = true;  // false: decode to the first gap only (the ablation)
+  std::uint8_t parity_chunks = 0;
+  int repeats = 3;
+};
+
+Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOptions& options);
+
+struct GstreamerOptions {
+  std::string work_dir;   // scratch files (JPEGs, RTP streams, delivered frames)
+  int repeats = 3;
+  bool measure_throughput = true;
+};
+// Throws std::runtime_error when gst-launch-1.0 or a needed plugin is missing.
+Result run_gstreamer(const Sequence& seq, const LossModel& loss, const GstreamerOptions& options);
+bool gstreamer_available();
+
+}  // namespace swiftlet::videobench
