@@ -49,12 +49,24 @@ struct Planes {
 };
 
 // Sum of absolute luma differences between the current MCU at (x0, y0) and the previous
-// frame displaced by (dx, dy), over every `step`-th pixel.
-int block_sad(const Planes& p, int x0, int y0, int bw, int bh, int dx, int dy, int step) {
+// frame displaced by (dx, dy), over every `step`-th pixel; stops early once past `limit`.
+int block_sad(const Planes& p, int x0, int y0, int bw, int bh, int dx, int dy, int step,
+              int limit = 1 << 30) {
   int sad = 0;
-  for (int y = 0; y < bh; y += step)
-    for (int x = 0; x < bw; x += step)
-      sad += std::abs(p.at(p.cur, x0 + x, y0 + y) - p.at(p.prev, x0 + x + dx, y0 + y + dy));
+  const bool inside = x0 + dx >= 0 && y0 + dy >= 0 && x0 + dx + bw <= p.w && y0 + dy + bh <= p.h &&
+                      x0 + bw <= p.w && y0 + bh <= p.h;
+  if (!inside) {
+    for (int y = 0; y < bh; y += step)
+      for (int x = 0; x < bw; x += step)
+        sad += std::abs(p.at(p.cur, x0 + x, y0 + y) - p.at(p.prev, x0 + x + dx, y0 + y + dy));
+    return sad;
+  }
+  const auto w = static_cast<std::size_t>(p.w);
+  for (int y = 0; y < bh && sad <= limit; y += step) {
+    const std::uint8_t* c = p.cur.data() + static_cast<std::size_t>(y0 + y) * w + static_cast<std::size_t>(x0);
+    const std::uint8_t* q = p.prev.data() + static_cast<std::size_t>(y0 + y + dy) * w + static_cast<std::size_t>(x0 + dx);
+    for (int x = 0; x < bw; x += step) sad += std::abs(int{c[x]} - int{q[x]});
+  }
   return sad;
 }
 
@@ -64,7 +76,7 @@ MotionVector search(const Planes& p, int x0, int y0, int bw, int bh, MotionVecto
   int best_cost = block_sad(p, x0, y0, bw, bh, centre.dx, centre.dy, pixel_step);
   for (int dy = centre.dy - ry; dy <= centre.dy + ry; dy += step) {
     for (int dx = centre.dx - rx; dx <= centre.dx + rx; dx += step) {
-      const int cost = block_sad(p, x0, y0, bw, bh, dx, dy, pixel_step);
+      const int cost = block_sad(p, x0, y0, bw, bh, dx, dy, pixel_step, best_cost);
       if (cost < best_cost) {
         best_cost = cost;
         best = {dx, dy};
@@ -123,25 +135,36 @@ void Concealer::fill_paper(DecodedFrame& f) const {
   const jpeg::Image src = im;
   constexpr int kMargin = 4;
   constexpr int kTaps[5] = {1, 4, 6, 4, 1};
-  auto px = [&](int x, int y, int c) {
-    x = std::clamp(x, 0, im.width - 1);
-    y = std::clamp(y, 0, im.height - 1);
-    return static_cast<int>(src.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 3 + static_cast<std::size_t>(c)]);
+  const int w = im.width, h = im.height;
+  auto index = [w](int x, int y, int c) {
+    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3 +
+           static_cast<std::size_t>(c);
   };
+  std::vector<int> rows;  // the horizontal pass over the region plus 2 rows each side
   for (std::uint32_t m = 0; m < f.mcu_count(); ++m) {
     if (f.mcu_ok[m]) continue;
-    const int x0 = static_cast<int>(m % f.mcus_x) * bw, y0 = static_cast<int>(m / f.mcus_x) * bh;
-    for (int y = std::max(0, y0 - kMargin); y < std::min(im.height, y0 + bh + kMargin); ++y) {
-      for (int x = std::max(0, x0 - kMargin); x < std::min(im.width, x0 + bw + kMargin); ++x) {
+    const int x0 = std::max(0, static_cast<int>(m % f.mcus_x) * bw - kMargin);
+    const int x1 = std::min(w, static_cast<int>(m % f.mcus_x) * bw + bw + kMargin);
+    const int y0 = std::max(0, static_cast<int>(m / f.mcus_x) * bh - kMargin);
+    const int y1 = std::min(h, static_cast<int>(m / f.mcus_x) * bh + bh + kMargin);
+    const int rw = x1 - x0, rh = y1 - y0 + 4;
+    rows.assign(static_cast<std::size_t>(rw * rh * 3), 0);
+    for (int j = 0; j < rh; ++j) {
+      const int y = std::clamp(y0 - 2 + j, 0, h - 1);
+      for (int i = 0; i < rw; ++i)
         for (int c = 0; c < 3; ++c) {
           int sum = 0;
-          for (int j = 0; j < 5; ++j)
-            for (int i = 0; i < 5; ++i) sum += kTaps[j] * kTaps[i] * px(x + i - 2, y + j - 2, c);
-          im.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 3 + static_cast<std::size_t>(c)] =
-              static_cast<std::uint8_t>((sum + 128) / 256);
+          for (int t = 0; t < 5; ++t) sum += kTaps[t] * src.rgb[index(std::clamp(x0 + i + t - 2, 0, w - 1), y, c)];
+          rows[static_cast<std::size_t>((j * rw + i) * 3 + c)] = sum;
         }
-      }
     }
+    for (int j = 0; j < y1 - y0; ++j)
+      for (int i = 0; i < rw; ++i)
+        for (int c = 0; c < 3; ++c) {
+          int sum = 0;
+          for (int t = 0; t < 5; ++t) sum += kTaps[t] * rows[static_cast<std::size_t>(((j + t) * rw + i) * 3 + c)];
+          im.rgb[index(x0 + i, y0 + j, c)] = static_cast<std::uint8_t>((sum + 128) / 256);
+        }
   }
 }
 
@@ -168,8 +191,10 @@ void Concealer::fill_motion(DecodedFrame& f, const jpeg::Image& previous) {
   // frame's vector), then the component-wise median, robust to moving objects.
   std::vector<int> xs, ys;
   constexpr int kRangeX = 24, kRangeY = 16;
-  for (int my = 1; my < f.mcus_y; my += 3) {
-    for (int mx = 1; mx < f.mcus_x; mx += 3) {
+  constexpr int kGrid = 8;  // an 8 x 8 grid of candidate MCUs: enough for a robust median
+  const int step_x = std::max(1, f.mcus_x / kGrid), step_y = std::max(1, f.mcus_y / kGrid);
+  for (int my = step_y / 2; my < f.mcus_y; my += step_y) {
+    for (int mx = step_x / 2; mx < f.mcus_x; mx += step_x) {
       const std::uint32_t m = static_cast<std::uint32_t>(my) * f.mcus_x + static_cast<std::uint32_t>(mx);
       if (!f.mcu_ok[m]) continue;
       const int x0 = origin_x(m), y0 = origin_y(m);

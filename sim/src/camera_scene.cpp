@@ -172,8 +172,9 @@ void ground_colour(float x, float y, float distance, float rgb[3]) {
   rgb[0] = 60.0f + field + 60.0f * n;
   rgb[1] = 100.0f + field + 70.0f * n;
   rgb[2] = 40.0f + 40.0f * n;
-  if (std::fabs(y) < 3.0f && x > -20.0f && x < 200.0f) {  // runway with centre dashes
-    const bool dash = std::fabs(y) < 0.25f && std::fmod(std::fabs(x), 6.0f) < 3.0f;
+  const float ry = y - 6.0f;  // a runway to the right of the take-off point, with centre dashes
+  if (std::fabs(ry) < 3.0f && x > -20.0f && x < 200.0f) {
+    const bool dash = std::fabs(ry) < 0.25f && std::fmod(std::fabs(x), 6.0f) < 3.0f;
     const float v = dash ? 235.0f : 70.0f + 25.0f * n;
     rgb[0] = rgb[1] = rgb[2] = v;
   }
@@ -187,7 +188,9 @@ void SceneRenderer::render(const Vec3& position_ned, const Quaternion& attitude,
   const float focal = 0.5f * static_cast<float>(width) / std::tan(0.5f * mount_.horizontal_fov_rad);
   const float ct = std::cos(mount_.pitch_up_rad), st = std::sin(mount_.pitch_up_rad);
   const float cx = 0.5f * static_cast<float>(width), cy = 0.5f * static_cast<float>(height);
-  const Vec3 p = position_ned;
+  // The lens sits a few centimetres above the body's origin, so a landed drone still sees the
+  // ground in front of it.
+  const Vec3 p{position_ned.x, position_ned.y, std::min(position_ned.z - 0.06f, -0.03f)};
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
       // Camera ray (forward, right, down), tilted about the body's y axis, then to NED.

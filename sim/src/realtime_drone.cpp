@@ -91,8 +91,22 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   std::vector<std::uint8_t> load(1000, 0x55);
   double load_credit = 0.0;
 
+  SimCamera camera(o.camera_settings);
+  video::VideoStreamerSettings vs;
+  vs.chunker = o.chunker;
+  vs.destination = o.video_to;
+  video::VideoStreamer streamer(camera, udp, vs);
+  if (o.camera) camera.start([&] { return static_cast<std::uint32_t>(now_us()); });
+
   auto comms_step = [&] {
-    drone_link.poll(now_us(), sim.model().battery_voltage());
+    const std::uint64_t now = now_us();
+    drone_link.poll(now, sim.model().battery_voltage());
+    if (o.camera) {
+      if (!o.video_to.valid() && drone_link.peer().valid()) {
+        streamer.set_destination({drone_link.peer().ipv4, video::kDefaultVideoPort});
+      }
+      streamer.poll(static_cast<std::uint32_t>(now));
+    }
     if (o.comms_load_bytes_per_s > 0.0 && drone_link.peer().valid()) {
       load_credit += o.comms_load_bytes_per_s * 1e-3;  // called about every millisecond
       while (load_credit >= static_cast<double>(load.size())) {
@@ -110,6 +124,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     }
     last_tick = start;
     sim.tick();
+    if (o.camera) camera.pose_input().write({sim.model().state().position, sim.model().state().attitude});
     link::serve_parameters(requests, replies, sim.controller().parameters());
     if (o.on_tick) o.on_tick(sim.controller().telemetry().command_sequence, monotonic_ns());
     if (o.observe) o.observe(sim);
@@ -158,6 +173,9 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   summary.jitter_p99_us = nearest_rank(jitter, 0.99);
   summary.jitter_max_us = jitter.empty() ? 0 : *std::max_element(jitter.begin(), jitter.end());
   summary.link = drone_link.stats();
+  camera.stop();
+  summary.video = streamer.stats();
+  summary.camera = camera.stats();
   if (o.keep_jitter_series) summary.jitter_series = std::move(jitter);
   return summary;
 }

@@ -10,6 +10,7 @@ add_executable(swiftlet
   params_command.cpp
   sim_commands.cpp
   video_bench_command.cpp
+  video_commands.cpp
 )
 target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground swiftlet_video_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
@@ -43,6 +44,15 @@ if(SWIFTLET_BUILD_TESTS)
   add_test(NAME link.loopback_end_to_end
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/link_loopback.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(link.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
+  add_test(NAME video.loopback_end_to_end
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/video_loopback.sh $<TARGET_FILE:swiftlet>)
+  set_tests_properties(video.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
+  add_test(NAME cli.bench_video_json
+           COMMAND swiftlet bench video --frames 8 --seeds 1 --loss 0,10 --json --work bench_video_work)
+  set_tests_properties(cli.bench_video_json PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+    "\"receiver\":\"swiftlet motion\"")
+  add_test(NAME cli.bench_video_bad_input COMMAND swiftlet bench video --input ${CMAKE_SOURCE_DIR}/docs --no-gstreamer)
+  set_tests_properties(cli.bench_video_bad_input PROPERTIES WILL_FAIL ON)
   # docs/parameters.md is generated from the table; fail when it is stale.
   add_test(NAME docs.parameters_current
            COMMAND sh -c "$<TARGET_FILE:swiftlet> params --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/parameters.md -")

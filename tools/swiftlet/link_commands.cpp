@@ -47,6 +47,11 @@ struct SimOptions {
   std::uint64_t seed = 1;
   float rate_hz = 0.0f;  // 0: the vehicle's ctl.rate_hz (400 by default)
   bool json = false;
+  bool camera = true;
+  std::string video_to;
+  int video_quality = 50;
+  int video_parity = 0;
+  float video_fps = 25.0f;
 };
 
 void run_sim(const SimOptions& o) {
@@ -60,6 +65,13 @@ void run_sim(const SimOptions& o) {
   r.sim.seed = o.seed;
   r.sim.mount = o.mount == "rig" ? sim::Mount::kRig : sim::Mount::kFree;
   r.comms_load_bytes_per_s = o.load;
+  r.camera = o.camera;
+  r.camera_settings.quality = o.video_quality;
+  r.camera_settings.fps = o.video_fps;
+  r.chunker.parity_chunks = static_cast<std::uint8_t>(o.video_parity);
+  if (!o.video_to.empty() && !ports::parse_endpoint(o.video_to, video::kDefaultVideoPort, r.video_to)) {
+    fail_with("bad --video-to '" + o.video_to + "'");
+  }
   sim::Vehicle v = sim::load_vehicle(sim::preset_path(o.vehicle));
   if (o.rate_hz > 0.0f) v.parameters["ctl.rate_hz"] = o.rate_hz;
   std::signal(SIGINT, on_signal);
@@ -78,7 +90,12 @@ void run_sim(const SimOptions& o) {
                       {"threads", o.threads},
                       {"received", s.link.received},
                       {"rejected", s.link.rejected},
-                      {"telemetry_sent", s.link.telemetry_sent}};
+                      {"telemetry_sent", s.link.telemetry_sent},
+                      {"video_frames_captured", s.camera.captured},
+                      {"video_frames_sent", s.video.frames_sent},
+                      {"video_frames_dropped", s.video.frames_dropped + s.camera.skipped},
+                      {"video_chunks_sent", s.video.chunks_sent},
+                      {"video_last_frame_bytes", s.camera.last_bytes}};
   if (o.json) {
     std::cout << j.dump() << "\n";
   } else {
@@ -86,6 +103,11 @@ void run_sim(const SimOptions& o) {
                 "accepted, %u rejected, %u telemetry sent\n",
                 s.seconds, s.achieved_rate_hz, s.jitter_p50_us, s.jitter_p99_us, s.jitter_max_us,
                 s.overruns, s.link.received, s.link.rejected, s.link.telemetry_sent);
+    if (o.camera) {
+      std::printf("video: %u frames captured, %u sent (%u chunks), %u dropped; last frame %zu bytes\n",
+                  s.camera.captured, s.video.frames_sent, s.video.chunks_sent,
+                  s.video.frames_dropped + s.camera.skipped, s.camera.last_bytes);
+    }
   }
 }
 
@@ -335,6 +357,11 @@ void add_link_commands(CLI::App& app) {
   sim->add_option("--seed", so->seed, "sensor noise seed");
   sim->add_option("--rate", so->rate_hz, "control loop rate, Hz (default 400)")->check(CLI::Range(100.0f, 2000.0f));
   sim->add_flag("--json", so->json, "print the exit summary as JSON");
+  sim->add_flag("--camera,!--no-camera", so->camera, "render and stream the camera (default on)");
+  sim->add_option("--video-to", so->video_to, "send video here (ip[:port]; default: the ground station's address, port 14651)");
+  sim->add_option("--video-quality", so->video_quality, "JPEG quality of the simulated camera")->check(CLI::Range(5, 95));
+  sim->add_option("--video-parity", so->video_parity, "erasure-code parity chunks per frame")->check(CLI::Range(0, 8));
+  sim->add_option("--video-fps", so->video_fps, "camera frame rate")->check(CLI::Range(1.0f, 60.0f));
   sim->callback(guarded([sim, so] {
     if (sim->get_subcommands().empty()) run_sim(*so);
   }));

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   swiftlet::cli::add_link_commands(app);
   swiftlet::cli::add_link_bench_command(app);
   swiftlet::cli::add_video_bench_command(app);
+  swiftlet::cli::add_video_commands(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -313,7 +313,9 @@ Result run_gstreamer(const Sequence& seq, const LossModel& loss, const Gstreamer
     const fs::path rx6 = dir / "rx6.rtp";
     write_file(rx6, six);
     auto timed = [&](const fs::path& file) {
-      const std::string cmd = pin_prefix() + source + quote(file) + depay + " ! jpegdec ! fakesink sync=false >" +
+      // The seed anchors' receiver: decoded and converted to RGB, the pixels Swiftlet delivers.
+      const std::string cmd = pin_prefix() + source + quote(file) + depay +
+                              " ! jpegdec ! videoconvert ! video/x-raw,format=RGB ! fakesink sync=false >" +
                               quote(dir / "decode.log") + " 2>&1";
       const auto t0 = std::chrono::steady_clock::now();
       if (run(cmd) != 0) throw std::runtime_error("gst-launch (jpegdec) failed: see " + (dir / "decode.log").string());

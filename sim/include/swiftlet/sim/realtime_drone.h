@@ -16,7 +16,9 @@
 
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/drone_link.h"
+#include "swiftlet/sim/sim_camera.h"
 #include "swiftlet/sim/simulation.h"
+#include "swiftlet/video/video_streamer.h"
 
 namespace swiftlet::sim {
 
@@ -31,6 +33,12 @@ struct RealtimeOptions {
   // A synthetic video-like load on the comms side (bytes per second sent to the peer), for the
   // loop-jitter experiment: 25 FPS x 20 KB = 500 000.
   double comms_load_bytes_per_s = 0.0;
+  // The camera: rendered, encoded and streamed as VideoChunks (docs/video.md). The video goes
+  // to `video_to`, or, without a port there, to the link's ground station at its video port.
+  bool camera = false;
+  SimCameraSettings camera_settings;
+  video::ChunkerSettings chunker;
+  hal::Endpoint video_to;
   std::uint32_t spin_us = 500;  // sleep until this long before each deadline, then spin (0: sleep only)
   bool keep_jitter_series = false;  // fill RealtimeSummary::jitter_series (one value per tick)
   // Called on the control thread after every tick with the sequence number of the command the
@@ -48,6 +56,8 @@ struct RealtimeSummary {
   std::uint32_t jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;  // whole run
   std::uint32_t overruns = 0;
   link::DroneLinkStats link;
+  video::VideoStreamerStats video;
+  SimCameraStats camera;
   std::vector<std::uint32_t> jitter_series;  // us, when keep_jitter_series
   std::string error;  // non-empty: it could not start
 };
