@@ -24,6 +24,7 @@ bench: deps
 	@cmake --build --preset release
 	@build-release/bin/core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	@scripts/count-instructions.sh build-release/bin/core_step_probe
+	@scripts/count-video-instructions.sh build-release/bin/video_probe
 
 demo:
 	@echo "make demo needs the network link and the ground station, which are not built yet." >&2

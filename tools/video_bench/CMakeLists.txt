@@ -4,7 +4,14 @@ target_include_directories(swiftlet_video_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(swiftlet_video_bench PUBLIC swiftlet_ground swiftlet_sim swiftlet_sim_realtime)
 swiftlet_host_warnings(swiftlet_video_bench)
 
+# Fixed workloads for instruction counting (scripts/count-video-instructions.sh).
+add_executable(video_probe video_probe.cpp)
+target_link_libraries(video_probe PRIVATE swiftlet_video_bench)
+swiftlet_host_warnings(video_probe)
+
 if(SWIFTLET_BUILD_TESTS)
+  add_test(NAME video.probe_runs COMMAND video_probe chunk-fec2 3)
+  set_tests_properties(video.probe_runs PROPERTIES PASS_REGULAR_EXPRESSION "chunk-fec2 x3 frames")
   find_package(GTest REQUIRED)
   add_executable(video_bench_tests tests/video_bench_test.cpp)
   target_link_libraries(video_bench_tests PRIVATE swiftlet_video_bench GTest::gtest_main)

@@ -52,7 +52,14 @@ bool build_huffman_table(const std::uint8_t counts[16], const std::uint8_t* symb
           const int shift = kHuffmanLookupBits - length;
           const int first = code << shift;
           const auto entry = static_cast<std::uint16_t>((length << 8) | out.symbols[index]);
-          for (int j = 0; j < (1 << shift); ++j) out.lookup[first + j] = entry;
+          const int symbol = out.symbols[index], run = symbol >> 4, magnitude = symbol & 15;
+          const bool valid_ac = magnitude <= 10 && (magnitude != 0 || run == 0 || run == 15);
+          const int advance = magnitude == 0 ? (run == 15 ? 16 : 0) : run + 1;
+          const auto skip = static_cast<std::uint16_t>(valid_ac ? ((length + magnitude) << 8) | advance : 0);
+          for (int j = 0; j < (1 << shift); ++j) {
+            out.lookup[first + j] = entry;
+            out.skip[first + j] = skip;
+          }
         }
       }
       out.max_code[length] = code - 1;

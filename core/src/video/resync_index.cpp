@@ -18,18 +18,24 @@ ResyncIndexResult build_resync_index(const std::uint8_t* frame, std::size_t size
   decoder.seek_to_scan_start();
   std::size_t next_unset = 0;  // chunks before this one already have their point (or none)
   for (;;) {
-    std::int16_t dc_before[kMaxComponents];
     const std::uint32_t mcu = decoder.next_mcu();
-    // The first MCU of a restart interval starts (after its marker) with zero predictors.
-    const bool restarts = header.restart_interval != 0 && mcu % header.restart_interval == 0;
-    for (int c = 0; c < kMaxComponents; ++c) dc_before[c] = restarts ? 0 : decoder.dc_predictors()[c];
+    // The exact start is only worth computing when the MCU may begin in a chunk without a
+    // point yet; before that, the bytes loaded so far bound it from above.
+    const bool may_start_new_chunk = decoder.loaded_until() >= next_unset * chunk_size;
+    std::int16_t dc_before[kMaxComponents] = {};
+    if (may_start_new_chunk) {
+      // The first MCU of a restart interval starts (after its marker) with zero predictors.
+      const bool restarts = header.restart_interval != 0 && mcu % header.restart_interval == 0;
+      for (int c = 0; c < kMaxComponents; ++c) dc_before[c] = restarts ? 0 : decoder.dc_predictors()[c];
+    }
     ScanPosition start;
-    const McuStatus status = decoder.decode_mcu(nullptr, &start);
+    const McuStatus status = decoder.decode_mcu(nullptr, may_start_new_chunk ? &start : nullptr);
     if (status != McuStatus::kOk) {
       result.scan = status;
       break;
     }
     ++result.mcus;
+    if (!may_start_new_chunk) continue;
     const std::size_t chunk = start.byte / chunk_size;
     if (chunk >= next_unset && chunk < point_count) {
       ResyncPoint& p = points[chunk];

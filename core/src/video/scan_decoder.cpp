@@ -18,7 +18,14 @@ inline constexpr int kMaxDc = 2047;
 }  // namespace
 
 ScanDecoder::ScanDecoder(const JpegHeader& header, const std::uint8_t* data, std::size_t end)
-    : header_(header), data_(data), end_(end) {}
+    : header_(header), data_(data), end_(end) {
+  for (int b = 0; b < header.blocks_per_mcu; ++b) {
+    const JpegComponent& c = header.components[header.block_component[b]];
+    block_component_[b] = header.block_component[b];
+    block_dc_[b] = &header.dc[c.dc_table];
+    block_ac_[b] = &header.ac[c.ac_table];
+  }
+}
 
 void ScanDecoder::seek(ScanPosition start, std::uint32_t mcu, const std::int16_t* dc_predictors) {
   next_byte_ = start.byte;
@@ -27,6 +34,7 @@ void ScanDecoder::seek(ScanPosition start, std::uint32_t mcu, const std::int16_t
   padded_bits_ = 0;
   at_marker_ = false;
   loaded_ = 0;
+  runs_ = 0;
   mcu_ = mcu;
   skip_restart_ = true;
   for (int c = 0; c < kMaxComponents; ++c) dc_[c] = dc_predictors ? dc_predictors[c] : 0;
@@ -36,8 +44,24 @@ void ScanDecoder::seek(ScanPosition start, std::uint32_t mcu, const std::int16_t
 
 void ScanDecoder::fill() {
   while (bits_ <= 56) {
+    // Fast path: the next bytes are plain data (no 0xFF, so no stuffing and no marker): take as
+    // many as fit at once.
+    const int room = (64 - bits_) >> 3;
+    if (!at_marker_ && next_byte_ + static_cast<std::size_t>(room) <= end_) {
+      const std::uint8_t* p = data_ + next_byte_;
+      int n = 0;
+      while (n < room && p[n] != 0xFF) ++n;
+      if (n > 0) {
+        add_run(static_cast<std::uint32_t>(next_byte_));
+        for (int i = 0; i < n; ++i) acc_ = (acc_ << 8) | p[i];
+        bits_ += 8 * n;
+        loaded_ += static_cast<std::uint32_t>(n);
+        next_byte_ += static_cast<std::size_t>(n);
+        continue;
+      }
+    }
     std::uint32_t byte = 0;
-    std::uint32_t raw = static_cast<std::uint32_t>(next_byte_);
+    const auto raw = static_cast<std::uint32_t>(next_byte_);
     bool real = false;
     if (!at_marker_ && next_byte_ < end_) {
       const std::uint8_t b = data_[next_byte_];
@@ -57,7 +81,7 @@ void ScanDecoder::fill() {
     acc_ = (acc_ << 8) | byte;
     bits_ += 8;
     if (!real) padded_bits_ += 8;
-    raw_offset_[loaded_ & 7] = raw;
+    add_run(raw);  // a run of one: a stuffed 0xFF (two raw bytes) or padding
     ++loaded_;
   }
 }
@@ -65,7 +89,9 @@ void ScanDecoder::fill() {
 ScanPosition ScanDecoder::position() const {
   const std::uint32_t consumed = loaded_ * 8u - static_cast<std::uint32_t>(bits_);
   const std::uint32_t index = consumed / 8u;
-  return {raw_offset_[index & 7], static_cast<std::uint8_t>(consumed % 8u)};
+  std::uint32_t r = runs_ - 1;  // the newest run that starts at or before the byte
+  while (run_first_[r & 7] > index) --r;
+  return {run_raw_[r & 7] + (index - run_first_[r & 7]), static_cast<std::uint8_t>(consumed % 8u)};
 }
 
 int ScanDecoder::decode_symbol(const HuffmanTable& t) {
@@ -115,12 +141,20 @@ McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start)
   if (start) *start = position();
 
   for (int b = 0; b < header_.blocks_per_mcu; ++b) {
-    const int c = header_.block_component[b];
-    const JpegComponent& component = header_.components[c];
+    const int c = block_component_[b];
     std::int16_t* out = blocks ? blocks[b] : nullptr;
     if (out) std::memset(out, 0, sizeof(CoefficientBlock));
 
-    const int dc_size = decode_symbol(header_.dc[component.dc_table]);
+    const HuffmanTable& dc_table = *block_dc_[b];
+    if (bits_ < 27) refill();  // a code (<= 16 bits) and its magnitude (<= 11 bits)
+    int dc_size;
+    const std::uint16_t entry = dc_table.lookup[peek(kHuffmanLookupBits)];
+    if (entry != 0) {  // the common short code, without a call
+      consume(entry >> 8);
+      dc_size = entry & 0xFF;
+    } else {
+      dc_size = decode_symbol(dc_table);
+    }
     if (dc_size < 0 || dc_size > 11) return McuStatus::kCorrupt;
     int dc = dc_[c];
     if (dc_size > 0) {
@@ -131,8 +165,25 @@ McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start)
     dc_[c] = static_cast<std::int16_t>(dc);
     if (out) out[0] = static_cast<std::int16_t>(dc);
 
-    const HuffmanTable& ac = header_.ac[component.ac_table];
-    for (int k = 1; k < 64;) {
+    const HuffmanTable& ac = *block_ac_[b];
+    int k = 1;
+    if (!out) {
+      // Values not wanted: one table look-up skips the code and its magnitude bits together.
+      while (k < 64) {
+        if (bits_ < 19) refill();  // a short code (<= 9 bits) and its magnitude (<= 10 bits)
+        const std::uint16_t e = ac.skip[peek(kHuffmanLookupBits)];
+        if (e == 0) break;  // a long code: the general loop below takes it from here
+        consume(e >> 8);
+        const int advance = e & 0xFF;
+        if (advance == 0) {
+          k = 64;  // end of block
+          break;
+        }
+        k += advance;
+        if (advance != 16 && k > 64) return McuStatus::kCorrupt;
+      }
+    }
+    while (k < 64) {
       const int rs = decode_symbol(ac);
       if (rs < 0) return McuStatus::kCorrupt;
       const int run = rs >> 4, size = rs & 15;
@@ -147,8 +198,10 @@ McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start)
       consume(size);
       ++k;
     }
-    if (real_bits_exhausted()) return McuStatus::kEndOfData;
   }
+  // Checked once per MCU: padding bits decode as valid codes, so an MCU that ran into them is
+  // incomplete whichever block did.
+  if (real_bits_exhausted()) return McuStatus::kEndOfData;
   ++mcu_;
   return McuStatus::kOk;
 }

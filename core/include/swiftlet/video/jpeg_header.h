@@ -34,6 +34,10 @@ struct HuffmanTable {
   std::int32_t value_offset[17] = {};  // symbols index = code + value_offset[length]
   // lookup[next 9 bits] = length << 8 | symbol, 0 when the code is longer than 9 bits.
   std::uint16_t lookup[1 << kHuffmanLookupBits] = {};
+  // For skipping AC coefficients without their values (the scanner): skip[next 9 bits] =
+  // (code length + magnitude bits) << 8 | zig-zag advance (run + 1; 16 for ZRL; 0 for end of
+  // block); 0 when the code is longer than 9 bits or its symbol is invalid for baseline AC.
+  std::uint16_t skip[1 << kHuffmanLookupBits] = {};
 };
 
 struct JpegComponent {

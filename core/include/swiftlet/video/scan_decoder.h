@@ -45,9 +45,30 @@ class ScanDecoder {
   std::uint32_t next_mcu() const { return mcu_; }
   const std::int16_t* dc_predictors() const { return dc_; }
   ScanPosition position() const;
+  // An upper bound of position().byte, free to read (the raw bytes loaded so far).
+  std::size_t loaded_until() const { return next_byte_; }
 
  private:
   void fill();
+  // Tops up the accumulator: four plain bytes in one step when they hold no 0xFF (no stuffing,
+  // no marker: the common case), else fill()'s byte-by-byte rules. Called with bits_ < 32.
+  void refill() {
+    if (!at_marker_ && next_byte_ + 4 <= end_) {
+      const std::uint8_t* p = data_ + next_byte_;
+      const std::uint32_t w = (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) |
+                              (std::uint32_t{p[2]} << 8) | p[3];
+      const std::uint32_t x = ~w;  // a zero byte in x is an 0xFF in w
+      if (((x - 0x01010101u) & ~x & 0x80808080u) == 0) {
+        add_run(static_cast<std::uint32_t>(next_byte_));
+        acc_ = (acc_ << 32) | w;
+        bits_ += 32;
+        loaded_ += 4;
+        next_byte_ += 4;
+        return;
+      }
+    }
+    fill();
+  }
   void consume(int n) { bits_ -= n; }
   std::uint32_t peek(int n) const {
     return static_cast<std::uint32_t>(acc_ >> (bits_ - n)) & ((1u << n) - 1u);
@@ -57,6 +78,10 @@ class ScanDecoder {
   McuStatus process_restart();
 
   const JpegHeader& header_;
+  // Per block of the MCU, resolved once: its component and Huffman tables.
+  std::uint8_t block_component_[kMaxBlocksPerMcu] = {};
+  const HuffmanTable* block_dc_[kMaxBlocksPerMcu] = {};
+  const HuffmanTable* block_ac_[kMaxBlocksPerMcu] = {};
   const std::uint8_t* data_;
   std::size_t end_;
 
@@ -66,7 +91,17 @@ class ScanDecoder {
   int padded_bits_ = 0;        // zero bits appended past the data or a marker
   bool at_marker_ = false;     // loading stopped at a marker (next_byte_ points at its 0xFF)
   std::uint32_t loaded_ = 0;   // bytes loaded, padding included
-  std::uint32_t raw_offset_[8] = {};  // raw offsets of the last 8 loaded bytes
+  // Where the loaded bytes came from, as runs of consecutive raw bytes: run i starts at loaded
+  // byte run_first_[i] and raw offset run_raw_[i]. The accumulator holds at most 8 bytes, so the
+  // last 8 runs always cover it (position() is needed once per MCU, the loads per byte).
+  std::uint32_t run_first_[8] = {};
+  std::uint32_t run_raw_[8] = {};
+  std::uint32_t runs_ = 0;
+  void add_run(std::uint32_t raw) {
+    run_first_[runs_ & 7] = loaded_;
+    run_raw_[runs_ & 7] = raw;
+    ++runs_;
+  }
 
   std::uint32_t mcu_ = 0;
   bool skip_restart_ = false;  // the MCU we seeked to was recorded after its restart marker
