@@ -10,13 +10,9 @@ command -v valgrind >/dev/null || { echo "error: valgrind not installed (scripts
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
-count() {  # mode -> instructions per call
-  valgrind --tool=callgrind --toggle-collect='swiftlet::bench::measure_*' \
-    --callgrind-out-file="$out/$1.out" "$probe" "$1" "$n" >/dev/null 2>&1
-  local total
-  total=$(awk '/^(summary|totals):/ {print $2; exit}' "$out/$1.out")
-  awk -v t="$total" -v n="$n" 'BEGIN { printf "%.0f", t / n }'
-}
+# shellcheck source=callgrind-count.sh
+. "$(dirname "$0")/callgrind-count.sh"
+count() { callgrind_per_call "$probe" 'swiftlet::bench::measure_*' "$1" "$n" "$out"; }
 
 echo "instructions per call (callgrind, x86-64 host, $n calls each):"
 step=$(count step)

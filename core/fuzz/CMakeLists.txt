@@ -6,46 +6,50 @@ if(NOT SWIFTLET_CLANGXX)
   return()
 endif()
 
-set(_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link_decoders.cpp
-          ${CMAKE_SOURCE_DIR}/core/src/link/protocol.cpp
-          ${CMAKE_SOURCE_DIR}/core/src/link/authenticator.cpp)
-set(_out ${CMAKE_BINARY_DIR}/bin/fuzz_link_decoders)
-add_custom_command(OUTPUT ${_out}
-  COMMAND ${SWIFTLET_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=all -I${CMAKE_SOURCE_DIR}/core/include ${_srcs} -o ${_out}
-  DEPENDS ${_srcs}
-  COMMENT "libFuzzer target for the link decoders"
-  VERBATIM)
+# swiftlet_fuzz_target(NAME SOURCES ... [INCLUDES dirs...] [LIBS flags...]): one libFuzzer
+# binary in bin/, with ASan and UBSan, any finding fatal.
+function(swiftlet_fuzz_target name)
+  cmake_parse_arguments(F "" "" "SOURCES;INCLUDES;LIBS" ${ARGN})
+  set(out ${CMAKE_BINARY_DIR}/bin/${name})
+  set(includes -I${CMAKE_SOURCE_DIR}/core/include)
+  foreach(dir ${F_INCLUDES})
+    list(APPEND includes -I${dir})
+  endforeach()
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${SWIFTLET_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
+            -fno-sanitize-recover=all ${includes} ${F_SOURCES} ${F_LIBS} -o ${out}
+    DEPENDS ${F_SOURCES}
+    COMMENT "libFuzzer target ${name}"
+    VERBATIM)
+  set(${name}_binary ${out} PARENT_SCOPE)
+endfunction()
+
+swiftlet_fuzz_target(fuzz_link_decoders SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link_decoders.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/link/protocol.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/link/authenticator.cpp)
+set(_out ${fuzz_link_decoders_binary})
 
 # The video path: the drone's JPEG scanner (portable core) and the ground's receiver (with
 # libjpeg-turbo, which is not instrumented).
 file(GLOB _video_core ${CMAKE_SOURCE_DIR}/core/src/video/*.cpp)
-set(_scanner_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_jpeg_scanner.cpp
-                  ${CMAKE_SOURCE_DIR}/core/src/video/jpeg_header.cpp
-                  ${CMAKE_SOURCE_DIR}/core/src/video/resync_index.cpp
-                  ${CMAKE_SOURCE_DIR}/core/src/video/scan_decoder.cpp)
-set(_scanner_out ${CMAKE_BINARY_DIR}/bin/fuzz_jpeg_scanner)
-add_custom_command(OUTPUT ${_scanner_out}
-  COMMAND ${SWIFTLET_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=all -I${CMAKE_SOURCE_DIR}/core/include ${_scanner_srcs} -o ${_scanner_out}
-  DEPENDS ${_scanner_srcs}
-  COMMENT "libFuzzer target for the JPEG scanner"
-  VERBATIM)
-set(_receiver_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_video_receiver.cpp ${_video_core}
-                   ${CMAKE_SOURCE_DIR}/core/src/link/protocol.cpp
-                   ${CMAKE_SOURCE_DIR}/ground/src/frame_reassembler.cpp
-                   ${CMAKE_SOURCE_DIR}/ground/src/frame_decoder.cpp
-                   ${CMAKE_SOURCE_DIR}/ground/src/concealment.cpp
-                   ${CMAKE_SOURCE_DIR}/ground/src/video_receiver.cpp
-                   ${CMAKE_SOURCE_DIR}/ports/libjpeg/jpeg_codec.cpp)
-set(_receiver_out ${CMAKE_BINARY_DIR}/bin/fuzz_video_receiver)
-add_custom_command(OUTPUT ${_receiver_out}
-  COMMAND ${SWIFTLET_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=all -I${CMAKE_SOURCE_DIR}/core/include -I${CMAKE_SOURCE_DIR}/ground/include
-          -I${CMAKE_SOURCE_DIR}/ports/libjpeg ${_receiver_srcs} -ljpeg -o ${_receiver_out}
-  DEPENDS ${_receiver_srcs}
-  COMMENT "libFuzzer target for the video receiver"
-  VERBATIM)
+swiftlet_fuzz_target(fuzz_jpeg_scanner SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_jpeg_scanner.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/video/jpeg_header.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/video/resync_index.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/video/scan_decoder.cpp)
+set(_scanner_out ${fuzz_jpeg_scanner_binary})
+swiftlet_fuzz_target(fuzz_video_receiver
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_video_receiver.cpp ${_video_core}
+          ${CMAKE_SOURCE_DIR}/core/src/link/protocol.cpp
+          ${CMAKE_SOURCE_DIR}/ground/src/frame_reassembler.cpp
+          ${CMAKE_SOURCE_DIR}/ground/src/frame_decoder.cpp
+          ${CMAKE_SOURCE_DIR}/ground/src/concealment.cpp
+          ${CMAKE_SOURCE_DIR}/ground/src/video_receiver.cpp
+          ${CMAKE_SOURCE_DIR}/ports/libjpeg/jpeg_codec.cpp
+  INCLUDES ${CMAKE_SOURCE_DIR}/ground/include ${CMAKE_SOURCE_DIR}/ports/libjpeg
+  LIBS -ljpeg)
+set(_receiver_out ${fuzz_video_receiver_binary})
 add_custom_target(fuzz_targets ALL DEPENDS ${_out} ${_scanner_out} ${_receiver_out})
 
 if(SWIFTLET_BUILD_TESTS)

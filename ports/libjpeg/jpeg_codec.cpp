@@ -28,6 +28,23 @@ void set_error(std::string* error, const char* message) {
   if (error) *error = message;
 }
 
+// A decompressor reporting through ErrorManager. The setjmp stays in each caller: the jump
+// must land in a frame that is still live.
+struct Decompressor {
+  jpeg_decompress_struct d{};
+  ErrorManager err{};
+  Decompressor() {
+    d.err = jpeg_std_error(&err.base);
+    err.base.error_exit = on_error;
+    err.base.emit_message = on_message;
+  }
+  void open(const std::uint8_t* data, std::size_t size) {
+    jpeg_create_decompress(&d);
+    jpeg_mem_src(&d, data, static_cast<unsigned long>(size));
+    jpeg_read_header(&d, TRUE);
+  }
+};
+
 }  // namespace
 
 std::vector<std::uint8_t> encode(const Image& image, const EncodeOptions& options) {
@@ -75,19 +92,14 @@ std::vector<std::uint8_t> encode(const Image& image, const EncodeOptions& option
 }
 
 bool decode(const std::uint8_t* data, std::size_t size, Image& out, std::string* error) {
-  jpeg_decompress_struct d{};
-  ErrorManager err{};
-  d.err = jpeg_std_error(&err.base);
-  err.base.error_exit = on_error;
-  err.base.emit_message = on_message;
-  if (setjmp(err.jump)) {
-    set_error(error, err.message);
+  Decompressor x;
+  jpeg_decompress_struct& d = x.d;
+  if (setjmp(x.err.jump)) {
+    set_error(error, x.err.message);
     jpeg_destroy_decompress(&d);
     return false;
   }
-  jpeg_create_decompress(&d);
-  jpeg_mem_src(&d, data, static_cast<unsigned long>(size));
-  jpeg_read_header(&d, TRUE);
+  x.open(data, size);
   d.out_color_space = JCS_RGB;
   d.dct_method = JDCT_ISLOW;
   jpeg_start_decompress(&d);
@@ -115,29 +127,26 @@ void allocate_planes(const video::JpegHeader& header, CoefficientPlanes& planes)
 
 bool read_coefficients(const std::uint8_t* data, std::size_t size, CoefficientPlanes& out,
                        std::string* error) {
-  jpeg_decompress_struct d{};
-  ErrorManager err{};
-  d.err = jpeg_std_error(&err.base);
-  err.base.error_exit = on_error;
-  err.base.emit_message = on_message;
-  if (setjmp(err.jump)) {
-    set_error(error, err.message);
+  Decompressor x;
+  jpeg_decompress_struct& d = x.d;
+  if (setjmp(x.err.jump)) {
+    set_error(error, x.err.message);
     jpeg_destroy_decompress(&d);
     return false;
   }
-  jpeg_create_decompress(&d);
-  jpeg_mem_src(&d, data, static_cast<unsigned long>(size));
-  jpeg_read_header(&d, TRUE);
+  x.open(data, size);
   jvirt_barray_ptr* arrays = jpeg_read_coefficients(&d);
   out.components = d.num_components;
   for (int c = 0; c < d.num_components && c < video::kMaxComponents; ++c) {
     const jpeg_component_info& info = d.comp_info[c];
-    // Whole MCUs, like the scan (libjpeg's arrays are padded to the sampling factors).
-    out.blocks_w[c] = static_cast<int>(d.MCUs_per_row) * (d.comps_in_scan == 1 ? 1 : info.h_samp_factor);
-    out.blocks_h[c] = static_cast<int>(d.total_iMCU_rows) * (d.comps_in_scan == 1 ? 1 : info.v_samp_factor);
+    // Whole MCUs, like the scan (libjpeg's arrays are padded to the sampling factors); a
+    // single-component scan has one block per MCU.
     if (d.comps_in_scan == 1) {
       out.blocks_w[c] = static_cast<int>(info.width_in_blocks);
       out.blocks_h[c] = static_cast<int>(info.height_in_blocks);
+    } else {
+      out.blocks_w[c] = static_cast<int>(d.MCUs_per_row) * info.h_samp_factor;
+      out.blocks_h[c] = static_cast<int>(d.total_iMCU_rows) * info.v_samp_factor;
     }
     out.plane[c].assign(out.blocks(c) * 64, 0);
     for (int by = 0; by < out.blocks_h[c]; ++by) {
