@@ -5,6 +5,7 @@ add_library(swiftlet_ground STATIC
   src/frame_decoder.cpp
   src/frame_reassembler.cpp
   src/ground_link.cpp
+  src/static_files.cpp
   src/video_receiver.cpp
 )
 target_include_directories(swiftlet_ground PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -15,6 +16,7 @@ if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(ground_tests
     tests/ground_link_test.cpp
+    tests/static_files_test.cpp
     tests/jpeg_scan_test.cpp
     tests/video_chunk_test.cpp
     tests/video_receiver_test.cpp
