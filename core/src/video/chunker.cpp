@@ -27,9 +27,10 @@ bool VideoChunker::begin_frame(const std::uint8_t* frame, std::size_t size, std:
   k_ = static_cast<std::uint16_t>(k);
   total_ = static_cast<std::uint16_t>(k + settings_.parity_chunks);
 
-  index_ = build_resync_index(frame, size, l, header_, points_, k);
-  const bool indexed = settings_.resync_points && index_.header == JpegError::kOk &&
-                       header_.scan_offset < size && header_.scan_offset <= 0xFFFF;
+  index_ = settings_.resync_points ? build_resync_index(frame, size, l, header_, points_, k)
+                                   : ResyncIndexResult{JpegError::kUnsupported, McuStatus::kEndOfScan, 0};
+  const bool indexed = index_.header == JpegError::kOk && header_.scan_offset < size &&
+                       header_.scan_offset <= 0xFFFF;
   if (!indexed || !index_.ok()) ++stats_.unindexed;
   // A frame whose scan fails part-way keeps the points found before the failure: the receiver
   // can still place those chunks.
