@@ -27,9 +27,11 @@ bench: deps
 	@scripts/count-video-instructions.sh build-release/bin/video_probe
 
 demo:
-	@echo "make demo needs the network link and the ground station, which are not built yet." >&2
-	@echo "The flight core and the lockstep simulator are ready: make test, then e.g." >&2
-	@echo "  build/bin/swiftlet experiment agitation --mount rig" >&2
+	@echo "make demo needs the browser ground station (swiftlet gcs), which is not built yet." >&2
+	@echo "The simulated drone, its link and its video run today: make, then e.g." >&2
+	@echo "  build/bin/swiftlet sim --video-to 127.0.0.1:14651 &" >&2
+	@echo "  build/bin/swiftlet video watch --seconds 5 --save-last last.jpg" >&2
+	@echo "  build/bin/swiftlet link status" >&2
 	@exit 1
 
 clean:
