@@ -54,7 +54,7 @@ bool build_huffman_table(const std::uint8_t counts[16], const std::uint8_t* symb
           const auto entry = static_cast<std::uint16_t>((length << 8) | out.symbols[index]);
           const int symbol = out.symbols[index], run = symbol >> 4, magnitude = symbol & 15;
           const bool valid_ac = magnitude <= 10 && (magnitude != 0 || run == 0 || run == 15);
-          const int advance = magnitude == 0 ? (run == 15 ? 16 : 0) : run + 1;
+          const int advance = magnitude == 0 ? (run == 15 ? 16 : kSkipEndOfBlock) : run + 1;
           const auto skip = static_cast<std::uint16_t>(valid_ac ? ((length + magnitude) << 8) | advance : 0);
           for (int j = 0; j < (1 << shift); ++j) {
             out.lookup[first + j] = entry;

@@ -17,11 +17,12 @@ ResyncIndexResult build_resync_index(const std::uint8_t* frame, std::size_t size
   ScanDecoder decoder(header, frame, size);
   decoder.seek_to_scan_start();
   std::size_t next_unset = 0;  // chunks before this one already have their point (or none)
+  std::size_t next_boundary = 0;  // next_unset * chunk_size
   for (;;) {
     const std::uint32_t mcu = decoder.next_mcu();
     // The exact start is only worth computing when the MCU may begin in a chunk without a
     // point yet; before that, the bytes loaded so far bound it from above.
-    const bool may_start_new_chunk = decoder.loaded_until() >= next_unset * chunk_size;
+    const bool may_start_new_chunk = decoder.loaded_until() >= next_boundary;
     std::int16_t dc_before[kMaxComponents] = {};
     if (may_start_new_chunk) {
       // The first MCU of a restart interval starts (after its marker) with zero predictors.
@@ -43,6 +44,7 @@ ResyncIndexResult build_resync_index(const std::uint8_t* frame, std::size_t size
       p.bit_offset = static_cast<std::uint16_t>((start.byte - chunk * chunk_size) * 8u + start.bit);
       for (int c = 0; c < kMaxComponents; ++c) p.dc[c] = dc_before[c];
       next_unset = chunk + 1;
+      next_boundary = next_unset * chunk_size;
     }
   }
   return result;

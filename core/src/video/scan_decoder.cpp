@@ -129,21 +129,15 @@ McuStatus ScanDecoder::process_restart() {
   return McuStatus::kOk;
 }
 
-McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start) {
-  if (mcu_ >= header_.mcu_count) return McuStatus::kEndOfScan;
-  if (header_.restart_interval != 0 && mcu_ != 0 && mcu_ % header_.restart_interval == 0 &&
-      !skip_restart_) {
-    const McuStatus s = process_restart();
-    if (s != McuStatus::kOk) return s;
-  }
-  skip_restart_ = false;
-  if (real_bits_exhausted()) return McuStatus::kEndOfData;
-  if (start) *start = position();
-
+template <bool kKeep>
+McuStatus ScanDecoder::decode_blocks(CoefficientBlock* blocks) {
   for (int b = 0; b < header_.blocks_per_mcu; ++b) {
     const int c = block_component_[b];
-    std::int16_t* out = blocks ? blocks[b] : nullptr;
-    if (out) std::memset(out, 0, sizeof(CoefficientBlock));
+    [[maybe_unused]] std::int16_t* out = nullptr;
+    if constexpr (kKeep) {
+      out = blocks[b];
+      std::memset(out, 0, sizeof(CoefficientBlock));
+    }
 
     const HuffmanTable& dc_table = *block_dc_[b];
     if (bits_ < 27) refill();  // a code (<= 16 bits) and its magnitude (<= 11 bits)
@@ -163,24 +157,39 @@ McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start)
     }
     if (dc < -kMaxDc || dc > kMaxDc) return McuStatus::kCorrupt;
     dc_[c] = static_cast<std::int16_t>(dc);
-    if (out) out[0] = static_cast<std::int16_t>(dc);
+    if constexpr (kKeep) out[0] = static_cast<std::int16_t>(dc);
 
     const HuffmanTable& ac = *block_ac_[b];
     int k = 1;
-    if (!out) {
+    if constexpr (!kKeep) {
       // Values not wanted: one table look-up skips the code and its magnitude bits together.
       while (k < 64) {
-        if (bits_ < 19) refill();  // a short code (<= 9 bits) and its magnitude (<= 10 bits)
+        if (bits_ < 19) refill<5>();  // a short code (<= 9 bits) and its magnitude (<= 10 bits)
         const std::uint16_t e = ac.skip[peek(kHuffmanLookupBits)];
-        if (e == 0) break;  // a long code: the general loop below takes it from here
-        consume(e >> 8);
-        const int advance = e & 0xFF;
-        if (advance == 0) {
-          k = 64;  // end of block
-          break;
+        if (e == 0) {  // a code longer than the look-up: the search, then skip its magnitude
+          const int rs = decode_symbol(ac);  // leaves >= 16 bits: enough for any magnitude
+          if (rs < 0) return McuStatus::kCorrupt;
+          const int run = rs >> 4, size = rs & 15;
+          if (size == 0) {
+            if (run != 15) {
+              k = 64;  // end of block
+              break;
+            }
+            k += 16;
+          } else {
+            k += run + 1;
+            if (size > 10) return McuStatus::kCorrupt;
+            consume(size);
+          }
+          if (k > 64) return McuStatus::kCorrupt;
+          continue;
         }
-        k += advance;
-        if (advance != 16 && k > 64) return McuStatus::kCorrupt;
+        consume(e >> 8);
+        k += e & 0xFF;
+        if (k > 64) {
+          if (k >= kSkipEndOfBlock) break;  // end of block (the loop below is for kKeep only)
+          return McuStatus::kCorrupt;       // past coefficient 63 (a ZRL past it, too)
+        }
       }
     }
     while (k < 64) {
@@ -190,15 +199,30 @@ McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start)
       if (size == 0) {
         if (run != 15) break;  // end of block
         k += 16;               // ZRL
+        if (k > 64) return McuStatus::kCorrupt;
         continue;
       }
       k += run;
       if (k > 63 || size > 10) return McuStatus::kCorrupt;
-      if (out) out[kZigZagToNatural[k]] = static_cast<std::int16_t>(extend(peek(size), size));
+      if constexpr (kKeep) out[kZigZagToNatural[k]] = static_cast<std::int16_t>(extend(peek(size), size));
       consume(size);
       ++k;
     }
   }
+  return McuStatus::kOk;
+}
+
+McuStatus ScanDecoder::decode_mcu(CoefficientBlock* blocks, ScanPosition* start) {
+  if (mcu_ >= header_.mcu_count) return McuStatus::kEndOfScan;
+  if (header_.restart_interval != 0 && mcu_ != 0 && mcu_ % header_.restart_interval == 0 &&
+      !skip_restart_) {
+    const McuStatus s = process_restart();
+    if (s != McuStatus::kOk) return s;
+  }
+  skip_restart_ = false;
+  if (start) *start = position();
+  const McuStatus s = blocks ? decode_blocks<true>(blocks) : decode_blocks<false>(nullptr);
+  if (s != McuStatus::kOk) return s;
   // Checked once per MCU: padding bits decode as valid codes, so an MCU that ran into them is
   // incomplete whichever block did.
   if (real_bits_exhausted()) return McuStatus::kEndOfData;

@@ -24,6 +24,7 @@ enum class JpegError : std::uint8_t {
 const char* to_string(JpegError e);
 
 inline constexpr int kHuffmanLookupBits = 9;
+inline constexpr int kSkipEndOfBlock = 128;
 
 // One Huffman table (T.81 Annex C) with the decoder's derived tables (Annex F.2.2.3) and a
 // 9-bit lookahead table for the common short codes.
@@ -35,8 +36,9 @@ struct HuffmanTable {
   // lookup[next 9 bits] = length << 8 | symbol, 0 when the code is longer than 9 bits.
   std::uint16_t lookup[1 << kHuffmanLookupBits] = {};
   // For skipping AC coefficients without their values (the scanner): skip[next 9 bits] =
-  // (code length + magnitude bits) << 8 | zig-zag advance (run + 1; 16 for ZRL; 0 for end of
-  // block); 0 when the code is longer than 9 bits or its symbol is invalid for baseline AC.
+  // (code length + magnitude bits) << 8 | zig-zag advance (run + 1; 16 for ZRL;
+  // kSkipEndOfBlock for end of block, so one comparison tells both it and an overrun apart);
+  // 0 when the code is longer than 9 bits or its symbol is invalid for baseline AC.
   std::uint16_t skip[1 << kHuffmanLookupBits] = {};
 };
 

@@ -50,20 +50,26 @@ class ScanDecoder {
 
  private:
   void fill();
-  // Tops up the accumulator: four plain bytes in one step when they hold no 0xFF (no stuffing,
-  // no marker: the common case), else fill()'s byte-by-byte rules. Called with bits_ < 32.
+  // Tops up the accumulator: Bytes (4, or 5 when bits_ < 25) plain bytes in one step when they
+  // hold no 0xFF (no stuffing, no marker: the common case), else fill()'s byte-by-byte rules.
+  template <int Bytes = 4>
   void refill() {
-    if (!at_marker_ && next_byte_ + 4 <= end_) {
+    static_assert(Bytes == 4 || Bytes == 5);
+    if (!at_marker_ && next_byte_ + Bytes <= end_) {
       const std::uint8_t* p = data_ + next_byte_;
       const std::uint32_t w = (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) |
                               (std::uint32_t{p[2]} << 8) | p[3];
       const std::uint32_t x = ~w;  // a zero byte in x is an 0xFF in w
-      if (((x - 0x01010101u) & ~x & 0x80808080u) == 0) {
+      if (((x - 0x01010101u) & ~x & 0x80808080u) == 0 && (Bytes == 4 || p[4] != 0xFF)) {
         add_run(static_cast<std::uint32_t>(next_byte_));
-        acc_ = (acc_ << 32) | w;
-        bits_ += 32;
-        loaded_ += 4;
-        next_byte_ += 4;
+        if constexpr (Bytes == 5) {
+          acc_ = (acc_ << 40) | (std::uint64_t{w} << 8) | p[4];
+        } else {
+          acc_ = (acc_ << 32) | w;
+        }
+        bits_ += 8 * Bytes;
+        loaded_ += Bytes;
+        next_byte_ += Bytes;
         return;
       }
     }
@@ -76,6 +82,9 @@ class ScanDecoder {
   int decode_symbol(const HuffmanTable& t);
   bool real_bits_exhausted() const { return bits_ < padded_bits_; }
   McuStatus process_restart();
+  // The MCU's blocks, keeping the coefficients (kKeep) or skipping the AC values.
+  template <bool kKeep>
+  McuStatus decode_blocks(CoefficientBlock* blocks);
 
   const JpegHeader& header_;
   // Per block of the MCU, resolved once: its component and Huffman tables.
