@@ -114,8 +114,18 @@ TEST(JpegScan, RejectsInvalidHuffmanTables) {
   EXPECT_FALSE(build_huffman_table(one, symbols, 2, t));  // count/symbol mismatch
 }
 
-TEST(ResyncIndex, EveryChunkResumesToTheSameCoefficients) {
-  const auto f = testing::panning_jpeg(3);
+void expect_every_chunk_resumes(const jpeg::EncodeOptions& options);
+
+TEST(ResyncIndex, EveryChunkResumesToTheSameCoefficients) { expect_every_chunk_resumes({}); }
+TEST(ResyncIndex, EveryChunkResumesWithOptimisedHuffmanTables) {
+  jpeg::EncodeOptions o;
+  o.optimize_huffman = true;  // other code lengths: exercises the scanner's long-code path
+  o.quality = 85;
+  expect_every_chunk_resumes(o);
+}
+
+void expect_every_chunk_resumes(const jpeg::EncodeOptions& options) {
+  const auto f = testing::panning_jpeg(3, options);
   JpegHeader h;
   CoefficientPlanes oracle;
   ASSERT_TRUE(jpeg::read_coefficients(f.data(), f.size(), oracle));
@@ -128,7 +138,12 @@ TEST(ResyncIndex, EveryChunkResumesToTheSameCoefficients) {
   EXPECT_EQ(points[0].mcu, 0);  // the header is ~600 bytes: the scan starts in chunk 0
   std::uint32_t checked = 0;
   for (std::size_t i = 0; i < chunks; ++i) {
-    ASSERT_NE(points[i].mcu, kNoResyncMcu) << i;
+    if (points[i].mcu == kNoResyncMcu) {
+      // Only a last chunk holding nothing but the end of the final MCU and the EOI may have none.
+      EXPECT_EQ(i, chunks - 1);
+      EXPECT_LT(f.size() - i * kChunk, 64u);
+      continue;
+    }
     if (i > 0) {
       EXPECT_GT(points[i].mcu, points[i - 1].mcu);
     }
@@ -149,7 +164,7 @@ TEST(ResyncIndex, EveryChunkResumesToTheSameCoefficients) {
       ASSERT_EQ(std::memcmp(blocks[3], oracle.block(2, bx / 2, by), 128), 0) << "mcu " << m;
       ++checked;
     }
-    if (i + 1 < chunks) {
+    if (i + 1 < chunks && points[i + 1].mcu != kNoResyncMcu) {
       EXPECT_GE(d.next_mcu() + 1, points[i + 1].mcu) << "chunk " << i;
     }
   }

@@ -68,7 +68,7 @@ std::vector<std::uint8_t> encode(const Image& image, const EncodeOptions& option
   c.in_color_space = JCS_RGB;
   jpeg_set_defaults(&c);
   jpeg_set_quality(&c, options.quality, TRUE);
-  c.optimize_coding = FALSE;  // standard Annex K tables
+  c.optimize_coding = options.optimize_huffman ? TRUE : FALSE;  // default: Annex K tables
   c.restart_interval = options.restart_interval;
   if (options.grayscale) {
     jpeg_set_colorspace(&c, JCS_GRAYSCALE);

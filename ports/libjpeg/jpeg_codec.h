@@ -26,6 +26,7 @@ struct EncodeOptions {
   bool grayscale = false;
   unsigned restart_interval = 0;  // MCUs; the OV5640 cannot write restart markers (0)
   bool progressive = false;       // not the camera's format: for tests of the refusal
+  bool optimize_huffman = false;  // per-image Huffman tables (other code lengths, for tests)
 };
 
 // Baseline, standard (Annex K) Huffman tables, no restart markers: the OV5640's format.
