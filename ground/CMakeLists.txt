@@ -5,11 +5,14 @@ add_library(swiftlet_ground STATIC
   src/frame_decoder.cpp
   src/frame_reassembler.cpp
   src/ground_link.cpp
+  src/http_server.cpp
   src/static_files.cpp
   src/video_receiver.cpp
 )
 target_include_directories(swiftlet_ground PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swiftlet_ground PUBLIC swiftlet_core swiftlet_ports_libjpeg)
+find_package(Boost 1.74 REQUIRED)  # Asio and Beast, header-only (Debian libboost-dev)
+find_package(Threads REQUIRED)
+target_link_libraries(swiftlet_ground PUBLIC swiftlet_core swiftlet_ports_libjpeg Boost::headers Threads::Threads)
 swiftlet_host_warnings(swiftlet_ground)
 
 if(SWIFTLET_BUILD_TESTS)
@@ -17,6 +20,7 @@ if(SWIFTLET_BUILD_TESTS)
   add_executable(ground_tests
     tests/ground_link_test.cpp
     tests/static_files_test.cpp
+    tests/http_server_test.cpp
     tests/jpeg_scan_test.cpp
     tests/video_chunk_test.cpp
     tests/video_receiver_test.cpp
