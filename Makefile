@@ -26,13 +26,8 @@ bench: deps
 	@scripts/count-instructions.sh build-release/bin/core_step_probe
 	@scripts/count-video-instructions.sh build-release/bin/video_probe
 
-demo:
-	@echo "make demo needs the browser ground station (swiftlet gcs), which is not built yet." >&2
-	@echo "The simulated drone, its link and its video run today: make, then e.g." >&2
-	@echo "  build/bin/swiftlet sim --video-to 127.0.0.1:14651 &" >&2
-	@echo "  build/bin/swiftlet video watch --seconds 5 --save-last last.jpg" >&2
-	@echo "  build/bin/swiftlet link status" >&2
-	@exit 1
+demo: build
+	@scripts/demo.sh build/bin/swiftlet
 
 clean:
 	rm -rf build build-release build-asan build-tsan

@@ -11,8 +11,8 @@ packages=(
   # video: libjpeg-turbo (simulated camera, ground decoding), GStreamer as the RTP/JPEG peer
   libjpeg62-turbo-dev
   gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-bad
-  # ground station server: Boost.Asio/Beast
-  libboost-dev
+  # ground station server: Boost.Asio/Beast; curl for its end-to-end test
+  libboost-dev curl
   # fuzzing the link decoders (libFuzzer)
   clang libclang-rt-14-dev
   # plots of the control experiments

@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(swiftlet
   ahrs_eval_command.cpp
   experiment_command.cpp
+  gcs_command.cpp
   link_bench.cpp
   link_commands.cpp
   main.cpp
@@ -13,7 +14,8 @@ add_executable(swiftlet
   video_commands.cpp
 )
 target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground swiftlet_video_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}"
+                                            SWIFTLET_WEB_DIR="${CMAKE_SOURCE_DIR}/web")
 swiftlet_host_warnings(swiftlet)
 
 if(SWIFTLET_BUILD_TESTS)
@@ -47,6 +49,11 @@ if(SWIFTLET_BUILD_TESTS)
   add_test(NAME video.loopback_end_to_end
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/video_loopback.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(video.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
+  add_test(NAME gcs.loopback_end_to_end
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/gcs_loopback.sh $<TARGET_FILE:swiftlet>)
+  set_tests_properties(gcs.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
+  add_test(NAME cli.gcs_refuses_public_bind COMMAND swiftlet gcs --http 0.0.0.0:8080 --seconds 1)
+  set_tests_properties(cli.gcs_refuses_public_bind PROPERTIES WILL_FAIL ON)
   add_test(NAME cli.bench_video_json
            COMMAND swiftlet bench video --frames 8 --seeds 1 --loss 0,10 --json --work bench_video_work)
   set_tests_properties(cli.bench_video_json PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "telemetry_json.h"
 #include "hmac_authenticator.h"
 #include "key_file.h"
 #include "swiftlet/ground/ground_link.h"
@@ -162,18 +163,7 @@ void print_status(const link::TelemetryMessage& t, bool json) {
   const FlightTelemetry& f = t.flight;
   const EulerZyx e = euler_from_quaternion(f.attitude);
   if (json) {
-    std::cout << nlohmann::json{{"state", to_string(f.state)},
-                                {"arm_refusal", to_string(f.arm_refusal)},
-                                {"failsafe", to_string(f.failsafe_phase)},
-                                {"roll_deg", rad_to_deg(e.roll)},
-                                {"pitch_deg", rad_to_deg(e.pitch)},
-                                {"yaw_deg", rad_to_deg(e.yaw)},
-                                {"loop_rate_hz", f.loop.rate_hz},
-                                {"jitter_p99_us", f.loop.jitter_p99_us},
-                                {"battery_v", t.battery_v},
-                                {"link_rejected", t.link.rejected}}
-                     .dump()
-              << "\n";
+    std::cout << telemetry_to_json(t).dump() << "\n";
     return;
   }
   std::printf("%s%s%s  roll %.1f  pitch %.1f  yaw %.1f deg  loop %.1f Hz (jitter p99 %u us)  "

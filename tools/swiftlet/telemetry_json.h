@@ -1,0 +1,36 @@
+// One telemetry snapshot as JSON: `swiftlet link status --json` and the ground station's
+// /api/telemetry share it, so the page and the CLI name every field the same way.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "swiftlet/flight/flight_state.h"
+#include "swiftlet/link/protocol.h"
+#include "swiftlet/math/angle.h"
+#include "swiftlet/math/euler.h"
+
+namespace swiftlet::cli {
+
+inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
+  const FlightTelemetry& f = t.flight;
+  const EulerZyx e = euler_from_quaternion(f.attitude);
+  return {{"state", to_string(f.state)},
+          {"arm_refusal", to_string(f.arm_refusal)},
+          {"failsafe", to_string(f.failsafe_phase)},
+          {"mode", f.mode == FlightMode::kAngle ? "angle" : "rate"},
+          {"roll_deg", rad_to_deg(e.roll)},
+          {"pitch_deg", rad_to_deg(e.pitch)},
+          {"yaw_deg", rad_to_deg(e.yaw)},
+          {"target_roll", f.target.roll},
+          {"target_pitch", f.target.pitch},
+          {"target_yaw_rate", f.target.yaw_rate},
+          {"throttle", f.throttle},
+          {"motors", {f.motors.command[0], f.motors.command[1], f.motors.command[2], f.motors.command[3]}},
+          {"loop_rate_hz", f.loop.rate_hz},
+          {"jitter_p99_us", f.loop.jitter_p99_us},
+          {"battery_v", t.battery_v},
+          {"link_rejected", t.link.rejected},
+          {"command_age_ms", t.link.command_age_ms}};
+}
+
+}  // namespace swiftlet::cli
