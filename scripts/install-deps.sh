@@ -11,8 +11,9 @@ packages=(
   # video: libjpeg-turbo (simulated camera, ground decoding), GStreamer as the RTP/JPEG peer
   libjpeg62-turbo-dev
   gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-bad
-  # ground station server: Boost.Asio/Beast; curl for its end-to-end test
-  libboost-dev curl
+  # ground station server: Boost.Asio/Beast; curl and Debian's chromium (driven by npm's
+  # playwright-core, installed below) for its end-to-end tests
+  libboost-dev curl chromium
   # fuzzing the link decoders (libFuzzer)
   clang libclang-rt-14-dev
   # plots of the control experiments
@@ -24,13 +25,26 @@ packages=(
   qemu-system-arm
 )
 
+# The browser tests' npm packages (web/tests/package-lock.json), from the npm registry.
+install_web_test_packages() {
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/web/tests"
+  [ -d "$dir/node_modules/playwright-core" ] && return 0
+  command -v npm >/dev/null 2>&1 || { echo "error: npm missing: cannot install playwright-core" >&2; return 1; }
+  echo "installing web test packages (npm ci in web/tests)"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+}
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$p")
   fi
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+if [ ${#missing[@]} -eq 0 ]; then
+  install_web_test_packages
+  exit 0
+fi
 
 if ! command -v apt-get >/dev/null 2>&1; then
   echo "error: missing packages (${missing[*]}) and no apt-get: install them by hand" >&2
@@ -46,3 +60,4 @@ export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -qq
 "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 echo "dependencies installed"
+install_web_test_packages

@@ -118,10 +118,14 @@ void render_panning_frame(int index, jpeg::Image& out, int width, int height) {
   const int bar_x = width - ((8 * index) % (width + 40));
   for (int y = height / 2 - 110; y < height / 2 + 90; ++y)
     for (int x = bar_x; x < bar_x + 28; ++x) put(out, x, y, 30, 50, 210);
-  for (int y = 8; y < 44; ++y)
-    for (int x = 8; x < 84; ++x) put(out, x, y, 0, 0, 0);
-  int n = index;
-  for (int d = 3; d >= 0; --d, n /= 10) draw_digit(out, 14 + d * 17, 14, n % 10);
+  draw_counter(out, index, 8, 8);
+}
+
+void draw_counter(jpeg::Image& out, int value, int x0, int y0) {
+  for (int y = y0; y < y0 + 36; ++y)
+    for (int x = x0; x < x0 + 76; ++x) put(out, x, y, 0, 0, 0);
+  int n = value < 0 ? 0 : value;
+  for (int d = 3; d >= 0; --d, n /= 10) draw_digit(out, x0 + 6 + d * 17, y0 + 6, n % 10);
 }
 
 namespace {

@@ -39,6 +39,9 @@ void SimCamera::capture_loop() {
     pose_.read(pose);
     const std::uint64_t t0 = monotonic_ns();
     renderer_.render(pose.position, pose.attitude, image, settings_.width, settings_.height);
+    // A frame counter in the corner, like an FPV camera's OSD: the picture changes even when
+    // the drone sits still, so a viewer (and the browser test) can tell the stream is live.
+    if (settings_.frame_counter) draw_counter(image, static_cast<int>(sequence_ % 10000), 8, settings_.height - 44);
     const std::uint64_t t1 = monotonic_ns();
     std::vector<std::uint8_t> jpeg = jpeg::encode(image, encode);
     const std::uint64_t t2 = monotonic_ns();

@@ -52,6 +52,11 @@ if(SWIFTLET_BUILD_TESTS)
   add_test(NAME gcs.loopback_end_to_end
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/gcs_loopback.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(gcs.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
+  # The page in Debian's chromium (playwright-core from npm); the screenshot is kept as an artifact.
+  add_test(NAME web.page_e2e
+           COMMAND sh ${CMAKE_SOURCE_DIR}/web/tests/page_e2e.sh $<TARGET_FILE:swiftlet>
+                   ${CMAKE_SOURCE_DIR}/web/tests ${CMAKE_BINARY_DIR}/web-artifacts)
+  set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 120 RUN_SERIAL ON)
   add_test(NAME cli.gcs_refuses_public_bind COMMAND swiftlet gcs --http 0.0.0.0:8080 --seconds 1)
   set_tests_properties(cli.gcs_refuses_public_bind PROPERTIES WILL_FAIL ON)
   add_test(NAME cli.bench_video_json

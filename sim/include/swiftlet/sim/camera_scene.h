@@ -20,6 +20,10 @@ inline constexpr int kCameraHeight = 480;
 void render_panning_frame(int index, jpeg::Image& out, int width = kCameraWidth,
                           int height = kCameraHeight);
 
+// A four-digit seven-segment counter on a black box (76 x 36 px) with its corner at (x0, y0):
+// the panning sequence's frame number, and the simulated camera's frame-count overlay.
+void draw_counter(jpeg::Image& out, int value, int x0, int y0);
+
 struct CameraMount {
   float pitch_up_rad = 0.15f;       // camera tilted up from the body x axis (FPV style)
   float horizontal_fov_rad = 1.2f;  // ~69 degrees, the OV5640 module's lens class

@@ -28,6 +28,7 @@ struct SimCameraSettings {
   int quality = 50;    // libjpeg quality: 9-15 KB frames of the simulated scene at VGA
   int width = kCameraWidth, height = kCameraHeight;
   int buffers = 3;     // frame buffers (esp_camera fb_count); the sender holds up to FIFO + 1
+  bool frame_counter = true;  // a small frame-count overlay (bottom left)
   CameraMount mount;
 };
 
