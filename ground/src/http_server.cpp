@@ -46,6 +46,16 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void start() { read(); }
 
+  void close() {
+    if (closed_) return;
+    closed_ = true;
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
+    stream_.socket().close(ignored);
+    server_->mjpeg.erase(shared_from_this());
+    server_->stats.mjpeg_clients = server_->mjpeg.size();
+  }
+
   // MJPEG: one part per frame, only when the last one has gone out.
   void offer(const std::shared_ptr<const std::vector<std::uint8_t>>& jpeg) {
     if (writing_) {
@@ -164,15 +174,6 @@ class Session : public std::enable_shared_from_this<Session> {
     });
   }
 
-  void close() {
-    if (closed_) return;
-    closed_ = true;
-    beast::error_code ignored;
-    stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
-    stream_.socket().close(ignored);
-    server_->mjpeg.erase(shared_from_this());
-    server_->stats.mjpeg_clients = server_->mjpeg.size();
-  }
 
   beast::tcp_stream stream_;
   std::shared_ptr<HttpServer::Impl> server_;
@@ -206,6 +207,10 @@ HttpServer::HttpServer(asio::io_context& io, HttpServerSettings settings)
 HttpServer::~HttpServer() {
   beast::error_code ignored;
   impl_->acceptor.close(ignored);
+  // Sessions hold the server state and the MJPEG set holds them: break the cycle.
+  const auto sessions = std::move(impl_->mjpeg);
+  impl_->mjpeg.clear();
+  for (const auto& s : sessions) s->close();
 }
 
 std::uint16_t HttpServer::port() const { return impl_->acceptor.local_endpoint().port(); }
