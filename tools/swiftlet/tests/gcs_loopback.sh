@@ -5,21 +5,12 @@
 # usage: gcs_loopback.sh SWIFTLET
 set -u
 bin=$1
-dir=$(mktemp -d)
-port=$(( 20000 + $$ % 20000 ))
-vport=$(( port + 1 )); hport=$(( port + 2 ))
+dir=$(mktemp -d); sim=""; gcs=""
 trap 'kill $sim $gcs 2>/dev/null; rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*" >&2; cat "$dir/gcs.err" "$dir/sim.err" >&2 2>/dev/null; exit 1; }
-command -v curl >/dev/null || { echo "curl not installed: skipped"; exit 0; }
-
-"$bin" sim --address "127.0.0.1:$port" --key "$dir/key" --video-to "127.0.0.1:$vport" --duration 10 \
-  > /dev/null 2> "$dir/sim.err" &
-sim=$!
-for i in 1 2 3 4 5 6 7 8 9 10; do [ -f "$dir/key" ] && break; sleep 0.2; done
-"$bin" gcs --drone "127.0.0.1:$port" --video "127.0.0.1:$vport" --http "127.0.0.1:$hport" --key "$dir/key" \
-  --seconds 8 2> "$dir/gcs.err" &
-gcs=$!
-url="http://127.0.0.1:$hport"
+command -v curl >/dev/null || fail "curl missing (scripts/install-deps.sh installs it)"
+. "$(dirname "$0")/sim_and_gcs.sh"
+start_sim_and_gcs "$bin" "$dir" 8
 for i in $(seq 1 50); do curl -s -o /dev/null "$url/" && break; sleep 0.1; done
 curl -s "$url/" | grep -q "Swiftlet ground station" || fail "index.html"
 curl -s "$url/app.js" | grep -q "api/telemetry" || fail "app.js"
