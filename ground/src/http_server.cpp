@@ -28,10 +28,9 @@ constexpr const char* kBoundary = "swiftletframe";
 class Session;
 
 struct HttpServer::Impl : std::enable_shared_from_this<HttpServer::Impl> {
-  Impl(asio::io_context& context, HttpServerSettings s) : io(context), settings(std::move(s)), acceptor(context) {}
+  Impl(asio::io_context& context, HttpServerSettings s) : settings(std::move(s)), acceptor(context) {}
   void accept();
 
-  asio::io_context& io;
   HttpServerSettings settings;
   tcp::acceptor acceptor;
   HttpServerStats stats;

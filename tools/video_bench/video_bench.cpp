@@ -183,8 +183,7 @@ Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOp
 
   std::vector<double> fps;
   std::vector<jpeg::Image> shown(seq.jpegs.size());
-  const bool pinned = sim::pin_to_cpu(1);
-  (void)pinned;
+  sim::pin_to_cpu(1);  // best effort: timings are medians either way
   for (int rep = 0; rep < std::max(1, options.repeats); ++rep) {
     ground::VideoReceiverSettings rs;
     rs.concealment = options.concealment;

@@ -87,7 +87,6 @@ const char* to_string(LinkError e) {
     case LinkError::kBadMagic: return "bad magic";
     case LinkError::kBadVersion: return "unsupported protocol version";
     case LinkError::kUnknownType: return "unknown message type";
-    case LinkError::kReservedType: return "reserved message type";
     case LinkError::kBadFlags: return "unknown flags or reserved byte set";
     case LinkError::kBadLength: return "payload length does not fit the message";
     case LinkError::kOutOfRange: return "field out of range";

@@ -47,7 +47,6 @@ enum class LinkError : std::uint8_t {
   kBadMagic,
   kBadVersion,
   kUnknownType,
-  kReservedType,  // a type number reserved for a later version
   kBadFlags,      // unknown flag bits or a non-zero reserved byte
   kBadLength,     // the payload length does not fit the message type
   kOutOfRange,    // a field outside its documented range
