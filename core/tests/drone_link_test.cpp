@@ -140,7 +140,7 @@ TEST(DroneLink, TelemetryGoesOutAtItsRateSignedAndDecodable) {
   f.tick = 77;
   f.state = FlightState::kArmed;
   r.telemetry.write(f);
-  for (std::uint64_t t = 0; t < 1'000'000; t += 1000) r.link.poll(t, 3.9f);  // 1 s at 1 kHz
+  for (std::uint64_t t = 0; t < 1'000'000; t += 1000) r.link.poll(t, {3.9f});  // 1 s at 1 kHz
   std::size_t telemetry = 0;
   ToyMac mac(9);
   ReplayWindow w;
@@ -154,7 +154,8 @@ TEST(DroneLink, TelemetryGoesOutAtItsRateSignedAndDecodable) {
     TelemetryMessage m;
     ASSERT_EQ(decode(d.bytes.data() + kHeaderSize, h.payload_length, m), LinkError::kOk);
     EXPECT_EQ(m.flight.tick, 77u);
-    EXPECT_NEAR(m.battery_v, 3.9f, 1e-3f);
+    EXPECT_NEAR(m.port.battery_v, 3.9f, 1e-3f);
+    EXPECT_FALSE(m.has_height());
     ++telemetry;
   }
   EXPECT_EQ(telemetry, 50u);  // 50 Hz default

@@ -197,7 +197,8 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   f.loop.rate_hz = 399.8f;
   f.loop.jitter_p99_us = 42;
   f.loop.overruns = 3;
-  m.battery_v = 3.912f;
+  m.port.battery_v = 3.912f;
+  m.port.height_m = -1.23f;
   m.link.rejected = 17;
   std::uint8_t buf[kMaxTelemetryPacket];
   const std::size_t n = encode(m, buf, sizeof buf);
@@ -221,8 +222,14 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   EXPECT_NEAR(d.flight.loop.rate_hz, 399.8f, 0.05f);
   EXPECT_EQ(d.flight.loop.jitter_p99_us, 42u);
   EXPECT_EQ(d.flight.loop.overruns, 3u);
-  EXPECT_NEAR(d.battery_v, 3.912f, 1e-3f);
+  EXPECT_NEAR(d.port.battery_v, 3.912f, 1e-3f);
+  EXPECT_NEAR(d.port.height_m, -1.23f, 0.005f);
   EXPECT_EQ(d.link.rejected, 17u);
+  m.port.height_m = std::numeric_limits<float>::quiet_NaN();  // no height sensor
+  TelemetryMessage none;
+  ASSERT_EQ(decode(buf, encode(m, buf, sizeof buf), none), LinkError::kOk);
+  EXPECT_FALSE(none.has_height());
+  EXPECT_TRUE(d.has_height());
   buf[4] = 9;  // state out of range
   EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
   EXPECT_EQ(decode(buf, n - 1, d), LinkError::kBadLength);

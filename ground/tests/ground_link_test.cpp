@@ -35,12 +35,12 @@ TEST(GroundLink, AcceptsTheDronesTelemetryAndCountsForgeries) {
   GroundLink g(udp, mac, kDrone, 0);
   Drone drone{mac}, impostor{wrong};
   TelemetryMessage t;
-  t.battery_v = 3.9f;
+  t.port.battery_v = 3.9f;
   udp.inbox.push_back(drone.message(MessageType::kTelemetry, t));
   udp.inbox.push_back(impostor.message(MessageType::kTelemetry, t));
   EXPECT_EQ(g.poll(), 1);
   ASSERT_TRUE(g.has_telemetry());
-  EXPECT_NEAR(g.telemetry().battery_v, 3.9f, 0.01f);
+  EXPECT_NEAR(g.telemetry().port.battery_v, 3.9f, 0.01f);
   EXPECT_EQ(g.stats().rejected, 1u);
   EXPECT_EQ(g.stats().by_reason[static_cast<std::size_t>(LinkError::kBadSignature)], 1u);
 }

@@ -100,7 +100,10 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
 
   auto comms_step = [&] {
     const std::uint64_t now = now_us();
-    drone_link.poll(now, sim.model().battery_voltage());
+    link::PortReadings port;
+    port.battery_v = sim.model().battery_voltage();
+    port.height_m = -sim.model().state().position.z;  // NED: z down; the sim's rangefinder
+    drone_link.poll(now, port);
     if (o.camera) {
       if (!o.video_to.valid() && drone_link.peer().valid()) {
         streamer.set_destination({drone_link.peer().ipv4, video::kDefaultVideoPort});

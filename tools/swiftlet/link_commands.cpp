@@ -171,7 +171,7 @@ void print_status(const link::TelemetryMessage& t, bool json) {
               to_string(f.state), f.state == FlightState::kDisarmed ? ", refusal: " : "",
               f.state == FlightState::kDisarmed ? to_string(f.arm_refusal) : "", rad_to_deg(e.roll),
               rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.loop.rate_hz, f.loop.jitter_p99_us,
-              t.battery_v, t.link.rejected);
+              t.port.battery_v, t.link.rejected);
 }
 
 void run_status(const LinkOptions& o) {

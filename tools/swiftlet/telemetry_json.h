@@ -28,7 +28,8 @@ inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
           {"motors", {f.motors.command[0], f.motors.command[1], f.motors.command[2], f.motors.command[3]}},
           {"loop_rate_hz", f.loop.rate_hz},
           {"jitter_p99_us", f.loop.jitter_p99_us},
-          {"battery_v", t.battery_v},
+          {"battery_v", t.port.battery_v},
+          {"height_m", t.has_height() ? nlohmann::json(t.port.height_m) : nlohmann::json(nullptr)},
           {"link_rejected", t.link.rejected},
           {"command_age_ms", t.link.command_age_ms}};
 }

@@ -160,7 +160,7 @@ void DroneLink::continue_listing() {
   listing_next_ = -1;
 }
 
-void DroneLink::poll(std::uint64_t now_us, float battery_v) {
+void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
   hal::Endpoint from;
   for (int i = 0; i < kMaxDatagramsPerPoll; ++i) {
     const std::size_t n = udp_.receive(rx_, kMaxPacket, from);
@@ -185,7 +185,7 @@ void DroneLink::poll(std::uint64_t now_us, float battery_v) {
     if (peer_.valid() || s_.ground.valid()) report_state_changes(now_us);
     TelemetryMessage t;
     t.flight = latest_;
-    t.battery_v = battery_v;
+    t.port = port;
     t.link.received = stats_.received;
     t.link.rejected = stats_.rejected;
     const std::uint64_t age_ms = last_command_us_ == 0 ? 0xFFFF : (now_us - last_command_us_) / 1000;

@@ -305,11 +305,12 @@ LinkError decode(const std::uint8_t* p, std::size_t size, ParamValueMessage& m) 
 // Units on the wire (docs/protocol.md): quaternion 1/32767; rates and rate set-points 0.1 deg/s;
 // angle set-points 0.1 deg (angle mode) or 0.1 deg/s (rate mode); PID terms of the loop feeding
 // the mixer 1e-4 torque; angle-loop terms 0.1 deg/s; throttle, motors, S(e), hover 1/65535;
-// loop rate 0.1 Hz; jitter and execution time us; battery mV.
+// loop rate 0.1 Hz; jitter and execution time us; battery mV; height cm.
 
 namespace {
 constexpr std::uint8_t kTlmLinkFresh = 0x01, kTlmImuHealthy = 0x02, kTlmEstimatorReady = 0x04,
                        kTlmMixerSaturated = 0x08, kTlmAngleMode = 0x10;
+constexpr std::int16_t kNoHeight = -32768;  // height field: the drone has no height sensor
 }
 
 std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t capacity) {
@@ -351,7 +352,8 @@ std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t cap
   w.u32(f.imu_errors);
   w.u32(f.param_version);
   w.u32(f.command_sequence);
-  w.u16(to_u16(m.battery_v, 1000.0f));
+  w.u16(to_u16(m.port.battery_v, 1000.0f));
+  w.i16(m.has_height() ? to_i16(m.port.height_m, 100.0f) : kNoHeight);
   w.u32(m.link.received);
   w.u32(m.link.rejected);
   w.u16(m.link.command_age_ms);
@@ -403,7 +405,9 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   f.imu_errors = r.u32();
   f.param_version = r.u32();
   f.command_sequence = r.u32();
-  t.battery_v = r.u16() * 1e-3f;
+  t.port.battery_v = r.u16() * 1e-3f;
+  const std::int16_t height_cm = r.i16();
+  t.port.height_m = height_cm == kNoHeight ? std::numeric_limits<float>::quiet_NaN() : height_cm * 0.01f;
   t.link.received = r.u32();
   t.link.rejected = r.u32();
   t.link.command_age_ms = r.u16();

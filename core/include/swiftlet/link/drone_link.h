@@ -60,7 +60,7 @@ class DroneLink {
             ParamReplyQueue& replies, const DroneLinkSettings& settings = {});
 
   // Drains the socket and sends what is due. Never blocks.
-  void poll(std::uint64_t now_us, float battery_v = 0.0f);
+  void poll(std::uint64_t now_us, const PortReadings& port = {});
 
   const DroneLinkStats& stats() const { return stats_; }
   hal::Endpoint peer() const { return peer_; }

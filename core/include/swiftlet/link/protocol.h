@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "swiftlet/flight/flight_telemetry.h"
 #include "swiftlet/flight/pilot_command.h"
@@ -17,7 +18,7 @@
 namespace swiftlet::link {
 
 inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
-inline constexpr std::uint8_t kVersion = 1;
+inline constexpr std::uint8_t kVersion = 2;  // 2: telemetry carries height
 inline constexpr std::size_t kHeaderSize = 16;
 inline constexpr std::size_t kAuthSize = 16;    // 64-bit counter + 8-byte truncated HMAC
 inline constexpr std::size_t kTagSize = 8;
@@ -122,11 +123,20 @@ struct LinkStats {
   std::uint16_t command_age_ms = 0xFFFF;  // 0xFFFF: no command yet
 };
 
-// Drone -> ground: one complete snapshot (184 bytes on the wire with header and auth).
+// What the drone's port measures beside the flight core (battery ADC; a height sensor if fitted).
+struct PortReadings {
+  float battery_v = 0.0f;
+  // Height above take-off, m, up positive; NaN when the drone has none (an MPU6050 alone gives
+  // no height). The simulator reports its model's true height, as a perfect rangefinder would.
+  float height_m = std::numeric_limits<float>::quiet_NaN();
+};
+
+// Drone -> ground: one complete snapshot (186 bytes on the wire with header and auth).
 struct TelemetryMessage {
   FlightTelemetry flight;
-  float battery_v = 0.0f;
+  PortReadings port;
   LinkStats link;
+  bool has_height() const { return port.height_m == port.height_m; }  // not NaN
 };
 
 // Copies a parameter name into a message field; false (dst untouched) when it is longer than
@@ -151,7 +161,7 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, ParamValueMessag
 LinkError decode(const std::uint8_t* payload, std::size_t size, TelemetryMessage& m);
 
 inline constexpr std::size_t kCommandPayloadSize = 10;
-inline constexpr std::size_t kTelemetryPayloadSize = 152;
+inline constexpr std::size_t kTelemetryPayloadSize = 154;
 
 // Frames a payload: header (+ space for auth when `signed_packet`). Returns the datagram size so
 // far (header + payload), 0 when it does not fit.
