@@ -53,7 +53,8 @@ TEST(Protocol, EveryMalformedHeaderHasItsError) {
   std::vector<std::uint8_t> huge(kMaxPacket + 1);
   EXPECT_EQ(parse_header(huge.data(), huge.size(), h), LinkError::kTooLong);
   EXPECT_EQ(with(0, 'X'), LinkError::kBadMagic);
-  EXPECT_EQ(with(2, 2), LinkError::kBadVersion);
+  EXPECT_EQ(with(2, kVersion + 1), LinkError::kBadVersion);
+  EXPECT_EQ(with(2, 1), LinkError::kBadVersion);  // version 1 telemetry had no height: refused, not misread
   EXPECT_EQ(with(3, 0), LinkError::kUnknownType);
   EXPECT_EQ(with(3, 200), LinkError::kUnknownType);
   EXPECT_EQ(with(3, 9), LinkError::kOk);  // video chunk (its payload: video_chunk.h)
