@@ -6,6 +6,7 @@ add_library(swiftlet_ground STATIC
   src/frame_reassembler.cpp
   src/ground_link.cpp
   src/http_server.cpp
+  src/pilot_gate.cpp
   src/static_files.cpp
   src/video_receiver.cpp
 )
@@ -21,6 +22,7 @@ if(SWIFTLET_BUILD_TESTS)
     tests/ground_link_test.cpp
     tests/static_files_test.cpp
     tests/http_server_test.cpp
+    tests/pilot_gate_test.cpp
     tests/jpeg_scan_test.cpp
     tests/video_chunk_test.cpp
     tests/video_receiver_test.cpp
