@@ -6,6 +6,7 @@ add_library(swiftlet_ground STATIC
   src/frame_reassembler.cpp
   src/ground_link.cpp
   src/http_server.cpp
+  src/page_messages.cpp
   src/pilot_gate.cpp
   src/static_files.cpp
   src/video_receiver.cpp
@@ -13,7 +14,8 @@ add_library(swiftlet_ground STATIC
 target_include_directories(swiftlet_ground PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Boost 1.74 REQUIRED)  # Asio and Beast, header-only (Debian libboost-dev)
 find_package(Threads REQUIRED)
-target_link_libraries(swiftlet_ground PUBLIC swiftlet_core swiftlet_ports_libjpeg Boost::headers Threads::Threads)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(swiftlet_ground PUBLIC swiftlet_core swiftlet_ports_libjpeg Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 swiftlet_host_warnings(swiftlet_ground)
 
 if(SWIFTLET_BUILD_TESTS)
@@ -22,6 +24,7 @@ if(SWIFTLET_BUILD_TESTS)
     tests/ground_link_test.cpp
     tests/static_files_test.cpp
     tests/http_server_test.cpp
+    tests/page_messages_test.cpp
     tests/pilot_gate_test.cpp
     tests/jpeg_scan_test.cpp
     tests/video_chunk_test.cpp
