@@ -1,11 +1,14 @@
 # The ground station (host): the link client and the video receiver; HTTP/WebSocket and bridges
 # later.
 add_library(swiftlet_ground STATIC
+  src/access_token.cpp
   src/concealment.cpp
   src/frame_decoder.cpp
   src/frame_reassembler.cpp
   src/ground_link.cpp
   src/http_server.cpp
+  src/http_session.cpp
+  src/web_socket_session.cpp
   src/page_messages.cpp
   src/pilot_gate.cpp
   src/static_files.cpp
@@ -21,6 +24,7 @@ swiftlet_host_warnings(swiftlet_ground)
 if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(ground_tests
+    tests/access_token_test.cpp
     tests/ground_link_test.cpp
     tests/static_files_test.cpp
     tests/http_server_test.cpp
@@ -29,6 +33,7 @@ if(SWIFTLET_BUILD_TESTS)
     tests/jpeg_scan_test.cpp
     tests/video_chunk_test.cpp
     tests/video_receiver_test.cpp
+    tests/web_socket_test.cpp
   )
   target_link_libraries(ground_tests PRIVATE swiftlet_ground swiftlet_sim swiftlet_core_testing GTest::gtest_main)
   swiftlet_host_warnings(ground_tests)

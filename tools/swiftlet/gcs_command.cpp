@@ -108,7 +108,7 @@ void run_gcs(const GcsOptions& o) {
                     {"frames_dropped", v.frames_dropped},
                     {"concealed_percent", v.concealed_percent()},
                     {"latency_p50_ms", static_cast<double>(receiver.latency_percentile_us(0.5)) / 1000.0}};
-      server->set_telemetry(j.dump());
+      server->publish_telemetry(std::make_shared<const std::string>(j.dump()));
     }
     hal::Endpoint from;
     for (std::size_t n; (n = video_udp.receive(buffer, sizeof buffer - 1, from)) > 0;) {

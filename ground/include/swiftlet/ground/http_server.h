@@ -1,13 +1,24 @@
-// The ground station's HTTP side (Boost.Beast on the caller's io_context, one thread): the web
-// UI's static files (through resolve_static_target's traversal guard), an MJPEG stream of the
-// frames shown (multipart/x-mixed-replace for an <img>), and the latest telemetry as JSON.
-// Backpressure per client: a frame is written to an MJPEG client only when its previous frame
-// has gone out; a slow client skips frames and never delays the others or the caller.
+// The ground station's web side (Boost.Beast on the caller's io_context, one thread):
+// - the UI's static files (through resolve_static_target's traversal guard);
+// - /video.mjpeg: the frames shown, multipart/x-mixed-replace for an <img>;
+// - /api/telemetry: the latest telemetry as JSON (for scripts and tests);
+// - /ws: a WebSocket per page, telemetry down, the page's messages up (handed to the caller).
+// Backpressure per client, so a slow page never delays the link or the other pages:
+// - an MJPEG client is sent a frame only when its previous one has gone out; others are skipped;
+// - a WebSocket client is sent the newest telemetry when its last write has gone out (stale
+//   snapshots are skipped); replies (send/broadcast) queue, at most ws_max_queued, and a client
+//   that lets them pile up beyond that or leaves a write unfinished for ws_stall_ms is closed.
+// Safety: a WebSocket upgrade from a page of another origin is refused (a web site open in the
+// same browser must not fly the drone); messages above ws_max_message bytes close the socket
+// (code 1009); messages beyond ws_rate per second are dropped and counted; when a token is set,
+// every request must carry it (see access_token.h).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
@@ -18,14 +29,36 @@ struct HttpServerSettings {
   std::string address = "127.0.0.1";  // localhost by default
   std::uint16_t port = 8080;          // 0: any free port (tests)
   std::string web_root;               // folder of index.html and the page's files
+  std::string token;                  // empty: none needed (localhost only; the caller enforces)
+  std::size_t ws_max_message = 4096;  // bytes; the page's messages are < 300
+  double ws_rate = 120.0;             // messages per second per client (the page sends 50)
+  double ws_burst = 60.0;
+  std::size_t ws_max_queued = 512;
+  std::uint64_t ws_stall_ms = 3000;
 };
 
 struct HttpServerStats {
   std::uint64_t requests = 0;
   std::uint64_t refused = 0;        // 400 (bad target), 404, 405, malformed requests
+  std::uint64_t unauthorized = 0;   // 401: no or wrong token
+  std::uint64_t forbidden_origin = 0;
   std::uint64_t frames_sent = 0;    // MJPEG parts written, all clients
   std::uint64_t frames_skipped = 0; // not written: that client was still busy with the last
   std::size_t mjpeg_clients = 0;
+  std::size_t ws_clients = 0;
+  std::uint64_t ws_messages = 0;       // handed to the caller
+  std::uint64_t ws_rate_limited = 0;   // dropped: over the client's rate
+  std::uint64_t ws_refused = 0;        // binary messages, oversized (socket closed)
+  std::uint64_t ws_telemetry_sent = 0, ws_telemetry_skipped = 0;
+  std::uint64_t ws_closed_slow = 0;    // queue overflow or a stalled write
+};
+
+using WebClientId = std::uint64_t;  // 1, 2, ... per WebSocket opened; never reused
+
+struct WebSocketHandlers {
+  std::function<void(WebClientId)> on_open;
+  std::function<void(WebClientId, std::string_view)> on_message;  // text messages only
+  std::function<void(WebClientId)> on_close;
 };
 
 class HttpServer {
@@ -37,15 +70,20 @@ class HttpServer {
   HttpServer& operator=(const HttpServer&) = delete;
 
   std::uint16_t port() const;
+  void set_websocket_handlers(WebSocketHandlers handlers);
   // Sends one JPEG to every MJPEG client that is ready for it.
   void publish_frame(std::shared_ptr<const std::vector<std::uint8_t>> jpeg);
-  void set_telemetry(std::string json);
+  // The newest telemetry: kept for /api/telemetry, and sent to each WebSocket client when ready.
+  void publish_telemetry(std::shared_ptr<const std::string> json);
+  // Queued text messages to one client / all clients (parameter values, errors, status texts).
+  void send(WebClientId client, std::string text);
+  void broadcast(const std::string& text);
   HttpServerStats stats() const;
 
-  struct Impl;
+  struct State;
 
  private:
-  std::shared_ptr<Impl> impl_;
+  std::shared_ptr<State> state_;
 };
 
 }  // namespace swiftlet::ground

@@ -1,0 +1,53 @@
+// Private to the HTTP server: one HTTP connection — static files, telemetry JSON, the MJPEG
+// stream, or the upgrade to a WebSocketSession.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
+#include "http_server_state.h"
+
+namespace swiftlet::ground {
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(boost::asio::ip::tcp::socket socket, std::shared_ptr<HttpServer::State> server)
+      : stream_(std::move(socket)), server_(std::move(server)) {}
+
+  void start() { read(); }
+  void close();
+  // MJPEG: one part per frame, only when the last one has gone out.
+  void offer(const std::shared_ptr<const std::vector<std::uint8_t>>& jpeg);
+
+ private:
+  using Request = boost::beast::http::request<boost::beast::http::empty_body>;
+  void read();
+  void handle(Request req);
+  // Empty when the request may go on; otherwise it has been answered (401).
+  bool authorize(const Request& req, std::string& set_cookie);
+  template <class Body>
+  void send(boost::beast::http::response<Body> response, bool keep_alive, const std::string& set_cookie = {});
+  void error(boost::beast::http::status status, const std::string& why, unsigned version);
+  void serve_file(const Request& req, const std::string& set_cookie);
+  void upgrade(Request req);
+  void start_mjpeg();
+  void watch_close();  // an MJPEG client never sends again; a completed read means it has gone
+
+  boost::beast::tcp_stream stream_;
+  std::shared_ptr<HttpServer::State> server_;
+  boost::beast::flat_buffer buffer_;
+  std::optional<boost::beast::http::request_parser<boost::beast::http::empty_body>> parser_;
+  std::string mjpeg_header_, part_header_;
+  std::shared_ptr<const std::vector<std::uint8_t>> frame_;
+  std::array<char, 64> sink_{};
+  bool writing_ = false;
+  bool closed_ = false;
+};
+
+}  // namespace swiftlet::ground
