@@ -6,6 +6,7 @@ add_library(swiftlet_ground STATIC
   src/frame_decoder.cpp
   src/frame_reassembler.cpp
   src/ground_link.cpp
+  src/ground_station.cpp
   src/http_server.cpp
   src/http_session.cpp
   src/web_socket_session.cpp
@@ -26,6 +27,7 @@ if(SWIFTLET_BUILD_TESTS)
   add_executable(ground_tests
     tests/access_token_test.cpp
     tests/ground_link_test.cpp
+    tests/ground_station_test.cpp
     tests/static_files_test.cpp
     tests/http_server_test.cpp
     tests/page_messages_test.cpp

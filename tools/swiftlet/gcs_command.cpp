@@ -1,7 +1,6 @@
 // `swiftlet gcs`: the ground station process. One Boost.Asio event loop runs the HTTP server
-// (UI files, MJPEG of the frames shown, telemetry JSON) and, on a 2 ms timer, the link client
-// (signed heartbeats so the drone sends its telemetry here) and the video receiver.
-// Commands from the page (WebSocket, deadman) are the next step of the ground-station issue.
+// (UI files, MJPEG of the frames shown, telemetry JSON, the pages' WebSockets) and, on a 2 ms
+// timer, the GroundStation (link client, pilot gate, parameters) and the video receiver.
 #include <chrono>
 #include <csignal>
 #include <iostream>
@@ -15,12 +14,13 @@
 #include "hmac_authenticator.h"
 #include "jpeg_codec.h"
 #include "key_file.h"
+#include "swiftlet/ground/access_token.h"
 #include "swiftlet/ground/ground_link.h"
+#include "swiftlet/ground/ground_station.h"
 #include "swiftlet/ground/http_server.h"
 #include "swiftlet/ground/video_receiver.h"
 #include "swiftlet/sim/realtime_drone.h"
 #include "swiftlet/video/video_streamer.h"
-#include "telemetry_json.h"
 #include "udp_socket.h"
 
 #ifndef SWIFTLET_WEB_DIR
@@ -35,7 +35,7 @@ namespace asio = boost::asio;
 
 struct GcsOptions {
   std::string drone = "127.0.0.1:14650";
-  std::string video = "127.0.0.1:14651";
+  std::string video;  // default: 127.0.0.1:14651 for a drone on loopback, else 0.0.0.0:14651
   std::string http = "127.0.0.1:8080";
   std::string web = SWIFTLET_WEB_DIR;
   std::string key;
@@ -49,12 +49,12 @@ std::uint64_t now_us() { return sim::monotonic_ns() / 1000; }
 void run_gcs(const GcsOptions& o) {
   hal::Endpoint drone, video_bind, http;
   if (!ports::parse_endpoint(o.drone, 14650, drone)) fail_with("bad --drone '" + o.drone + "'");
-  if (!ports::parse_endpoint(o.video, video::kDefaultVideoPort, video_bind)) fail_with("bad --video '" + o.video + "'");
+  const std::string video_at = !o.video.empty() ? o.video : drone.ipv4 == 0x7f000001 ? "127.0.0.1" : "0.0.0.0";
+  if (!ports::parse_endpoint(video_at, video::kDefaultVideoPort, video_bind)) fail_with("bad --video '" + o.video + "'");
   if (!ports::parse_endpoint(o.http, 8080, http)) fail_with("bad --http '" + o.http + "'");
-  if (http.ipv4 != 0x7f000001) {
-    // The page can arm the drone: anywhere but localhost needs the token check (not built yet).
-    fail_with("--http must be on 127.0.0.1 until the ground station's access token exists");
-  }
+  // The page can arm the drone: served beyond localhost, every request needs a token.
+  const bool local = http.ipv4 == 0x7f000001;
+  const std::string token = local ? std::string() : ground::make_access_token();
   ground::VideoReceiverSettings vs;
   if (!ground::parse_concealment(o.concealment.c_str(), vs.concealment)) fail_with("unknown --concealment '" + o.concealment + "'");
 
@@ -63,15 +63,18 @@ void run_gcs(const GcsOptions& o) {
   if (!ports::load_key(o.key, false, key, error)) fail_with(error);
   const ports::HmacAuthenticator mac(key);
   ports::PosixUdp link_udp, video_udp;
-  if (!link_udp.open({0x7f000001, 0})) fail_with(link_udp.error());
+  // A drone on loopback (the simulator) is reached from loopback; a real one from any address.
+  if (!link_udp.open({drone.ipv4 == 0x7f000001 ? 0x7f000001u : 0u, 0})) fail_with(link_udp.error());
   if (!video_udp.open(video_bind)) fail_with("video port: " + video_udp.error());
   ground::GroundLink link(link_udp, mac, drone, ports::host_counter_start());
   ground::VideoReceiver receiver(vs);
 
   asio::io_context io;
   ground::HttpServerSettings hs;
-  hs.address = "127.0.0.1";
+  const std::string http_text = ports::to_string(http);
+  hs.address = http_text.substr(0, http_text.find(':'));
   hs.port = http.port;
+  hs.token = token;
   hs.web_root = o.web;
   std::unique_ptr<ground::HttpServer> server;
   try {
@@ -79,37 +82,20 @@ void run_gcs(const GcsOptions& o) {
   } catch (const std::exception& e) {
     fail_with(std::string("cannot serve on ") + o.http + ": " + e.what());
   }
-  std::cerr << "swiftlet gcs: open http://127.0.0.1:" << server->port() << "/  (drone " << o.drone
-            << ", video on " << o.video << "; Ctrl-C to stop)\n";
+  const std::string shown_host = local ? "127.0.0.1" : (http.ipv4 == 0 ? "<this machine's address>" : hs.address);
+  std::cerr << "swiftlet gcs: open http://" << shown_host << ":" << server->port() << "/"
+            << (token.empty() ? "" : "?token=" + token) << "  (drone " << o.drone << ", video on " << ports::to_string(video_bind)
+            << "; Ctrl-C to stop)\n";
+  ground::GroundStation station(link, *server, now_us);
 
   asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code&, int) { io.stop(); });
   const std::uint64_t t0 = now_us();
-  std::uint64_t last_heartbeat = 0, last_telemetry_json = 0;
-  std::uint32_t telemetry_seen = 0;
   std::uint8_t buffer[link::kMaxPacket + 1];
   asio::steady_timer timer(io);
   std::function<void()> tick = [&] {
     const std::uint64_t now = now_us();
-    if (now - last_heartbeat >= 200000) {
-      link.send_heartbeat(now);
-      last_heartbeat = now;
-    }
-    link.poll();
-    link.take_param_values();  // the parameter panel arrives with the WebSocket; keep the backlog empty
-    link.take_status_texts();
-    if (link.stats().telemetry != telemetry_seen && now - last_telemetry_json >= 20000) {
-      telemetry_seen = link.stats().telemetry;
-      last_telemetry_json = now;
-      nlohmann::json j = telemetry_to_json(link.telemetry());
-      const ground::VideoStats& v = receiver.stats();
-      j["video"] = {{"frames_shown", v.frames_shown},
-                    {"frames_concealed", v.frames_concealed},
-                    {"frames_dropped", v.frames_dropped},
-                    {"concealed_percent", v.concealed_percent()},
-                    {"latency_p50_ms", static_cast<double>(receiver.latency_percentile_us(0.5)) / 1000.0}};
-      server->publish_telemetry(std::make_shared<const std::string>(j.dump()));
-    }
+    station.tick(&receiver);
     hal::Endpoint from;
     for (std::size_t n; (n = video_udp.receive(buffer, sizeof buffer - 1, from)) > 0;) {
       receiver.on_datagram(buffer, n, now_us());
@@ -133,7 +119,10 @@ void run_gcs(const GcsOptions& o) {
   const ground::HttpServerStats s = server->stats();
   std::cerr << "swiftlet gcs: " << receiver.stats().frames_shown << " frames shown, " << s.frames_sent
             << " MJPEG parts sent (" << s.frames_skipped << " skipped for slow clients), " << s.requests
-            << " requests (" << s.refused << " refused), " << link.stats().telemetry << " telemetry packets\n";
+            << " requests (" << s.refused << " refused, " << s.unauthorized << " without the token), "
+            << link.stats().telemetry << " telemetry packets, " << station.stats().commands_sent << " commands sent, "
+            << s.ws_messages << " page messages (" << station.stats().page_refused << " refused, " << s.ws_rate_limited
+            << " over the rate)\n";
 }
 
 }  // namespace
@@ -142,8 +131,8 @@ void add_gcs_command(CLI::App& app) {
   auto o = std::make_shared<GcsOptions>();
   CLI::App* cmd = app.add_subcommand("gcs", "the ground station: serves the web UI, video and telemetry");
   cmd->add_option("--drone", o->drone, "the drone's link address (ip[:port], default 127.0.0.1:14650)");
-  cmd->add_option("--video", o->video, "where to receive the video (ip[:port], default 127.0.0.1:14651)");
-  cmd->add_option("--http", o->http, "where to serve the UI (default 127.0.0.1:8080; port 0: any)");
+  cmd->add_option("--video", o->video, "where to receive the video (ip[:port]; default port 14651 on 127.0.0.1 for a simulator, on all addresses for a real drone)");
+  cmd->add_option("--http", o->http, "where to serve the UI (default 127.0.0.1:8080; on any other address every request needs the token printed at start)");
   cmd->add_option("--web", o->web, "folder of the web UI")->check(CLI::ExistingDirectory);
   cmd->add_option("--key", o->key, "link key file (default ~/.config/swiftlet/link.key)");
   cmd->add_option("--concealment", o->concealment, "paper, previous or motion (default)");

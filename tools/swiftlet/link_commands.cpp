@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "telemetry_json.h"
+#include "swiftlet/ground/telemetry_json.h"
 #include "hmac_authenticator.h"
 #include "key_file.h"
 #include "swiftlet/ground/ground_link.h"
@@ -163,7 +163,7 @@ void print_status(const link::TelemetryMessage& t, bool json) {
   const FlightTelemetry& f = t.flight;
   const EulerZyx e = euler_from_quaternion(f.attitude);
   if (json) {
-    std::cout << telemetry_to_json(t).dump() << "\n";
+    std::cout << ground::telemetry_to_json(t).dump() << "\n";
     return;
   }
   std::printf("%s%s%s  roll %.1f  pitch %.1f  yaw %.1f deg  loop %.1f Hz (jitter p99 %u us)  "

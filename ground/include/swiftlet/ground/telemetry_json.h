@@ -9,7 +9,7 @@
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
 
-namespace swiftlet::cli {
+namespace swiftlet::ground {
 
 inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
   const FlightTelemetry& f = t.flight;
@@ -34,4 +34,4 @@ inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
           {"command_age_ms", t.link.command_age_ms}};
 }
 
-}  // namespace swiftlet::cli
+}  // namespace swiftlet::ground

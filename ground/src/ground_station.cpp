@@ -1,0 +1,124 @@
+#include "swiftlet/ground/ground_station.h"
+
+#include <nlohmann/json.hpp>
+
+#include "swiftlet/ground/page_messages.h"
+#include "swiftlet/ground/telemetry_json.h"
+#include "swiftlet/params/parameters.h"
+
+namespace swiftlet::ground {
+
+using nlohmann::json;
+
+GroundStation::GroundStation(GroundLink& link, HttpServer& server, Clock clock, GroundStationSettings s)
+    : link_(link), server_(server), clock_(std::move(clock)), s_(s), gate_(s.gate) {
+  WebSocketHandlers h;
+  h.on_open = [this](WebClientId id) { server_.send(id, json{{"t", "hello"}, {"client", id}}.dump()); };
+  h.on_message = [this](WebClientId id, std::string_view text) { on_message(id, text); };
+  h.on_close = [this](WebClientId id) { gate_.on_disconnect(id); };
+  server_.set_websocket_handlers(std::move(h));
+}
+
+GroundStation::~GroundStation() { server_.set_websocket_handlers({}); }
+
+void GroundStation::refuse(WebClientId client, const std::string& why) {
+  ++stats_.page_refused;
+  server_.send(client, json{{"t", "error"}, {"why", why}}.dump());
+}
+
+void GroundStation::on_message(WebClientId client, std::string_view text) {
+  ++stats_.page_messages;
+  const PageMessageResult r = parse_page_message(text);
+  if (!r.ok) {
+    refuse(client, r.error);
+    return;
+  }
+  const std::uint64_t now = clock_();
+  if (const auto* pilot = std::get_if<PilotMessage>(&r.message)) {
+    if (gate_.on_input(client, pilot->input, now) == InputResult::kBadValue) {
+      refuse(client, "pilot input out of range (throttle 0..1, sticks -1..1)");
+    }
+  } else if (std::holds_alternative<KillMessage>(r.message)) {
+    gate_.on_kill(client, now);
+    server_.broadcast(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(client)}}.dump());
+  } else if (std::holds_alternative<ParamListRequest>(r.message)) {
+    link_.list_params(now);
+  } else if (const auto* get = std::get_if<ParamGetRequest>(&r.message)) {
+    link_.get_param(get->name.c_str(), now);
+  } else if (const auto* set = std::get_if<ParamSetRequest>(&r.message)) {
+    link_.set_param(set->name.c_str(), set->value, now);
+  }
+}
+
+void GroundStation::forward_replies() {
+  for (const link::ParamValueMessage& v : link_.take_param_values()) {
+    json j = {{"t", "param"},          {"index", v.index}, {"count", v.count},
+              {"name", v.name},        {"value", v.value}, {"type", to_string(v.type)},
+              {"result", to_string(v.result)}};
+    // Limits and descriptions from this build's table, when the drone's name is known to it.
+    const int known = find_param(v.name);
+    if (known >= 0) {
+      const ParamDef& d = param_def(known);
+      j["min"] = d.min;
+      j["max"] = d.max;
+      j["unit"] = d.unit;
+      j["description"] = d.description;
+    }
+    server_.broadcast(j.dump());
+  }
+  for (const link::StatusTextMessage& m : link_.take_status_texts()) {
+    server_.broadcast(json{{"t", "status"}, {"severity", m.severity}, {"text", m.text}}.dump());
+  }
+}
+
+void GroundStation::publish_telemetry(std::uint64_t now, const VideoReceiver* video) {
+  const std::uint32_t packets = link_.stats().telemetry;
+  if (now - rate_window_start_us_ >= 1'000'000) {
+    stats_.link_rx_hz = static_cast<double>(packets - rate_window_packets_) * 1e6 /
+                        static_cast<double>(now - rate_window_start_us_);
+    rate_window_start_us_ = now;
+    rate_window_packets_ = packets;
+  }
+  if (packets == telemetry_seen_ || now - last_telemetry_us_ < s_.telemetry_period_us) return;
+  telemetry_seen_ = packets;
+  last_telemetry_us_ = now;
+  json j = telemetry_to_json(link_.telemetry());
+  j["t"] = "telemetry";
+  j["time_ms"] = static_cast<double>(now) / 1000.0;
+  j["pilot"] = {{"client", gate_.pilot()}, {"live", gate_.live(now)}};
+  const GroundLinkStats& ls = link_.stats();
+  j["gcs"] = {{"link_rx_hz", stats_.link_rx_hz},
+              {"link_rejected", ls.rejected},
+              {"commands_sent", stats_.commands_sent},
+              {"commands_withheld", gate_.stats().withheld},
+              {"page_refused", stats_.page_refused}};
+  if (video != nullptr) {
+    const VideoStats& v = video->stats();
+    j["video"] = {{"frames_shown", v.frames_shown},
+                  {"frames_concealed", v.frames_concealed},
+                  {"frames_dropped", v.frames_dropped},
+                  {"concealed_percent", v.concealed_percent()},
+                  {"latency_p50_ms", static_cast<double>(video->latency_percentile_us(0.5)) / 1000.0}};
+  }
+  server_.publish_telemetry(std::make_shared<const std::string>(j.dump()));
+  ++stats_.telemetry_published;
+}
+
+void GroundStation::tick(const VideoReceiver* video) {
+  const std::uint64_t now = clock_();
+  if (now >= next_heartbeat_us_) {
+    link_.send_heartbeat(now);
+    next_heartbeat_us_ = now + s_.heartbeat_period_us;
+  }
+  link_.poll();
+  forward_replies();
+  if (now >= next_command_us_) {
+    next_command_us_ = now + s_.command_period_us;
+    if (const auto c = gate_.command(now)) {
+      if (link_.send_command(*c, now)) ++stats_.commands_sent;
+    }
+  }
+  publish_telemetry(now, video);
+}
+
+}  // namespace swiftlet::ground

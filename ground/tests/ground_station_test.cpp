@@ -1,0 +1,188 @@
+// GroundStation between a page (a real WebSocket on loopback) and a drone (DroneLink over an
+// in-memory link): sticks reach the drone only with the deadman, a closed page stops the
+// commands, malformed messages are answered, parameters set from the page read back.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include "http_server_fixture.h"
+#include "swiftlet/ground/ground_station.h"
+#include "swiftlet/link/drone_link.h"
+#include "swiftlet/testing/test_link.h"
+
+namespace swiftlet::ground {
+namespace {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+using nlohmann::json;
+using namespace std::chrono_literals;
+using testing::FakeUdp;
+
+const hal::Endpoint kDroneAt{0x7f000001, 14650}, kGroundAt{0x7f000001, 40000};
+
+// Drone and ground station, stepped together on the server's thread with a simulated clock.
+class GroundStationTest : public HttpServerTest {
+ protected:
+  void SetUp() override {
+    HttpServerTest::SetUp();
+    on_io([this] { station_ = std::make_unique<GroundStation>(ground_link_, *server_, [this] { return now_; }); });
+  }
+  void TearDown() override {
+    on_io([this] { station_.reset(); });
+    HttpServerTest::TearDown();
+  }
+  void on_io(const std::function<void()>& f) {
+    std::promise<void> done;
+    asio::post(io_, [&] {
+      f();
+      done.set_value();
+    });
+    done.get_future().wait();
+  }
+  // Advances the clock by `ms` in 1 ms steps: the drone link, its parameter service and the
+  // station each step, datagrams carried between them.
+  void run_ms(int ms) {
+    on_io([&] {
+      for (int i = 0; i < ms; ++i) {
+        now_ += 1000;
+        station_->tick();
+        carry(ground_udp_, drone_udp_, kGroundAt);
+        drone_link_.poll(now_);
+        link::serve_parameters(requests_, replies_, params_);
+        PilotCommand c;
+        if (commands_.read(c) && c.sequence != last_sequence_) {
+          last_sequence_ = c.sequence;
+          ++commands_seen_;
+          last_command_ = c;
+        }
+        carry(drone_udp_, ground_udp_, kDroneAt);
+      }
+    });
+  }
+  static void carry(FakeUdp& from, FakeUdp& to, const hal::Endpoint& sender) {
+    for (auto& d : from.sent) to.inbox.push_back({sender, d.bytes});
+    from.sent.clear();
+  }
+  std::unique_ptr<websocket::stream<tcp::socket>> open_page() {
+    auto c = std::make_unique<websocket::stream<tcp::socket>>(client_io_);
+    c->next_layer().connect({asio::ip::make_address("127.0.0.1"), server_->port()});
+    c->handshake("127.0.0.1", "/ws");
+    return c;
+  }
+  static void say(websocket::stream<tcp::socket>& c, const json& j) {
+    c.text(true);
+    c.write(asio::buffer(j.dump()));
+  }
+  // Reads messages until one of type `t` (others, e.g. telemetry, are skipped).
+  static json await(websocket::stream<tcp::socket>& c, const std::string& t, int max_messages = 500) {
+    for (int i = 0; i < max_messages; ++i) {
+      beast::flat_buffer b;
+      c.read(b);
+      json j = json::parse(beast::buffers_to_string(b.data()));
+      if (j["t"] == t) return j;
+    }
+    return {};
+  }
+  static json pilot(float throttle, bool arm, bool deadman) {
+    return {{"t", "pilot"}, {"throttle", throttle}, {"roll", 0.0}, {"pitch", 0.0}, {"yaw", 0.0},
+            {"arm", arm},   {"deadman", deadman},   {"mode", "angle"}};
+  }
+  // Lets the page's message reach the server's thread.
+  void settle() {
+    const std::uint64_t seen = stats().ws_messages;
+    for (int i = 0; i < 2000 && stats().ws_messages == seen; ++i) std::this_thread::sleep_for(1ms);
+  }
+
+  std::uint64_t now_ = 1'000'000;
+  testing::ToyMac mac_{5};
+  FakeUdp ground_udp_, drone_udp_;
+  GroundLink ground_link_{ground_udp_, mac_, kDroneAt, 0};
+  TripleBuffer<PilotCommand> commands_;
+  TripleBuffer<FlightTelemetry> telemetry_;
+  link::ParamRequestQueue requests_;
+  link::ParamReplyQueue replies_;
+  ParameterTable params_;
+  link::DroneLink drone_link_{drone_udp_, mac_, commands_, telemetry_, requests_, replies_, {}};
+  std::unique_ptr<GroundStation> station_;
+  asio::io_context client_io_;
+  std::uint32_t last_sequence_ = 0;
+  int commands_seen_ = 0;
+  PilotCommand last_command_;
+};
+
+TEST_F(GroundStationTest, PageFliesOnlyWithDeadmanAndClosingItStopsTheCommands) {
+  auto page = open_page();
+  EXPECT_GT(await(*page, "hello")["client"].get<int>(), 0);
+  run_ms(200);
+  EXPECT_EQ(commands_seen_, 0);  // no page input yet: nothing is sent
+  say(*page, pilot(0.6f, true, false));
+  settle();
+  run_ms(200);
+  EXPECT_EQ(commands_seen_, 0);  // armed without the deadman: still nothing
+  say(*page, pilot(0.6f, true, true));
+  settle();
+  run_ms(100);
+  EXPECT_GE(commands_seen_, 4);  // 50 Hz
+  EXPECT_NEAR(last_command_.throttle, 0.6f, 1e-3f);
+  EXPECT_TRUE(last_command_.arm);
+  // The page has not read for a while: a few older snapshots (two per run_ms at most, as newer
+  // ones replace a waiting one) come before the live one.
+  bool live = false;
+  for (int i = 0; i < 12 && !live; ++i) live = await(*page, "telemetry")["pilot"]["live"].get<bool>();
+  EXPECT_TRUE(live);
+  page->close(websocket::close_code::normal);
+  for (int i = 0; i < 2000 && stats().ws_clients != 0; ++i) std::this_thread::sleep_for(1ms);
+  const int before = commands_seen_;
+  run_ms(500);
+  EXPECT_EQ(commands_seen_, before);  // page gone: the drone's failsafe takes over
+  EXPECT_EQ(station_->gate().pilot(), kNoClient);
+}
+
+TEST_F(GroundStationTest, MalformedMessagesAreAnsweredAndCounted) {
+  auto page = open_page();
+  await(*page, "hello");
+  page->text(true);
+  page->write(asio::buffer(std::string("{not json")));
+  EXPECT_EQ(await(*page, "error")["why"], "not JSON");
+  say(*page, pilot(1.5f, true, true));
+  EXPECT_NE(await(*page, "error")["why"].get<std::string>().find("out of range"), std::string::npos);
+  run_ms(100);
+  EXPECT_EQ(commands_seen_, 0);
+  EXPECT_EQ(station_->stats().page_refused, 2u);
+}
+
+TEST_F(GroundStationTest, ParameterSetFromThePageReadsBack) {
+  auto page = open_page();
+  await(*page, "hello");
+  say(*page, {{"t", "param_set"}, {"name", "rate.roll.kp"}, {"value", 0.0625}});
+  settle();
+  run_ms(50);
+  const json v = await(*page, "param");
+  EXPECT_EQ(v["name"], "rate.roll.kp");
+  EXPECT_EQ(v["result"], to_string(ParamError::kOk));
+  EXPECT_NEAR(v["value"].get<double>(), 0.0625, 1e-6);
+  EXPECT_TRUE(v.contains("description"));
+  EXPECT_NEAR(params_.get(static_cast<ParamId>(find_param("rate.roll.kp"))), 0.0625f, 1e-6f);
+  say(*page, {{"t", "param_set"}, {"name", "rate.roll.kp"}, {"value", 1e6}});
+  settle();
+  run_ms(50);
+  EXPECT_EQ(await(*page, "param")["result"], to_string(ParamError::kOutOfRange));
+  say(*page, {{"t", "param_list"}});
+  settle();
+  run_ms(300);
+  std::set<std::string> names;
+  int count = 0;
+  for (int i = 0; i < 1000 && (count == 0 || static_cast<int>(names.size()) < count); ++i) {
+    const json p = await(*page, "param");
+    count = p["count"].get<int>();
+    names.insert(p["name"].get<std::string>());
+  }
+  EXPECT_EQ(static_cast<int>(names.size()), kParamCount);
+}
+
+}  // namespace
+}  // namespace swiftlet::ground
