@@ -57,8 +57,9 @@ if(SWIFTLET_BUILD_TESTS)
            COMMAND sh ${CMAKE_SOURCE_DIR}/web/tests/page_e2e.sh $<TARGET_FILE:swiftlet>
                    ${CMAKE_SOURCE_DIR}/web/tests ${CMAKE_BINARY_DIR}/web-artifacts)
   set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 120 RUN_SERIAL ON)
-  add_test(NAME cli.gcs_refuses_public_bind COMMAND swiftlet gcs --http 0.0.0.0:8080 --seconds 1)
-  set_tests_properties(cli.gcs_refuses_public_bind PROPERTIES WILL_FAIL ON)
+  add_test(NAME gcs.token_beyond_localhost
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/gcs_token.sh $<TARGET_FILE:swiftlet>)
+  set_tests_properties(gcs.token_beyond_localhost PROPERTIES TIMEOUT 60)
   add_test(NAME cli.bench_video_json
            COMMAND swiftlet bench video --frames 8 --seeds 1 --loss 0,10 --json --work bench_video_work)
   set_tests_properties(cli.bench_video_json PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
