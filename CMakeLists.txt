@@ -26,6 +26,7 @@ add_subdirectory(tools/ahrs_eval)
 add_subdirectory(sim)
 add_subdirectory(ground)
 add_subdirectory(tools/video_bench)
+add_subdirectory(web)
 add_subdirectory(tools/swiftlet)
 
 if(SWIFTLET_BUILD_TESTS)

@@ -25,13 +25,14 @@ packages=(
   qemu-system-arm
 )
 
-# The browser tests' npm packages (web/tests/package-lock.json), from the npm registry.
+# The page's npm packages (web/package-lock.json: uPlot, vendored into the build, and
+# playwright-core for the browser tests), from the npm registry.
 install_web_test_packages() {
   local dir
-  dir="$(cd "$(dirname "$0")/.." && pwd)/web/tests"
-  [ -d "$dir/node_modules/playwright-core" ] && return 0
-  command -v npm >/dev/null 2>&1 || { echo "error: npm missing: cannot install playwright-core" >&2; return 1; }
-  echo "installing web test packages (npm ci in web/tests)"
+  dir="$(cd "$(dirname "$0")/.." && pwd)/web"
+  [ -d "$dir/node_modules/playwright-core" ] && [ -d "$dir/node_modules/uplot" ] && return 0
+  command -v npm >/dev/null 2>&1 || { echo "error: npm missing: cannot install uPlot and playwright-core" >&2; return 1; }
+  echo "installing the page's npm packages (npm ci in web/)"
   (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 }
 

@@ -21,11 +21,10 @@ InputResult PilotGate::on_input(ClientId client, const PilotInput& in, std::uint
     ++stats_.bad_value;
     return InputResult::kBadValue;
   }
-  if (pilot_ != kNoClient && now_us - input_us_ > s_.release_us) pilot_ = kNoClient;
   if (client != pilot_) {
-    // Only a page holding its deadman takes free controls, so an open page nobody is using
-    // cannot become the pilot and disarm the drone by sending "arm off".
-    if (pilot_ != kNoClient || !in.deadman) {
+    // Only a page holding its deadman takes the controls, and only from a pilot not holding
+    // its own: an open page nobody is using cannot disarm the drone by sending "arm off".
+    if (!in.deadman || live(now_us)) {
       ++stats_.not_pilot;
       return InputResult::kNotPilot;
     }

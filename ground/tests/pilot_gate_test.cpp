@@ -95,12 +95,23 @@ TEST(PilotGate, IdlePageNeverTakesTheControls) {
   EXPECT_FALSE(g.command(1'010'000).has_value());
 }
 
-TEST(PilotGate, SilentPilotGivesUpTheControls) {
+TEST(PilotGate, APageHoldingItsDeadmanTakesOverFromOneThatIsNot) {
   PilotGate g;
   g.on_input(1, flying(), 1'000'000);
-  EXPECT_EQ(g.on_input(2, flying(), 1'900'000), InputResult::kNotPilot);
-  EXPECT_EQ(g.on_input(2, flying(), 2'000'001), InputResult::kAccepted);
+  EXPECT_EQ(g.on_input(2, flying(), 1'100'000), InputResult::kNotPilot);  // 1 is live
+  PilotInput released = flying();
+  released.deadman = false;
+  g.on_input(1, released, 1'120'000);
+  EXPECT_EQ(g.on_input(2, flying(0.3f), 1'140'000), InputResult::kAccepted);
   EXPECT_EQ(g.pilot(), 2u);
+  EXPECT_EQ(g.on_input(1, released, 1'160'000), InputResult::kNotPilot);
+  EXPECT_FLOAT_EQ(g.command(1'170'000)->throttle, 0.3f);
+}
+
+TEST(PilotGate, FrozenPilotCanBeRelieved) {
+  PilotGate g;
+  g.on_input(1, flying(), 1'000'000);
+  EXPECT_EQ(g.on_input(2, flying(), 1'250'001), InputResult::kAccepted);  // 1 went stale
 }
 
 TEST(PilotGate, KillFromAnyPageWinsForItsHoldTime) {

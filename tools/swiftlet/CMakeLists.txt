@@ -15,7 +15,8 @@ add_executable(swiftlet
 )
 target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground swiftlet_video_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}"
-                                            SWIFTLET_WEB_DIR="${CMAKE_SOURCE_DIR}/web")
+                                            SWIFTLET_WEB_DIR="${SWIFTLET_WEB_ROOT}")
+add_dependencies(swiftlet web_root)
 swiftlet_host_warnings(swiftlet)
 
 if(SWIFTLET_BUILD_TESTS)
@@ -55,8 +56,8 @@ if(SWIFTLET_BUILD_TESTS)
   # The page in Debian's chromium (playwright-core from npm); the screenshot is kept as an artifact.
   add_test(NAME web.page_e2e
            COMMAND sh ${CMAKE_SOURCE_DIR}/web/tests/page_e2e.sh $<TARGET_FILE:swiftlet>
-                   ${CMAKE_SOURCE_DIR}/web/tests ${CMAKE_BINARY_DIR}/web-artifacts)
-  set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 120 RUN_SERIAL ON)
+                   ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web-artifacts)
+  set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
   add_test(NAME gcs.token_beyond_localhost
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/gcs_token.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(gcs.token_beyond_localhost PROPERTIES TIMEOUT 60)

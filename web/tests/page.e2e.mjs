@@ -1,10 +1,9 @@
 // The ground station page in a real browser (Debian's chromium driven by playwright-core):
 // the page loads, the video <img> shows frames that change, telemetry numbers update.
 // usage: node page.e2e.mjs URL ARTIFACT_DIR     (exit 1 with a message on the first failure)
-import { chromium } from 'playwright-core';
-import { mkdirSync, mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
+import { fail, launch } from './browser.mjs';
 
 const [url, artifacts] = process.argv.slice(2);
 if (!url || !artifacts) {
@@ -12,16 +11,7 @@ if (!url || !artifacts) {
   process.exit(2);
 }
 mkdirSync(artifacts, { recursive: true });
-const fail = (why) => { console.error('FAIL: ' + why); process.exit(1); };
-
-// A fresh profile each run (playwright passes it as --user-data-dir).
-const context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), 'swiftlet-chromium-')), {
-  executablePath: '/usr/bin/chromium',
-  headless: true,
-  viewport: { width: 1100, height: 640 },
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-         '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
-});
+const context = await launch();
 try {
   const page = context.pages()[0] ?? (await context.newPage());
   await page.goto(url);
@@ -49,7 +39,7 @@ try {
   }
   if (!changed) fail('the video image never changed');
   const stats = await page.textContent('#video-stats');
-  if (!/frames/.test(stats)) fail('video statistics missing: ' + stats);
+  if (!/FPS, [0-9.]+ % concealed/.test(stats)) fail('video statistics missing: ' + stats);
 
   await page.screenshot({ path: join(artifacts, 'ground-station.png') });
   console.log('ok: page loaded, telemetry updating, video changing; screenshot in ' + artifacts);

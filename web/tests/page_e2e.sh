@@ -1,13 +1,15 @@
 #!/bin/sh
-# Runs page.e2e.mjs against `swiftlet sim` + `swiftlet gcs` on loopback.
-# usage: page_e2e.sh SWIFTLET WEB_TESTS_DIR ARTIFACT_DIR
+# Runs the browser tests (page.e2e.mjs, then flight.e2e.mjs) against one `swiftlet sim` +
+# `swiftlet gcs` on loopback.
+# usage: page_e2e.sh SWIFTLET WEB_DIR ARTIFACT_DIR
 set -u
-bin=$1; tests=$2; artifacts=$3
+bin=$1; web=$2; artifacts=$3; tests=$web/tests
 [ -x /usr/bin/chromium ] || { echo "FAIL: /usr/bin/chromium missing (scripts/install-deps.sh installs it)"; exit 1; }
-[ -d "$tests/node_modules/playwright-core" ] || { echo "FAIL: playwright-core missing (scripts/install-deps.sh runs npm ci)"; exit 1; }
+[ -d "$web/node_modules/playwright-core" ] || { echo "FAIL: playwright-core missing (scripts/install-deps.sh runs npm ci)"; exit 1; }
 dir=$(mktemp -d); sim=""; gcs=""
 trap 'kill $sim $gcs 2>/dev/null; rm -rf "$dir"' EXIT
 . "$(dirname "$0")/../../tools/swiftlet/tests/sim_and_gcs.sh"
-start_sim_and_gcs "$bin" "$dir" 60
+start_sim_and_gcs "$bin" "$dir" 150
 sleep 1
-node "$tests/page.e2e.mjs" "$url/" "$artifacts"
+node "$tests/page.e2e.mjs" "$url/" "$artifacts" || exit 1
+node "$tests/flight.e2e.mjs" "$url/" "$artifacts" || { tail -n 5 "$dir/gcs.err" "$dir/sim.err"; exit 1; }

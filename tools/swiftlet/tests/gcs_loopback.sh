@@ -13,7 +13,7 @@ command -v curl >/dev/null || fail "curl missing (scripts/install-deps.sh instal
 start_sim_and_gcs "$bin" "$dir" 8
 for i in $(seq 1 50); do curl -s -o /dev/null "$url/" && break; sleep 0.1; done
 curl -s "$url/" | grep -q "Swiftlet ground station" || fail "index.html"
-curl -s "$url/app.js" | grep -q "api/telemetry" || fail "app.js"
+curl -s "$url/js/main.js" | grep -q "t: .pilot." || fail "js/main.js"
 sleep 1
 curl -s "$url/api/telemetry" | grep -q '"state":"DISARMED"' || fail "telemetry"
 code=$(curl -s -o /dev/null -w '%{http_code}' --path-as-is "$url/../../etc/passwd")

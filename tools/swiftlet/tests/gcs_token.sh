@@ -27,6 +27,6 @@ code=$(curl -s -o /dev/null -w '%{http_code}' "$base/")
 code=$(curl -s -o /dev/null -w '%{http_code}' "$base/api/telemetry?token=0123")
 [ "$code" = "401" ] || fail "wrong token answered $code"
 curl -s -c "$dir/cookies" "$base/?token=$token" | grep -q "Swiftlet ground station" || fail "the printed URL"
-code=$(curl -s -b "$dir/cookies" -o /dev/null -w '%{http_code}' "$base/app.js")
+code=$(curl -s -b "$dir/cookies" -o /dev/null -w '%{http_code}' "$base/js/main.js")
 [ "$code" = "200" ] || fail "the cookie answered $code"
 echo "ok: token required and accepted"

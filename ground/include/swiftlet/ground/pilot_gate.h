@@ -1,8 +1,8 @@
 // PilotGate: decides what the ground station sends the drone from what its browser pages ask.
 //
-// - One page flies at a time (the "pilot"): the first to send input with its deadman held while
-//   no other pilot is live. Other pages' sticks, arm and disarm are ignored (counted); kill is
-//   taken from any page.
+// - One page flies at a time (the "pilot"): a page that sends input with its deadman held while
+//   the pilot's is not (or there is none) becomes the pilot. Other pages' sticks, arm and disarm
+//   are ignored (counted); kill is taken from any page.
 // - Deadman held (gamepad connected or a key held, as the page reports it) and input fresh:
 //   the pilot's command is sent as it is.
 // - Deadman released with arm off: a disarmed, throttle-zero command is sent (disarming is
@@ -34,7 +34,6 @@ struct PilotInput {
 
 struct PilotGateSettings {
   std::uint64_t stale_us = 250'000;     // input older than this is not flown (page frozen or gone)
-  std::uint64_t release_us = 1'000'000; // a pilot silent this long gives up the controls
   std::uint64_t kill_hold_us = 500'000;
 };
 

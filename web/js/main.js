@@ -1,0 +1,145 @@
+// The ground station page: wires the connection, the pilot's controls, the displays, the
+// parameter panel and the recorder. Pilot input goes out at 50 Hz while the socket is open;
+// the ground station passes it on only with the deadman held (docs/ground-station.md).
+import { Connection } from './connection.js';
+import { Controls } from './controls.js';
+import { drawHorizon } from './horizon.js';
+import { ParamPanel } from './params.js';
+import { Plots } from './plots.js';
+import { Recorder } from './recorder.js';
+
+const $ = (id) => document.getElementById(id);
+const fixed = (v, digits, unit = '') => (typeof v === 'number' ? v.toFixed(digits) + unit : '–');
+const CONFIRM_MS = 3000;
+
+const connection = new Connection((open) => {
+  $('connection').textContent = open ? 'connected' : 'ground station unreachable — reconnecting';
+  $('connection').className = open ? 'ok' : 'bad';
+});
+const controls = new Controls();
+const plots = new Plots($('plots'));
+const recorder = new Recorder();
+new ParamPanel($('params'), connection);
+
+// Arm switch of the page: held in every pilot message, as an RC arm switch is.
+let arm = false;
+let mode = 'angle';
+let latest = null;
+let armedSeen = false;
+
+// Arm and disarm need a second click within 3 s (an inline confirmation: a modal dialog would
+// block this page's 50 Hz input and so trip the failsafe in flight).
+function confirmable(button, label, confirmLabel, action) {
+  let timer = 0;
+  button.addEventListener('click', () => {
+    if (!timer) {
+      button.textContent = confirmLabel;
+      button.classList.add('confirming');
+      timer = setTimeout(() => {
+        timer = 0;
+        button.textContent = label;
+        button.classList.remove('confirming');
+      }, CONFIRM_MS);
+      return;
+    }
+    clearTimeout(timer);
+    timer = 0;
+    button.textContent = label;
+    button.classList.remove('confirming');
+    action();
+  });
+}
+// Arming needs the deadman: without it nothing reaches the drone, and the first command it then
+// saw would have arm already on, which it refuses ("release arm first").
+confirmable($('arm'), 'Arm', 'Confirm arm', () => {
+  if (!controls.deadmanHeld()) {
+    $('page-error').textContent = 'hold the deadman (Space, or connect a gamepad) and then arm';
+    return;
+  }
+  $('page-error').textContent = '';
+  arm = true;
+  armedSeen = false;
+});
+confirmable($('disarm'), 'Disarm', 'Confirm disarm', () => { arm = false; });
+$('kill').addEventListener('click', kill);
+addEventListener('keydown', (e) => { if (e.code === 'KeyK' && !(e.target instanceof HTMLInputElement)) kill(); });
+function kill() {
+  arm = false;
+  connection.send({ t: 'kill' });
+}
+$('mode').addEventListener('change', (e) => { mode = e.target.value; });
+
+setInterval(() => {
+  const s = controls.sample();
+  $('input').textContent = `${s.source}: throttle ${(100 * s.throttle).toFixed(0)} %, roll ${s.roll.toFixed(2)}, ` +
+    `pitch ${s.pitch.toFixed(2)}, yaw ${s.yaw.toFixed(2)}`;
+  $('deadman').textContent = s.deadman ? 'deadman held' : 'deadman released (hold Space, or connect a gamepad)';
+  $('deadman').className = s.deadman ? 'ok' : 'bad';
+  connection.send({ t: 'pilot', throttle: s.throttle, roll: s.roll, pitch: s.pitch, yaw: s.yaw, arm, deadman: s.deadman, mode });
+}, 20);
+
+connection.on('telemetry', (t) => {
+  latest = t;
+  plots.add(t);
+  recorder.add(t);
+  // The drone disarmed by itself (failsafe, landing, kill): put the page's switch down too, so
+  // that arming again is a deliberate act.
+  if (t.state !== 'DISARMED') armedSeen = true;
+  if (arm && armedSeen && t.state === 'DISARMED') arm = false;
+});
+connection.on('status', (m) => {
+  const li = document.createElement('li');
+  li.textContent = `${new Date().toLocaleTimeString()}  ${m.text}`;
+  $('messages').prepend(li);
+  while ($('messages').children.length > 30) $('messages').lastChild.remove();
+});
+connection.on('error', (m) => { $('page-error').textContent = 'refused: ' + m.why; });
+
+let lastFrames = 0, lastFramesAt = performance.now(), fps = 0;
+function render() {
+  const t = latest;
+  if (t) {
+    $('state').textContent = t.state + (t.failsafe !== 'none' ? ' · ' + t.failsafe : '');
+    $('state').className = 'badge ' + t.state;
+    $('refusal').textContent = t.state === 'DISARMED' ? 'arming: ' + t.arm_refusal : '';
+    $('last-disarm').textContent = t.last_disarm;
+    $('arm-switch').textContent = arm ? 'on' : 'off';
+    $('flight-mode').textContent = t.mode;
+    $('roll').textContent = fixed(t.roll_deg, 1, '°');
+    $('pitch').textContent = fixed(t.pitch_deg, 1, '°');
+    $('yaw').textContent = fixed(t.yaw_deg, 1, '°');
+    $('target-roll').textContent = fixed(t.target_roll, 1, t.mode === 'angle' ? '°' : '°/s');
+    $('target-pitch').textContent = fixed(t.target_pitch, 1, t.mode === 'angle' ? '°' : '°/s');
+    $('target-yaw').textContent = fixed(t.target_yaw_rate, 1, '°/s');
+    $('throttle').textContent = fixed(100 * t.throttle, 0, ' %');
+    $('height').textContent = t.height_m === null ? 'no sensor' : fixed(t.height_m, 2, ' m');
+    $('battery').textContent = fixed(t.battery_v, 2, ' V');
+    $('motors').textContent = t.motors.map((m) => (100 * m).toFixed(0) + ' %').join('  ');
+    $('loop').textContent = fixed(t.loop_rate_hz, 1, ' Hz');
+    $('jitter').textContent = t.jitter_p99_us + ' µs';
+    $('link').textContent = `${fixed(t.gcs.link_rx_hz, 0, ' Hz')} telemetry, command age ` +
+      (t.command_age_ms === 65535 ? '–' : t.command_age_ms + ' ms') + `, ${t.link_rejected} rejected`;
+    const you = t.pilot.client !== 0 && t.pilot.client === connection.clientId;
+    $('pilot').textContent = t.pilot.client === 0 ? 'nobody is flying' :
+      you ? (t.pilot.live ? 'you are flying' : 'you hold the controls (deadman released)') :
+        'another page is flying';
+    if (t.video) {
+      const now = performance.now();
+      if (now - lastFramesAt >= 1000) {
+        fps = ((t.video.frames_shown - lastFrames) * 1000) / (now - lastFramesAt);
+        lastFrames = t.video.frames_shown;
+        lastFramesAt = now;
+      }
+      $('video-stats').textContent = `video: ${fps.toFixed(1)} FPS, ${t.video.concealed_percent.toFixed(1)} % concealed, ` +
+        `${t.video.frames_dropped} dropped, latency ${t.video.latency_p50_ms.toFixed(1)} ms`;
+    }
+    drawHorizon($('horizon'), t.roll_deg, t.pitch_deg, t.yaw_deg);
+  }
+  $('record').textContent = recorder.recording ? `Stop recording (${recorder.rows.length} rows)` :
+    recorder.full ? 'Record (the last log is full)' : 'Record';
+  $('download').disabled = recorder.rows.length === 0;
+  requestAnimationFrame(render);
+}
+$('record').addEventListener('click', () => (recorder.recording ? recorder.stop() : recorder.start()));
+$('download').addEventListener('click', () => recorder.download());
+requestAnimationFrame(render);

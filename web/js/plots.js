@@ -1,0 +1,83 @@
+// Rolling plots of the last 20 s with uPlot (vendored into the build from npm): attitude vs
+// set-points, motor outputs, loop rate and jitter, link quality. Redrawn at 10 Hz, not per sample.
+const WINDOW_S = 20;
+const MAX_POINTS = 50 * WINDOW_S + 50;
+
+const SERIES = {
+  attitude: [
+    ['roll °', '#d62728', (t) => t.roll_deg],
+    ['roll set-point', '#ff9896', (t) => (t.mode === 'angle' ? t.target_roll : null)],
+    ['pitch °', '#1f77b4', (t) => t.pitch_deg],
+    ['pitch set-point', '#aec7e8', (t) => (t.mode === 'angle' ? t.target_pitch : null)],
+  ],
+  yaw: [
+    ['yaw rate °/s', '#2ca02c', (t) => t.rate_dps[2]],
+    ['yaw rate set-point', '#98df8a', (t) => t.target_yaw_rate],
+  ],
+  motors: [
+    ['m1', '#9467bd', (t) => t.motors[0]],
+    ['m2', '#8c564b', (t) => t.motors[1]],
+    ['m3', '#e377c2', (t) => t.motors[2]],
+    ['m4', '#7f7f7f', (t) => t.motors[3]],
+    ['height m', '#17becf', (t) => t.height_m],
+  ],
+  loop: [
+    ['loop Hz', '#bcbd22', (t) => t.loop_rate_hz],
+    ['jitter p99 µs', '#ff7f0e', (t) => t.jitter_p99_us],
+  ],
+  link: [
+    ['telemetry rx Hz', '#17becf', (t) => t.gcs.link_rx_hz],
+    ['command age ms', '#d62728', (t) => (t.command_age_ms === 65535 ? null : t.command_age_ms)],
+  ],
+};
+
+export class Plots {
+  constructor(container) {
+    this.available = typeof window.uPlot === 'function';
+    this.data = {};
+    this.charts = {};
+    this.dirty = false;
+    if (!this.available) {
+      container.textContent = 'Plots unavailable: uPlot was not vendored (run scripts/install-deps.sh, then rebuild).';
+      return;
+    }
+    for (const [name, series] of Object.entries(SERIES)) {
+      const div = document.createElement('div');
+      div.className = 'plot';
+      container.appendChild(div);
+      this.data[name] = [[], ...series.map(() => [])];
+      const opts = {
+        title: name,
+        width: Math.min(520, container.clientWidth || 520),
+        height: 150,
+        scales: { x: { time: false } },
+        axes: [{ label: 's' }, {}],
+        series: [{ label: 't' }, ...series.map(([label, stroke]) => ({ label, stroke, width: 1.5, spanGaps: false }))],
+        legend: { live: false },
+      };
+      this.charts[name] = new window.uPlot(opts, this.data[name], div);
+    }
+    setInterval(() => this.redraw(), 100);
+  }
+
+  add(t) {
+    if (!this.available) return;
+    const time = t.time_ms / 1000;
+    for (const [name, series] of Object.entries(SERIES)) {
+      const d = this.data[name];
+      d[0].push(time);
+      series.forEach(([, , pick], i) => {
+        const v = pick(t);
+        d[i + 1].push(typeof v === 'number' ? v : null);
+      });
+      if (d[0].length > MAX_POINTS) for (const column of d) column.splice(0, d[0].length - MAX_POINTS);
+    }
+    this.dirty = true;
+  }
+
+  redraw() {
+    if (!this.dirty) return;
+    this.dirty = false;
+    for (const [name, chart] of Object.entries(this.charts)) chart.setData(this.data[name]);
+  }
+}

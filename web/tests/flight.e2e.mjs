@@ -1,0 +1,146 @@
+// Flying the simulated drone from the page in a real browser (Debian's chromium driven by
+// playwright-core), against `swiftlet sim` + `swiftlet gcs`:
+//  1. a parameter set from the panel reaches the drone and reads back; a refused one says why;
+//  2. hold the deadman, arm from the page, raise the throttle with the keyboard: the drone
+//     climbs; lower it: it lands; disarm: it reports DISARMED;
+//  3. recording: the CSV download has a header and one row per snapshot;
+//  4. climb again and bank, then close the page mid-flight: the drone's failsafe levels it,
+//     lands it and disarms it, seen from outside the page (/api/telemetry).
+// usage: node flight.e2e.mjs URL ARTIFACT_DIR
+import { mkdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fail, launch, poll, telemetry, until } from './browser.mjs';
+
+const [url, artifacts] = process.argv.slice(2);
+if (!url || !artifacts) {
+  console.error('usage: node flight.e2e.mjs URL ARTIFACT_DIR');
+  process.exit(2);
+}
+mkdirSync(artifacts, { recursive: true });
+const log = (s) => console.log(new Date().toISOString().slice(11, 23) + ' ' + s);
+const height = async () => (await telemetry(url)).height_m;
+
+async function openPage(context) {
+  const page = await context.newPage();
+  await page.goto(url);
+  await page.waitForFunction(() => document.getElementById('connection').textContent === 'connected' &&
+                             document.getElementById('state').textContent === 'DISARMED', null,
+                             { timeout: 10000 }).catch(() => fail('page never connected with the drone DISARMED'));
+  return page;
+}
+
+// Deadman held, arm confirmed on the page; waits for ARMED.
+async function arm(page) {
+  await page.keyboard.down('Space');
+  await page.waitForTimeout(200);
+  await page.click('#arm');
+  await page.click('#arm');
+  if (!(await poll(async () => (await telemetry(url)).state === 'ARMED', 3000))) {
+    fail('not armed from the page: ' + (await page.textContent('#refusal')) + ' ' + (await page.textContent('#page-error')));
+  }
+}
+
+// Holds W for `ms`, then waits until the drone is above `metres`.
+async function climb(page, ms, metres) {
+  await page.keyboard.down('KeyW');
+  await page.waitForTimeout(ms);
+  await page.keyboard.up('KeyW');
+  log('throttle now ' + (await page.textContent('#throttle')));
+  let t = null;
+  await poll(async () => (t = await telemetry(url)).height_m > metres, 10000);
+  if (!(t.height_m > metres)) {
+    fail(`drone not above ${metres} m: ${t.state}, height ${t.height_m}, throttle ${t.throttle}, motors ${t.motors}`);
+  }
+  log('height ' + (await height()).toFixed(2) + ' m');
+}
+
+const context = await launch();
+try {
+  const page = await openPage(context);
+
+  // 1. Parameters.
+  await page.click('#param-read');
+  await page.waitForFunction(() => document.querySelectorAll('#params tbody tr').length >= 60, null,
+                             { timeout: 10000 }).catch(() => fail('parameter list never arrived'));
+  const row = page.locator('#params tr[data-name="rate.roll.kp"]');
+  const before = Number(await row.locator('input').inputValue());
+  const wanted = +(before * 1.25).toPrecision(4);
+  await row.locator('input').fill(String(wanted));
+  await row.locator('input').press('Enter');
+  await until('rate.roll.kp set', async () => (await row.locator('td.result').textContent()) === 'ok' &&
+              Math.abs(Number(await row.locator('input').inputValue()) - wanted) < 1e-6, 5000);
+  await row.locator('input').fill('100000');
+  await row.locator('input').press('Enter');
+  await until('out-of-range value refused by the drone', async () =>
+    /range/.test(await row.locator('td.result').textContent()), 5000);
+  if (Math.abs(Number(await row.locator('input').inputValue()) - wanted) > 1e-6) fail('refused value was kept');
+  // Read the whole table again: the drone still holds the accepted value.
+  await page.click('#param-read');
+  await page.waitForTimeout(1500);
+  if (Math.abs(Number(await row.locator('input').inputValue()) - wanted) > 1e-6) fail('value did not read back');
+  log(`parameter rate.roll.kp ${before} -> ${wanted}, read back; 1e5 refused`);
+
+  // 2. Arm, climb, land, disarm; 3. record it.
+  await page.click('#record');
+  await arm(page);
+  log('armed from the page');
+  // This micro quad hovers near 72 % throttle (0.1 kg, 2 N of thrust at full command).
+  await climb(page, 1800, 1.0);
+  await page.keyboard.down('KeyS');
+  await page.waitForTimeout(600);
+  await page.keyboard.up('KeyS');
+  log('descending at throttle ' + (await page.textContent('#throttle')));
+  await until('drone landed', async () => (await height()) < 0.05, 20000);
+  await page.keyboard.press('KeyX');  // throttle to zero
+  await page.click('#disarm');
+  await page.click('#disarm');
+  await until('DISARMED after disarming from the page', async () => {
+    const t = await telemetry(url);
+    return t.state === 'DISARMED' && t.last_disarm === 'command';
+  }, 3000);
+  log('landed and disarmed');
+  await page.click('#record');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download')]);
+  const csvPath = join(artifacts, 'flight.csv');
+  await download.saveAs(csvPath);
+  const lines = readFileSync(csvPath, 'utf8').trim().split('\n');
+  if (!lines[0].startsWith('time_ms,state,failsafe,mode,roll_deg')) fail('CSV header: ' + lines[0]);
+  const heights = lines.slice(1).map((l) => Number(l.split(',')[18]));
+  if (lines.length < 100 || Math.max(...heights) < 1.0) fail(`CSV: ${lines.length} lines, max height ${Math.max(...heights)}`);
+  log(`CSV: ${lines.length - 1} rows, max height ${Math.max(...heights).toFixed(2)} m`);
+  await page.keyboard.up('Space');
+
+  // 4. Failsafe when the page goes away mid-flight.
+  await page.waitForTimeout(500);
+  await arm(page);
+  await climb(page, 1800, 1.0);
+  // Near hover for 3 s, so the drone has learnt its hover throttle before the failsafe uses it.
+  await page.keyboard.down('KeyS');
+  await page.waitForTimeout(300);
+  await page.keyboard.up('KeyS');
+  await page.waitForTimeout(2500);
+  // Banked to the right when the page goes: the failsafe has to level the drone.
+  await page.keyboard.down('ArrowRight');
+  await page.waitForTimeout(600);
+  await page.screenshot({ path: join(artifacts, 'ground-station-flying.png') });
+  const banked = await telemetry(url);
+  if (!(banked.roll_deg > 5)) fail(`roll stick gave ${banked.roll_deg}° of bank`);
+  await page.close();  // the WebSocket goes with it; the ground station stops sending
+  log(`page closed at ${banked.height_m.toFixed(2)} m, banked ${banked.roll_deg.toFixed(1)}°`);
+  await until('FAILSAFE after the page closed', async () => (await telemetry(url)).state === 'FAILSAFE', 2000);
+  let maxTilt = 0, minHeight = Infinity;
+  const t0 = Date.now();
+  const last = await until('failsafe landed and disarmed', async () => {
+    const t = await telemetry(url);
+    if (Date.now() - t0 > 1000) maxTilt = Math.max(maxTilt, Math.abs(t.roll_deg), Math.abs(t.pitch_deg));
+    minHeight = Math.min(minHeight, t.height_m);
+    return t.state === 'DISARMED' ? t : null;
+  }, 40000);
+  if (last.last_disarm !== 'landed') fail('failsafe ended by ' + last.last_disarm + ', not by landing');
+  if (maxTilt > 5) fail(`not level in failsafe: ${maxTilt.toFixed(1)}°`);
+  if (last.height_m > 0.05) fail(`disarmed at ${last.height_m} m`);
+  log(`failsafe: level within ${maxTilt.toFixed(1)}°, landed and disarmed in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  console.log('ok: parameters, arm/climb/land/disarm, CSV, failsafe on page close');
+} finally {
+  await context.close();
+}
