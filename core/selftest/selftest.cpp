@@ -140,6 +140,8 @@ void closed_loop_flight() {
     if (seconds < 6.0f) cmd.received_us = t;  // link lost at 6 s
     cmd.arm = seconds >= 1.2f;                // after the first 1 s loop-rate window
     cmd.throttle = seconds >= 1.5f ? 0.5f : 0.0f;
+    // 8.5 s: the failsafe's descent touches down (20 ms at 1.8 g), then rests at 1 g.
+    plant.load_factor = (i >= 3400 && i < 3408) ? 1.8f : 1.0f;
     estimator.set_attitude(plant.attitude);
     const MotorOutputs out = fc.step(plant.sample(t), cmd, t);
     plant.step(out, 0.0025f);
@@ -155,8 +157,8 @@ void closed_loop_flight() {
   check(armed, "closed loop: armed");
   check(failsafe_seen, "closed loop: FAILSAFE on link loss");
   check(fc.state() == FlightState::kDisarmed &&
-            fc.state_machine().last_disarm() != DisarmReason::kNone,
-        "closed loop: disarmed after failsafe");
+            fc.state_machine().last_disarm() == DisarmReason::kLanded,
+        "closed loop: landed and disarmed after failsafe");
   g_result.closed_loop_hash = h;
 }
 

@@ -124,7 +124,12 @@ TEST(FlightController, LinkLossLevelsDescendsAndDisarms) {
   EXPECT_EQ(f.fc.state(), FlightState::kFailsafe);
   f.seconds(0.5f);
   EXPECT_NEAR(f.roll_deg(), 0.0f, 1.0f);  // levelled although the stale command says roll
-  f.seconds(5.0f);                         // the toy plant reads 1 g: landed once thrust drops
+  f.seconds(5.0f);  // descending: the toy plant reads 1 g, still, but no touchdown yet
+  EXPECT_EQ(f.fc.state(), FlightState::kFailsafe);
+  f.plant.load_factor = 1.8f;  // touchdown
+  f.seconds(0.02f);
+  f.plant.load_factor = 1.0f;
+  f.seconds(1.0f);
   EXPECT_EQ(f.fc.state(), FlightState::kDisarmed);
   EXPECT_EQ(f.fc.telemetry().last_disarm, DisarmReason::kLanded);
   EXPECT_EQ(f.out, MotorOutputs::stopped());

@@ -179,10 +179,31 @@ TEST(FlightState, FailsafeHoldsLearntHoverThenDescendsAndLandsDisarmed) {
   h.seconds(1.0f);
   EXPECT_NEAR(t0 - h.fsm.failsafe_throttle(), 0.1f, 0.01f);  // fs.descent_rate 0.1 / s
   EXPECT_EQ(h.fsm.state(), FlightState::kFailsafe);
-  h.in.accel_g = 1.0f;  // on the ground: 1 g, still, thrust below hover
-  h.seconds(1.0f);
+  h.in.accel_g = 1.0f;  // at terminal speed: 1 g, still, thrust below hover — but in the air
+  h.seconds(2.0f);
+  EXPECT_EQ(h.fsm.state(), FlightState::kFailsafe);
+  h.in.accel_g = 1.8f;  // touchdown
+  h.tick(8);
+  h.in.accel_g = 1.0f;  // on the ground
+  h.seconds(0.4f);
+  EXPECT_EQ(h.fsm.state(), FlightState::kFailsafe);  // still for 0.5 s first
+  h.seconds(0.2f);
   EXPECT_EQ(h.fsm.state(), FlightState::kDisarmed);
   EXPECT_EQ(h.fsm.last_disarm(), DisarmReason::kLanded);
+}
+
+TEST(FlightState, TouchdownDuringTheHoldDoesNotCountLater) {
+  Harness h;
+  h.arm();
+  h.in.command.throttle = 0.55f;
+  h.seconds(5.0f);
+  h.link = false;
+  h.seconds(0.6f);
+  h.in.accel_g = 1.8f;  // a gust while the throttle is still at hover: not a touchdown
+  h.tick(8);
+  h.in.accel_g = 1.0f;
+  h.seconds(4.0f);      // descending at terminal speed
+  EXPECT_EQ(h.fsm.state(), FlightState::kFailsafe);
 }
 
 TEST(FlightState, NotLandedWhileRotating) {
@@ -256,7 +277,11 @@ TEST(FlightState, DisarmedAfterFailsafeNeedsArmRelease) {
   h.arm();
   h.link = false;
   h.in.accel_g = 1.0f;
-  h.seconds(5.0f);
+  h.seconds(3.0f);
+  h.in.accel_g = 1.8f;  // touchdown
+  h.tick(8);
+  h.in.accel_g = 1.0f;
+  h.seconds(2.0f);
   ASSERT_EQ(h.fsm.state(), FlightState::kDisarmed);
   h.link = true;  // link back, arm still held
   h.tick(10);

@@ -17,6 +17,10 @@ BodyState advance(const BodyState& s, const Vec3& dp, const Vec3& dv, const Quat
 }
 
 constexpr float kGroundFriction = 10.0f;   // 1/s, horizontal velocity decay while touching
+// Touchdown: the frame and legs stop the fall over about this long (a stiff micro-quad frame;
+// an assumption, not a measurement). The position stops at once; the accelerometer sees the
+// impulse spread over this time, as a real one sees the impact.
+constexpr float kTouchdownTime = 0.02f;    // s
 constexpr float kCoulombSmoothing = 0.01f;  // rad/s, tanh width of the joint's Coulomb friction
 
 }  // namespace
@@ -153,11 +157,19 @@ void QuadModel::integrate(const Loads& l) {
 void QuadModel::ground_contact() {
   if (mount_ == Mount::kRig || state_.position.z < 0.0f) {
     on_ground_ = false;
+    touching_ = false;
     return;
   }
   // Touching (z >= 0, NED): no sinking, horizontal friction.
   state_.position.z = 0.0f;
-  if (state_.velocity.z > 0.0f) state_.velocity.z = 0.0f;
+  if (state_.velocity.z > 0.0f) {
+    if (!touching_) {  // the impact (resting contact only ever sinks by g dt)
+      touchdown_accel_ = state_.velocity.z / kTouchdownTime;  // m/s^2, upward
+      touchdown_left_s_ = kTouchdownTime;
+    }
+    state_.velocity.z = 0.0f;
+  }
+  touching_ = true;
   const float decay = std::exp(-kGroundFriction * dt_);
   state_.velocity.x *= decay;
   state_.velocity.y *= decay;
@@ -172,6 +184,10 @@ void QuadModel::ground_contact() {
     state_.rate = {};
     angular_accel_ = {};
     specific_force_ = {0.0f, 0.0f, -kGravity};  // the ground carries the weight
+  }
+  if (touchdown_left_s_ > 0.0f) {
+    specific_force_ += rotate_inverse(state_.attitude, Vec3{0.0f, 0.0f, -touchdown_accel_});
+    touchdown_left_s_ -= dt_;
   }
 }
 

@@ -115,6 +115,7 @@ FlightStateSettings flight_state_settings(const ParameterTable& p) {
   s.land.max_rate_dps = p.get(P::kLandMaxRate);
   s.land.accel_tolerance_g = p.get(P::kLandAccelTolerance);
   s.land.throttle_margin = p.get(P::kLandThrottleMargin);
+  s.land.touchdown_excess_g = p.get(P::kLandTouchdown);
   return s;
 }
 

@@ -36,6 +36,7 @@ class ByteWriter {
 
  private:
   void put(const void* p, std::size_t n) {
+    if (n == 0) return;  // an empty payload may come as a null pointer, which memcpy must not get
     if (!ok_ || n > capacity_ - size_) {
       ok_ = false;
       return;
@@ -80,6 +81,7 @@ class ByteReader {
 
  private:
   void get(void* out, std::size_t n) {
+    if (n == 0) return;
     if (!ok_ || n > size_ - pos_) {
       ok_ = false;
       std::memset(out, 0, n);

@@ -80,6 +80,7 @@
   X(kLandMaxRate, "land.max_rate", kFloat, 15, 1, 200, "deg/s", "gyro magnitude below which the vehicle counts as still") \
   X(kLandAccelTolerance, "land.accel_tol", kFloat, 0.15f, 0.01f, 1, "g", "|specific force - 1 g| below which the vehicle counts as still") \
   X(kLandThrottleMargin, "land.throttle_margin", kFloat, 0.2f, 0, 0.9f, "", "thrust must be this fraction below hover to call it landed") \
+  X(kLandTouchdown, "land.touchdown_g", kFloat, 0.3f, 0.05f, 3, "g", "specific force above 1 g at low thrust that marks a touchdown; landed needs one") \
   X(kEstKind, "est.kind", kEnum, 1, 0, 1, "", "attitude estimator: 0 Madgwick (2010 report), 1 inertial low-pass (VQF-style, rejects linear acceleration)") \
   X(kEstUseMag, "est.mag", kBool, 0, 0, 1, "", "fuse the magnetometer for heading (9-axis); the MPU6050 has none") \
   X(kEstBeta, "est.beta", kFloat, 0.1f, 0, 2, "rad/s", "Madgwick gain beta") \

@@ -2,7 +2,8 @@
 // factors, for closed-loop tests of the flight core without the simulator: angular acceleration
 // = authority * (factor-weighted motor sum) - damping * rate. Integrated with first-order
 // quaternion kinematics and one normalisation (arithmetic and sqrt only, so it is bit-identical
-// across targets). Its accelerometer reads gravity only (hovering, no translation).
+// across targets). Its accelerometer reads gravity only (hovering, no translation), times
+// `load_factor`, which a test raises for a few ticks to stand for a touchdown.
 #pragma once
 
 #include "swiftlet/control/mixer.h"
@@ -15,6 +16,7 @@ namespace swiftlet::testing {
 struct ToyRotorPlant {
   Quaternion attitude;
   Vec3 rate_rad_s;
+  float load_factor = 1.0f;   // specific force in g
   float authority = 150.0f;  // rad/s^2 per unit of factor-weighted motor differential
   float damping = 2.0f;      // 1/s
   Vec3 disturbance;          // rad/s^2, added while non-zero
@@ -36,7 +38,7 @@ struct ToyRotorPlant {
     ImuSample s;
     s.timestamp_us = t_us;
     s.gyro_rad_s = rate_rad_s;
-    s.accel_m_s2 = rotate_inverse(attitude, Vec3{0.0f, 0.0f, -kGravity});
+    s.accel_m_s2 = rotate_inverse(attitude, Vec3{0.0f, 0.0f, -kGravity * load_factor});
     s.healthy = true;
     return s;
   }

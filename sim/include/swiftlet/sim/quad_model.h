@@ -102,6 +102,9 @@ class QuadModel {
   Vec3 specific_force_{0.0f, 0.0f, -9.80665f};
   Vec3 angular_accel_;
   bool on_ground_ = false;
+  bool touching_ = false;          // z >= 0 on the last step
+  float touchdown_accel_ = 0.0f;   // the impact's deceleration, m/s^2, while touchdown_left_s_ > 0
+  float touchdown_left_s_ = 0.0f;
 };
 
 }  // namespace swiftlet::sim
