@@ -40,18 +40,36 @@ async function arm(page) {
   }
 }
 
-// Holds W for `ms`, then waits until the drone is above `metres`.
-async function climb(page, ms, metres) {
-  await page.keyboard.down('KeyW');
-  await page.waitForTimeout(ms);
-  await page.keyboard.up('KeyW');
-  log('throttle now ' + (await page.textContent('#throttle')));
+// The page's own throttle (the keyboard's), in percent, as the page shows it.
+async function pageThrottle(page) {
+  const m = /throttle (\d+) %/.exec(await page.textContent('#input'));
+  return m ? Number(m[1]) : NaN;
+}
+
+// Holds W or S until the page's throttle reaches `percent`: steered by what the page shows, not
+// by how long a key is held, so a loaded machine does not change the flight.
+async function setThrottle(page, percent) {
+  const up = (await pageThrottle(page)) < percent;
+  const key = up ? 'KeyW' : 'KeyS';
+  await page.keyboard.down(key);
+  // Watched inside the page (every 10 ms), so the key is released within a step or two.
+  await page.waitForFunction(([target, rising]) => {
+    const m = /throttle (\d+) %/.exec(document.getElementById('input').textContent);
+    return m && (rising ? Number(m[1]) >= target : Number(m[1]) <= target);
+  }, [percent, up], { polling: 10, timeout: 5000 }).catch(() => {});
+  await page.keyboard.up(key);
+  log('throttle now ' + (await pageThrottle(page)) + ' %');
+}
+
+// Raises the throttle to 88 % and waits until the drone is above `metres`.
+async function climb(page, metres) {
+  await setThrottle(page, 88);
   let t = null;
   await poll(async () => (t = await telemetry(url)).height_m > metres, 10000);
   if (!(t.height_m > metres)) {
     fail(`drone not above ${metres} m: ${t.state}, height ${t.height_m}, throttle ${t.throttle}, motors ${t.motors}`);
   }
-  log('height ' + (await height()).toFixed(2) + ' m');
+  log('height ' + t.height_m.toFixed(2) + ' m');
 }
 
 const context = await launch();
@@ -85,11 +103,8 @@ try {
   await arm(page);
   log('armed from the page');
   // This micro quad hovers near 72 % throttle (0.1 kg, 2 N of thrust at full command).
-  await climb(page, 1800, 1.0);
-  await page.keyboard.down('KeyS');
-  await page.waitForTimeout(600);
-  await page.keyboard.up('KeyS');
-  log('descending at throttle ' + (await page.textContent('#throttle')));
+  await climb(page, 1.0);
+  await setThrottle(page, 62);
   await until('drone landed', async () => (await height()) < 0.05, 20000);
   await page.keyboard.press('KeyX');  // throttle to zero
   await page.click('#disarm');
@@ -113,30 +128,37 @@ try {
   // 4. Failsafe when the page goes away mid-flight.
   await page.waitForTimeout(500);
   await arm(page);
-  await climb(page, 1800, 1.0);
-  // Near hover for 3 s, so the drone has learnt its hover throttle before the failsafe uses it.
-  await page.keyboard.down('KeyS');
-  await page.waitForTimeout(300);
-  await page.keyboard.up('KeyS');
+  await climb(page, 2.0);
+  // A little above hover for 2.5 s, so the drone has learnt its hover throttle before the
+  // failsafe uses it.
+  await setThrottle(page, 77);
   await page.waitForTimeout(2500);
   // Banked to the right when the page goes: the failsafe has to level the drone.
   await page.keyboard.down('ArrowRight');
   await page.waitForTimeout(600);
-  await page.screenshot({ path: join(artifacts, 'ground-station-flying.png') });
+  await page.screenshot({ path: join(artifacts, 'ground-station-flying.png'), fullPage: true,
+                         clip: { x: 0, y: 0, width: 1100, height: 1450 } });
   const banked = await telemetry(url);
   if (!(banked.roll_deg > 5)) fail(`roll stick gave ${banked.roll_deg}° of bank`);
   await page.close();  // the WebSocket goes with it; the ground station stops sending
   log(`page closed at ${banked.height_m.toFixed(2)} m, banked ${banked.roll_deg.toFixed(1)}°`);
+  const closedAt = Date.now();
   await until('FAILSAFE after the page closed', async () => (await telemetry(url)).state === 'FAILSAFE', 2000);
-  let maxTilt = 0, minHeight = Infinity;
+  log(`FAILSAFE ${Date.now() - closedAt} ms after the page closed`);
+  let maxTilt = 0;
   const t0 = Date.now();
+  let samples = 0;
   const last = await until('failsafe landed and disarmed', async () => {
     const t = await telemetry(url);
-    if (Date.now() - t0 > 1000) maxTilt = Math.max(maxTilt, Math.abs(t.roll_deg), Math.abs(t.pitch_deg));
-    minHeight = Math.min(minHeight, t.height_m);
+    // Level from 1 s into the failsafe, while still in the air.
+    if (Date.now() - t0 > 1000 && t.height_m > 0.2) {
+      maxTilt = Math.max(maxTilt, Math.abs(t.roll_deg), Math.abs(t.pitch_deg));
+    }
+    if (Date.now() - t0 > 1000 && t.height_m > 0.2) ++samples;
     return t.state === 'DISARMED' ? t : null;
   }, 40000);
   if (last.last_disarm !== 'landed') fail('failsafe ended by ' + last.last_disarm + ', not by landing');
+  if (samples < 5) fail(`only ${samples} samples in the air after the failsafe levelled`);
   if (maxTilt > 5) fail(`not level in failsafe: ${maxTilt.toFixed(1)}°`);
   if (last.height_m > 0.05) fail(`disarmed at ${last.height_m} m`);
   log(`failsafe: level within ${maxTilt.toFixed(1)}°, landed and disarmed in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
