@@ -1,5 +1,6 @@
 // Rolling plots of the last 20 s with uPlot (vendored into the build from npm): attitude vs
-// set-points, motor outputs, loop rate and jitter, link quality. Redrawn at 10 Hz, not per sample.
+// set-points, motor outputs and throttle, height, loop rate and jitter, link quality. Redrawn
+// at 10 Hz, not per sample.
 const WINDOW_S = 20;
 const MAX_POINTS = 50 * WINDOW_S + 50;
 
@@ -14,12 +15,15 @@ const SERIES = {
     ['yaw rate °/s', '#2ca02c', (t) => t.rate_dps[2]],
     ['yaw rate set-point', '#98df8a', (t) => t.target_yaw_rate],
   ],
-  motors: [
-    ['m1', '#9467bd', (t) => t.motors[0]],
-    ['m2', '#8c564b', (t) => t.motors[1]],
-    ['m3', '#e377c2', (t) => t.motors[2]],
-    ['m4', '#7f7f7f', (t) => t.motors[3]],
-    ['height m', '#17becf', (t) => t.height_m],
+  'motors %': [
+    ['m1', '#9467bd', (t) => 100 * t.motors[0]],
+    ['m2', '#8c564b', (t) => 100 * t.motors[1]],
+    ['m3', '#e377c2', (t) => 100 * t.motors[2]],
+    ['m4', '#7f7f7f', (t) => 100 * t.motors[3]],
+    ['throttle', '#000000', (t) => 100 * t.throttle],
+  ],
+  'height m': [
+    ['height', '#17becf', (t) => t.height_m],
   ],
   loop: [
     ['loop Hz', '#bcbd22', (t) => t.loop_rate_hz],
@@ -37,6 +41,7 @@ export class Plots {
     this.data = {};
     this.charts = {};
     this.dirty = false;
+    this.t0 = null;  // the first sample's time: the x axis is seconds since the page opened
     if (!this.available) {
       container.textContent = 'Plots unavailable: uPlot was not vendored (run scripts/install-deps.sh, then rebuild).';
       return;
@@ -62,7 +67,8 @@ export class Plots {
 
   add(t) {
     if (!this.available) return;
-    const time = t.time_ms / 1000;
+    if (this.t0 === null) this.t0 = t.time_ms;
+    const time = (t.time_ms - this.t0) / 1000;
     for (const [name, series] of Object.entries(SERIES)) {
       const d = this.data[name];
       d[0].push(time);

@@ -137,7 +137,7 @@ try {
   await page.keyboard.down('ArrowRight');
   await page.waitForTimeout(600);
   await page.screenshot({ path: join(artifacts, 'ground-station-flying.png'), fullPage: true,
-                         clip: { x: 0, y: 0, width: 1100, height: 1450 } });
+                         clip: { x: 0, y: 0, width: 1100, height: 1700 } });
   const banked = await telemetry(url);
   if (!(banked.roll_deg > 5)) fail(`roll stick gave ${banked.roll_deg}° of bank`);
   await page.close();  // the WebSocket goes with it; the ground station stops sending
