@@ -9,6 +9,9 @@ add_library(swiftlet_core STATIC
   src/control/betaflight_style_pid.cpp
   src/control/low_pass.cpp
   src/control/mixer.cpp
+  src/drivers/axis_remap.cpp
+  src/drivers/motor_protocol.cpp
+  src/drivers/mpu6050.cpp
   src/estimation/estimator_bank.cpp
   src/estimation/inertial_lowpass_ahrs.cpp
   src/estimation/initial_attitude.cpp

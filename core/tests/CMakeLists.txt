@@ -14,6 +14,8 @@ add_executable(core_tests
   loop_stats_test.cpp
   math_test.cpp
   mixer_test.cpp
+  motor_protocol_test.cpp
+  mpu6050_test.cpp
   parameters_test.cpp
   pid_test.cpp
   protocol_test.cpp

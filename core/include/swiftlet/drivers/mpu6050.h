@@ -1,0 +1,97 @@
+// The MPU-6050 driver: identity check, reset, clock, digital low-pass, ranges and sample rate
+// (read back to verify), burst reads scaled to SI units and remapped to the body frame, and a
+// gyro calibration that refuses to run unless the vehicle is at rest. Speaks only
+// hal::RegisterBus, so the whole register sequence is tested against a register-level fake of
+// the chip (core/testing/swiftlet/testing/fake_mpu6050.h). Register map: mpu6050_registers.h.
+#pragma once
+
+#include <cstdint>
+
+#include "swiftlet/drivers/axis_remap.h"
+#include "swiftlet/hal/hal.h"
+#include "swiftlet/hal/register_bus.h"
+
+namespace swiftlet {
+
+// Full-scale ranges [RM 4.4, 4.5] and digital low-pass settings [RM 4.3], as register values.
+enum class GyroRange : std::uint8_t { k250dps = 0, k500dps = 1, k1000dps = 2, k2000dps = 3 };
+enum class AccelRange : std::uint8_t { k2g = 0, k4g = 1, k8g = 2, k16g = 3 };
+enum class GyroLowPass : std::uint8_t { k256Hz = 0, k188Hz = 1, k98Hz = 2, k42Hz = 3, k20Hz = 4, k10Hz = 5, k5Hz = 6 };
+
+float gyro_lsb_per_dps(GyroRange r);   // 131, 65.5, 32.8, 16.4 [PS 6.1]
+float accel_lsb_per_g(AccelRange r);   // 16384, 8192, 4096, 2048 [PS 6.2]
+// SMPLRT_DIV for `rate_hz`: the gyro outputs at 8 kHz with the low-pass off (256 Hz setting)
+// and at 1 kHz otherwise [RM 4.2]. The rate actually obtained is returned in `actual_hz`.
+std::uint8_t sample_rate_divider(GyroLowPass lp, float rate_hz, float& actual_hz);
+
+struct Mpu6050Raw {
+  std::int16_t accel[3] = {0, 0, 0};
+  std::int16_t temperature = 0;
+  std::int16_t gyro[3] = {0, 0, 0};
+};
+// The 14-byte burst from ACCEL_XOUT_H: big-endian words [RM 4.17-4.19].
+Mpu6050Raw parse_burst(const std::uint8_t bytes[14]);
+
+struct Mpu6050Settings {
+  GyroRange gyro_range = GyroRange::k2000dps;  // a crash or flip exceeds 1000 deg/s
+  AccelRange accel_range = AccelRange::k8g;    // motor vibration on a micro quad reaches 4 g
+  GyroLowPass low_pass = GyroLowPass::k98Hz;   // well above the 400 Hz loop's control bandwidth,
+                                               // well below its 200 Hz Nyquist limit
+  float sample_rate_hz = 1000.0f;
+  AxisRemap remap;
+  // Calibration at rest: the mean of this many samples, 1 ms apart, is the gyro bias; refused
+  // when any axis varies more than max_rest_std_dps (MPU-6050 noise at 98 Hz is ~0.05 deg/s
+  // rms [PS 6.1]: 0.005 deg/s/sqrt(Hz)) or the bias exceeds its ±20 deg/s specification.
+  int calibration_samples = 500;
+  float max_rest_std_dps = 0.5f;
+  float max_bias_dps = 20.0f;
+};
+
+enum class Mpu6050Status : std::uint8_t {
+  kOk = 0,
+  kNoAnswer,         // the bus got no acknowledge
+  kWrongIdentity,    // WHO_AM_I is not 0x68 (a clone or another chip: see identity())
+  kConfigMismatch,   // a configuration register did not read back as written
+  kNotAtRest,        // calibration refused: the vehicle moved
+  kBiasTooLarge,
+  kNotInitialised,
+};
+const char* to_string(Mpu6050Status s);
+
+class Mpu6050 final : public hal::Imu {
+ public:
+  Mpu6050(hal::RegisterBus& bus, const hal::Clock& clock, const Mpu6050Settings& settings = {});
+
+  // Identity, reset, wake on the PLL clock, configure, verify. Blocks ~200 ms (delays on the bus).
+  Mpu6050Status init();
+  // Gyro bias from calibration_samples readings at rest. Blocks ~0.5 s.
+  Mpu6050Status calibrate_gyro();
+  void set_gyro_bias(const Vec3& bias_rad_s) { bias_rad_s_ = bias_rad_s; }
+
+  // One burst: body-frame gyro (rad/s, bias removed) and specific force (m/s^2), stamped with
+  // the clock. False and out.healthy = false on a bus error, or before init succeeded.
+  bool read(ImuSample& out) override;
+
+  std::uint8_t identity() const { return identity_; }
+  float sample_rate_hz() const { return actual_rate_hz_; }
+  float temperature_c() const { return temperature_c_; }
+  const Vec3& gyro_bias() const { return bias_rad_s_; }
+  std::uint32_t read_errors() const { return read_errors_; }
+
+ private:
+  bool read_raw(Mpu6050Raw& raw);
+
+  hal::RegisterBus& bus_;
+  const hal::Clock& clock_;
+  Mpu6050Settings s_;
+  float gyro_scale_ = 0.0f;   // rad/s per LSB
+  float accel_scale_ = 0.0f;  // m/s^2 per LSB
+  float actual_rate_hz_ = 0.0f;
+  float temperature_c_ = 0.0f;
+  Vec3 bias_rad_s_;
+  std::uint8_t identity_ = 0;
+  std::uint32_t read_errors_ = 0;
+  bool ready_ = false;
+};
+
+}  // namespace swiftlet
