@@ -1,10 +1,12 @@
 #!/bin/sh
 # Prints the flight core's code size for one target (from `size -t` over the core archive) and
 # fails when it outgrows the budget: the core must stay small enough for a 400 Hz task in
-# internal flash/IRAM next to Wi-Fi, camera and lwIP.
+# internal flash/IRAM next to Wi-Fi, camera and lwIP. 80 KiB since the core took in the video
+# sender (~11 KB, core 0) and the chip drivers (~4 KB, start-up); the control path itself is
+# ~50 KB (docs/firmware.md has the breakdown).
 # usage: check-size.sh CORE-SIZE.TXT [TEXT_BUDGET_BYTES]
 file=$1
-budget=${2:-65536}
+budget=${2:-81920}
 [ -f "$file" ] || { echo "error: $file missing (cross build did not run)" >&2; exit 1; }
 totals=$(tail -n 1 "$file")
 text=$(echo "$totals" | awk '{print $1}')
