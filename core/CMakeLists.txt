@@ -10,6 +10,7 @@ add_library(swiftlet_core STATIC
   src/control/low_pass.cpp
   src/control/mixer.cpp
   src/drivers/axis_remap.cpp
+  src/drivers/battery_monitor.cpp
   src/drivers/motor_protocol.cpp
   src/drivers/mpu6050.cpp
   src/estimation/estimator_bank.cpp
@@ -18,11 +19,13 @@ add_library(swiftlet_core STATIC
   src/estimation/madgwick.cpp
   src/link/authenticator.cpp
   src/link/drone_link.cpp
+  src/link/pairing.cpp
   src/link/protocol.cpp
   src/flight/controller_settings.cpp
   src/flight/flight_controller.cpp
   src/flight/flight_loop.cpp
   src/flight/flight_state.cpp
+  src/flight/status_pattern.cpp
   src/params/parameters.cpp
   src/timing/loop_stats.cpp
   src/video/chunker.cpp

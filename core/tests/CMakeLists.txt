@@ -8,6 +8,7 @@ add_executable(core_tests
   betaflight_style_pid_test.cpp
   feedforward_brake_test.cpp
   fixed_point_test.cpp
+  firmware_support_test.cpp
   flight_controller_test.cpp
   flight_loop_test.cpp
   flight_state_test.cpp

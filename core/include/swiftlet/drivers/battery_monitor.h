@@ -1,0 +1,38 @@
+// BatteryMonitor: the battery's voltage from the ADC pin's calibrated millivolts and the divider,
+// low-pass filtered (the motors' current makes it sag and ripple), with the cell count guessed
+// from the first reading and low / critical flags per cell. LiPo thresholds: 3.5 V per cell under
+// load is "land soon", 3.3 V "land now" (common practice for 1S-4S packs).
+#pragma once
+
+#include <cstdint>
+
+namespace swiftlet {
+
+struct BatteryMonitorSettings {
+  float divider = 2.0f;          // battery volts per pin volt
+  float time_constant_s = 1.0f;
+  float cell_full_v = 4.35f;     // above this per cell, count one more cell (LiHV 4.35 V)
+  float cell_low_v = 3.5f;
+  float cell_critical_v = 3.3f;
+  float min_present_v = 2.5f;    // below this: no battery, or no divider wired
+};
+
+class BatteryMonitor {
+ public:
+  explicit BatteryMonitor(const BatteryMonitorSettings& s = {}) : s_(s) {}
+  void update(float pin_mv, float dt_s);
+
+  bool present() const { return cells_ > 0; }
+  float volts() const { return volts_; }
+  int cells() const { return cells_; }
+  float cell_volts() const { return cells_ > 0 ? volts_ / static_cast<float>(cells_) : 0.0f; }
+  bool low() const { return present() && cell_volts() < s_.cell_low_v; }
+  bool critical() const { return present() && cell_volts() < s_.cell_critical_v; }
+
+ private:
+  BatteryMonitorSettings s_;
+  float volts_ = 0.0f;
+  int cells_ = 0;
+};
+
+}  // namespace swiftlet
