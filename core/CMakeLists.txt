@@ -26,6 +26,7 @@ add_library(swiftlet_core STATIC
   src/flight/flight_loop.cpp
   src/flight/flight_state.cpp
   src/flight/status_pattern.cpp
+  src/params/parameter_blob.cpp
   src/params/parameters.cpp
   src/timing/loop_stats.cpp
   src/video/chunker.cpp

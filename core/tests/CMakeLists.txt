@@ -17,6 +17,7 @@ add_executable(core_tests
   mixer_test.cpp
   motor_protocol_test.cpp
   mpu6050_test.cpp
+  parameter_blob_test.cpp
   parameters_test.cpp
   pid_test.cpp
   protocol_test.cpp
