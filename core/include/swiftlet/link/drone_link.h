@@ -64,6 +64,8 @@ class DroneLink {
 
   const DroneLinkStats& stats() const { return stats_; }
   hal::Endpoint peer() const { return peer_; }
+  // The newest snapshot this link has taken from the control task (the status LED reads it).
+  const FlightTelemetry& latest_telemetry() const { return latest_; }
 
  private:
   void handle(const std::uint8_t* data, std::size_t size, const hal::Endpoint& from, std::uint64_t now_us);

@@ -1,0 +1,12 @@
+# The portable flight core (core/) and the mbedTLS HMAC port (ports/mbedtls/) as an ESP-IDF
+# component, compiled from the repository's own sources.
+set(root ${CMAKE_CURRENT_LIST_DIR}/../../../..)
+file(GLOB_RECURSE core_sources ${root}/core/src/*.cpp)
+idf_component_register(
+  SRCS ${core_sources} ${root}/ports/mbedtls/hmac_authenticator.cpp
+  INCLUDE_DIRS ${root}/core/include ${root}/ports/mbedtls
+  PRIV_REQUIRES mbedtls)
+target_compile_features(${COMPONENT_LIB} PUBLIC cxx_std_20)
+# As on the host: no exceptions or RTTI, and no fused multiply-add contraction, so the S3 computes
+# the same floats as the tests and the simulator (core/CMakeLists.txt).
+target_compile_options(${COMPONENT_LIB} PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)

@@ -1,0 +1,107 @@
+// Boot: storage and key, the board's drivers, Wi-Fi, then the tasks. Motors are driven to
+// "stopped" before anything else can run, and stay there until the flight core arms (which it
+// refuses, with a reason in telemetry, until the link, IMU, attitude estimate and throttle
+// allow it). A missing camera means no video, said in the log and in `status`; a missing or
+// failed IMU means the drone never arms (arming refusal "IMU unhealthy", LED "fault").
+#include <cstdio>
+#include <new>
+
+#include "drone.h"
+#include "esp_log.h"
+#include "esp_random.h"
+#include "swiftlet/math/angle.h"
+#include "freertos/FreeRTOS.h"
+#include "freertos/task.h"
+#include "wifi.h"
+
+namespace swiftlet::firmware {
+namespace {
+
+constexpr const char* kTag = "swiftlet";
+constexpr int kCalibrationAttempts = 10;
+
+// The Drone lives in static storage, built in place once the board and key are known.
+alignas(Drone) std::uint8_t drone_storage[sizeof(Drone)];
+
+void print_key(const link::PairingKey& key) {
+  char hex[65];
+  for (std::size_t i = 0; i < key.size(); ++i) std::snprintf(hex + 2 * i, 3, "%02x", key[i]);
+  ESP_LOGW(kTag, "new link key: %s", hex);
+  ESP_LOGW(kTag, "put it in ~/.config/swiftlet/link.key on the ground station (mode 0600), or send the "
+                 "ground station's key here with `swiftlet pair` (docs/firmware.md)");
+}
+
+void start_imu(Drone& d) {
+  if (d.i2c.open(d.board.imu_sda, d.board.imu_scl, d.board.imu_address, d.board.imu_i2c_hz) != ESP_OK) {
+    ESP_LOGE(kTag, "I2C bus on SDA %d / SCL %d would not open", d.board.imu_sda, d.board.imu_scl);
+    return;
+  }
+  const Mpu6050Status s = d.imu.init();
+  if (s != Mpu6050Status::kOk) {
+    ESP_LOGE(kTag, "MPU-6050: %s (WHO_AM_I 0x%02x)", to_string(s), d.imu.identity());
+    return;
+  }
+  for (int attempt = 1; attempt <= kCalibrationAttempts; ++attempt) {
+    const Mpu6050Status c = d.imu.calibrate_gyro();
+    if (c == Mpu6050Status::kOk) {
+      const Vec3& b = d.imu.gyro_bias();
+      ESP_LOGI(kTag, "MPU-6050 at %.0f Hz, gyro bias %.2f %.2f %.2f deg/s", static_cast<double>(d.imu.sample_rate_hz()),
+               static_cast<double>(rad_to_deg(b.x)), static_cast<double>(rad_to_deg(b.y)),
+               static_cast<double>(rad_to_deg(b.z)));
+      d.imu_ok = true;
+      return;
+    }
+    ESP_LOGW(kTag, "gyro calibration: %s; keep the drone still (attempt %d of %d)", to_string(c), attempt,
+             kCalibrationAttempts);
+    vTaskDelay(pdMS_TO_TICKS(1000));
+  }
+}
+
+void boot() {
+  const BoardConfig board = board_config();
+  ESP_LOGI(kTag, "Swiftlet on %s, %s motors", board.preset->name, to_string(board.motor_output));
+
+  NvsStore nvs;
+  const bool storage = nvs.open();
+  if (!storage) ESP_LOGE(kTag, "NVS would not open: key and parameters will not persist");
+  link::PairingKey key{};
+  if (!nvs.load_key(key)) {
+    esp_fill_random(key.data(), key.size());  // the RF-noise RNG: true random once Wi-Fi runs;
+    nvs.save_key(key);                        // before that, seeded from the SAR ADC noise
+    print_key(key);
+  }
+  link::DroneLinkSettings ls;
+  ls.counter_start = static_cast<std::uint64_t>(nvs.next_boot_count()) << 40;  // drone_link.h
+  Mpu6050Settings imu;
+  imu.remap = board.imu_mount;
+  Drone& d = *new (drone_storage) Drone(board, imu, key, ls);
+  d.nvs = nvs;
+
+  d.motors.open(board);           // outputs at "stopped" from here on
+  d.motors.write(MotorOutputs::stopped());
+  ParameterTable& p = d.controller.parameters();
+  p.set(ParamId::kCtlRateHz, board.control_rate_hz);
+  const int restored = d.nvs.load_parameters(p);
+  ESP_LOGI(kTag, "%d parameters restored from NVS", restored);
+
+  d.led.open(board.led, board.led_active_low);
+  d.battery_monitor = BatteryMonitor(BatteryMonitorSettings{board.battery_divider});
+  d.battery_ok = d.battery.open(board.battery_adc);
+  if (!d.battery_ok) ESP_LOGW(kTag, "no battery measurement (GPIO %d is not an ADC1 pin, or none set)", board.battery_adc);
+  start_imu(d);
+  if (!start_wifi(d.mac)) ESP_LOGE(kTag, "Wi-Fi did not start");
+  if (!d.udp.open(14650)) ESP_LOGE(kTag, "UDP port 14650 would not open");
+  if (board.camera) d.camera_ok = d.camera.open(board.preset->camera);
+  if (!d.camera_ok) ESP_LOGW(kTag, "no camera: the drone flies without video");
+
+  // Core 1: control, above everything else the application runs. Core 0: Wi-Fi (pinned there by
+  // sdkconfig), comms, camera capture, console.
+  xTaskCreatePinnedToCore(control_task, "control", 6144, &d, configMAX_PRIORITIES - 2, nullptr, 1);
+  xTaskCreatePinnedToCore(comms_task, "comms", 8192, &d, 5, nullptr, 0);
+  xTaskCreatePinnedToCore(console_task, "console", 3072, &d, 2, nullptr, 0);
+}
+
+}  // namespace
+}  // namespace swiftlet::firmware
+
+extern "C" void app_main(void) { swiftlet::firmware::boot(); }

@@ -1,0 +1,20 @@
+// The status LED on a GPIO; the pattern for each state is the core's (flight/status_pattern.h).
+#pragma once
+
+#include <cstdint>
+
+#include "swiftlet/flight/status_pattern.h"
+
+namespace swiftlet::firmware {
+
+class StatusLed {
+ public:
+  void open(int gpio, bool active_low);
+  void show(StatusPattern p, std::uint32_t now_ms);
+
+ private:
+  int gpio_ = -1;
+  bool active_low_ = false;
+};
+
+}  // namespace swiftlet::firmware
