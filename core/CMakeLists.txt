@@ -25,6 +25,7 @@ add_library(swiftlet_core STATIC
   src/flight/flight_controller.cpp
   src/flight/flight_loop.cpp
   src/flight/flight_state.cpp
+  src/flight/motor_test.cpp
   src/flight/status_pattern.cpp
   src/params/parameter_blob.cpp
   src/params/parameters.cpp

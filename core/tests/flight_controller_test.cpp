@@ -54,6 +54,63 @@ TEST(FlightController, MotorsStayStoppedWhileDisarmed) {
   EXPECT_EQ(f.fc.telemetry().arm_refusal, ArmRefusal::kThrottleNotLow);
 }
 
+TEST(FlightController, MotorTestSpinsOneMotorWhileDisarmedThenStops) {
+  Flight f;
+  f.seconds(0.5f);
+  ParameterTable& p = f.fc.parameters();
+  ASSERT_EQ(p.set("mot.test_throttle", 0.1f), ParamError::kOk);
+  ASSERT_EQ(p.set("mot.test_time", 1.0f), ParamError::kOk);
+  ASSERT_EQ(p.set("mot.test_motor", 2.0f), ParamError::kOk);
+  f.tick();
+  EXPECT_FLOAT_EQ(f.out.command[1], 0.1f);  // M2 only
+  EXPECT_FLOAT_EQ(f.out.command[0] + f.out.command[2] + f.out.command[3], 0.0f);
+  EXPECT_FLOAT_EQ(f.fc.telemetry().motors.command[1], 0.1f);  // the page sees it spin
+  f.seconds(0.9f);
+  EXPECT_FLOAT_EQ(f.out.command[1], 0.1f);
+  f.seconds(0.2f);
+  EXPECT_EQ(f.out, MotorOutputs::stopped());  // mot.test_time over
+  EXPECT_EQ(p.get_int(ParamId::kMotTestMotor), 0);  // and the request cleared
+  // Above the cap the command is clamped; a stale link stops the spin at once.
+  ASSERT_EQ(p.set("mot.test_motor", 4.0f), ParamError::kOk);
+  f.tick();
+  EXPECT_FLOAT_EQ(f.out.command[3], 0.1f);
+  f.link = false;
+  f.seconds(0.6f);
+  EXPECT_EQ(f.out, MotorOutputs::stopped());
+  EXPECT_EQ(p.get_int(ParamId::kMotTestMotor), 0);
+}
+
+TEST(FlightController, MotorTestNeverWhileArmedNorFromStoredValues) {
+  {
+    FlightController fc;  // a table restored with mot.test_motor set must not spin at power-on
+    fc.parameters().set("mot.test_motor", 1.0f);
+    PilotCommand cmd;
+    cmd.received_us = 1'000'000;
+    ImuSample imu;
+    imu.healthy = true;
+    imu.accel_m_s2 = {0.0f, 0.0f, -kGravity};
+    MotorOutputs out;
+    for (int i = 0; i < 10; ++i) {
+      imu.timestamp_us = cmd.received_us = 1'000'000 + 2500u * static_cast<unsigned>(i);
+      out = fc.step(imu, cmd, imu.timestamp_us);
+    }
+    EXPECT_EQ(out, MotorOutputs::stopped());
+    EXPECT_EQ(fc.parameters().get_int(ParamId::kMotTestMotor), 0);
+  }
+  Flight f;
+  f.arm();
+  ASSERT_EQ(f.fc.state(), FlightState::kArmed);
+  f.fc.parameters().set("mot.test_motor", 1.0f);
+  f.cmd.throttle = 0.0f;
+  f.tick(10);
+  EXPECT_LT(f.out.command[0], 0.2f);  // armed idle from the mixer, not a test spin
+  f.cmd.arm = false;
+  f.tick();
+  EXPECT_EQ(f.fc.state(), FlightState::kDisarmed);
+  f.tick(4);
+  EXPECT_EQ(f.out, MotorOutputs::stopped());  // the request made while armed does not start later
+}
+
 TEST(FlightController, ArmingWaitsForAMeasuredLoopRate) {
   Flight f;
   f.cmd.arm = true;

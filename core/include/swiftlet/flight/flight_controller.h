@@ -17,6 +17,7 @@
 #include "swiftlet/estimation/attitude_estimator.h"
 #include "swiftlet/estimation/estimator_bank.h"
 #include "swiftlet/flight/flight_state.h"
+#include "swiftlet/flight/motor_test.h"
 #include "swiftlet/flight/flight_telemetry.h"
 #include "swiftlet/flight/pilot_command.h"
 #include "swiftlet/hal/imu_sample.h"
@@ -65,6 +66,8 @@ class FlightController {
   Mixer mixer_;
   FlightStateMachine state_machine_;
   LoopStats loop_stats_;
+  MotorTest motor_test_;
+  bool motor_test_requested_ = false;  // mot.test_* changed: start or stop on the next tick
 
   float rate_hz_ = 400.0f;
   float nominal_dt_ = 0.0025f;

@@ -66,6 +66,9 @@
   X(kMixGeometry, "mix.geometry", kEnum, 0, 0, 1, "", "0 quad-X, 1 quad-+") \
   X(kMixIdle, "mix.idle", kFloat, 0.05f, 0, 0.3f, "", "motor command when armed at zero throttle") \
   X(kMixAirMode, "mix.air_mode", kBool, 1, 0, 1, "", "raise the collective to keep attitude authority at low throttle") \
+  X(kMotTestMotor, "mot.test_motor", kInt, 0, 0, 4, "", "bench test, disarmed, props off: spin this motor (1-4, mixer numbering); 0 off") \
+  X(kMotTestThrottle, "mot.test_throttle", kFloat, 0.08f, 0, 0.25f, "", "bench test: the test motor's command") \
+  X(kMotTestTime, "mot.test_time", kFloat, 2, 0.2f, 10, "s", "bench test: how long the test motor spins") \
   X(kArmMaxThrottle, "arm.max_throttle", kFloat, 0.05f, 0, 0.3f, "", "stick throttle must be below this to arm") \
   X(kArmMaxTilt, "arm.max_tilt", kFloat, 25, 1, 90, "deg", "tilt must be below this to arm") \
   X(kArmMinLoopRatio, "arm.min_loop_ratio", kFloat, 0.95f, 0.5f, 1, "", "achieved / nominal loop rate required to arm") \
