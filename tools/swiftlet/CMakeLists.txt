@@ -5,6 +5,7 @@ add_executable(swiftlet
   ahrs_eval_command.cpp
   experiment_command.cpp
   gcs_command.cpp
+  pair_command.cpp
   link_bench.cpp
   link_commands.cpp
   main.cpp
@@ -70,4 +71,9 @@ if(SWIFTLET_BUILD_TESTS)
   # docs/parameters.md is generated from the table; fail when it is stale.
   add_test(NAME docs.parameters_current
            COMMAND sh -c "$<TARGET_FILE:swiftlet> params --markdown | diff -u ${CMAKE_SOURCE_DIR}/docs/parameters.md -")
+endif()
+if(SWIFTLET_BUILD_TESTS)
+  # `swiftlet pair` writes the firmware's console line: into a file here, as into a serial port.
+  add_test(NAME cli.pair_writes_the_key_line
+           COMMAND sh -c "d=$(mktemp -d) && (umask 077; printf '%064d' 7 > $d/key) && : > $d/tty && $<TARGET_FILE:swiftlet> pair --key $d/key --port $d/tty 2>/dev/null && grep -qx 'key 0000000000000000000000000000000000000000000000000000000000000007' $d/tty; r=$?; rm -rf $d; exit $r")
 endif()

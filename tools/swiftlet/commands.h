@@ -28,6 +28,7 @@ void add_link_bench_command(CLI::App& app);
 void add_video_bench_command(CLI::App& app);
 void add_video_commands(CLI::App& app);
 void add_gcs_command(CLI::App& app);
+void add_pair_command(CLI::App& app);
 
 // Prints "error: ..." and exits the command with status 1.
 [[noreturn]] inline void fail_with(const std::string& message) {

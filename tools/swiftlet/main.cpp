@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   swiftlet::cli::add_video_bench_command(app);
   swiftlet::cli::add_video_commands(app);
   swiftlet::cli::add_gcs_command(app);
+  swiftlet::cli::add_pair_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }
