@@ -5,8 +5,14 @@
 
 #include "swiftlet/control/mixer.h"
 #include "swiftlet/control/pid.h"
+#include "swiftlet/drivers/battery_monitor.h"
+#include "swiftlet/drivers/motor_protocol.h"
+#include "swiftlet/drivers/mpu6050.h"
 #include "swiftlet/flight/flight_controller.h"
+#include "swiftlet/link/pairing.h"
 #include "swiftlet/math/euler.h"
+#include "swiftlet/params/parameter_blob.h"
+#include "swiftlet/testing/fake_mpu6050.h"
 #include "swiftlet/testing/toy_rotor_plant.h"
 #include "swiftlet/testing/truth_estimator.h"
 
@@ -162,6 +168,41 @@ void closed_loop_flight() {
   g_result.closed_loop_hash = h;
 }
 
+// The firmware's portable drivers on the target: the MPU-6050 sequence against the register
+// fake, DShot frames, battery cells, the console's key line, the parameter blob.
+struct FakeClock final : hal::Clock {
+  const testing::FakeMpu6050* chip = nullptr;
+  std::uint64_t now_us() const override { return chip->now_ms * 1000; }
+};
+
+void check_drivers() {
+  static testing::FakeMpu6050 chip;
+  FakeClock clock;
+  clock.chip = &chip;
+  Mpu6050 imu(chip, clock);
+  check(imu.init() == Mpu6050Status::kOk, "MPU-6050 starts against the register fake");
+  chip.gyro_dps[0] = 100.0f;
+  ImuSample s;
+  check(imu.read(s) && near(s.gyro_rad_s.x, 1.7453f, 0.002f) && near(s.accel_m_s2.z, -kGravity, 0.01f),
+        "MPU-6050 scales and remaps a burst");
+  check(motor_protocol::dshot_frame(1046, false) == 0x82C6, "DShot frame and CRC");
+  check(motor_protocol::dshot_timing(motor_protocol::DshotSpeed::kDshot600, 40000000).one.high == 50,
+        "DShot600 bit timing at 40 MHz");
+  BatteryMonitor b;
+  b.update(2100.0f, 0.01f);
+  check(b.cells() == 1 && near(b.volts(), 4.2f, 1e-3f), "battery: one cell at 4.2 V");
+  static const char kLine[] = "key 0102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f20";
+  const link::ConsoleLine line = link::parse_console_line(kLine, sizeof kLine - 1);
+  check(line.command == link::ConsoleCommand::kKey && line.key[31] == 0x20, "console key line");
+  static ParameterTable table;
+  static std::uint8_t blob[kParameterBlobCapacity];
+  table.set("rate.roll.kp", 0.004f);
+  const std::size_t n = encode_parameters(table, blob, sizeof blob);
+  static ParameterTable back;
+  const ParameterRestore r = decode_parameters(blob, n, back);
+  check(r.valid && r.restored == kParamCount && back.get(ParamId::kRateRollKp) == 0.004f, "parameter blob round trip");
+}
+
 void check_state_refusal() {
   testing::TruthEstimator estimator;
   estimator.set_attitude(quaternion_from_euler({deg_to_rad(40.0f), 0.0f, 0.0f}));
@@ -186,6 +227,7 @@ Result run() {
   check_mixer();
   control_hash_and_fixed_agreement();
   check_state_refusal();
+  check_drivers();
   closed_loop_flight();
   return g_result;
 }

@@ -47,7 +47,7 @@ TEST(Mpu6050, StartUpSequenceLeavesTheChipConfigured) {
   EXPECT_EQ(r.chip.reg(reg::kIntEnable), 1);
   EXPECT_FLOAT_EQ(r.imu.sample_rate_hz(), 500.0f);
   // Reset came first, and the driver waited out the chip's 100 ms reset before configuring.
-  ASSERT_GE(r.chip.written.size(), 2u);
+  ASSERT_GE(r.chip.write_count, 2u);
   EXPECT_EQ(r.chip.written[0], reg::kPwrMgmt1);
   EXPECT_GE(r.chip.now_ms, 2 * reg::kResetWaitMs);
 }

@@ -7,9 +7,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <vector>
 
 #include "swiftlet/drivers/mpu6050_registers.h"
 #include "swiftlet/hal/register_bus.h"
@@ -30,7 +30,10 @@ class FakeMpu6050 final : public hal::RegisterBus {
   void (*before_sample)(FakeMpu6050&) = nullptr;
 
   std::uint64_t now_ms = 0;
-  std::vector<std::uint8_t> written;  // register of each write, in order
+  // Register of each write, in order (the first 64; fixed storage, so the embedded self-test
+  // can use the fake without a heap).
+  std::array<std::uint8_t, 64> written{};
+  std::size_t write_count = 0;
 
   FakeMpu6050() { reset_registers(); }
 
@@ -38,7 +41,8 @@ class FakeMpu6050 final : public hal::RegisterBus {
 
   bool write_register(std::uint8_t r, std::uint8_t value) override {
     if (!answering()) return false;
-    written.push_back(r);
+    if (write_count < written.size()) written[write_count] = r;
+    ++write_count;
     if (r == ignore_writes_to) return true;
     if (r == mpu6050::kPwrMgmt1 && (value & mpu6050::kDeviceReset) != 0) {
       reset_registers();
