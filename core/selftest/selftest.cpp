@@ -170,14 +170,9 @@ void closed_loop_flight() {
 
 // The firmware's portable drivers on the target: the MPU-6050 sequence against the register
 // fake, DShot frames, battery cells, the console's key line, the parameter blob.
-struct FakeClock final : hal::Clock {
-  const testing::FakeMpu6050* chip = nullptr;
-  std::uint64_t now_us() const override { return chip->now_ms * 1000; }
-};
-
 void check_drivers() {
   static testing::FakeMpu6050 chip;
-  FakeClock clock;
+  testing::FakeMpu6050Clock clock;
   clock.chip = &chip;
   Mpu6050 imu(chip, clock);
   check(imu.init() == Mpu6050Status::kOk, "MPU-6050 starts against the register fake");

@@ -18,14 +18,9 @@ namespace {
 using testing::FakeMpu6050;
 namespace reg = mpu6050;
 
-struct FakeClock final : hal::Clock {
-  const FakeMpu6050* chip = nullptr;
-  std::uint64_t now_us() const override { return chip->now_ms * 1000; }
-};
-
 struct Rig {
   FakeMpu6050 chip;
-  FakeClock clock;
+  testing::FakeMpu6050Clock clock;
   Mpu6050 imu;
   explicit Rig(const Mpu6050Settings& s = {}) : imu(chip, clock, s) { clock.chip = &chip; }
 };

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "swiftlet/drivers/mpu6050_registers.h"
+#include "swiftlet/hal/hal.h"
 #include "swiftlet/hal/register_bus.h"
 
 namespace swiftlet::testing {
@@ -105,6 +106,12 @@ class FakeMpu6050 final : public hal::RegisterBus {
 
   std::uint8_t regs_[128] = {};
   std::uint64_t reset_until_ms_ = 0;
+};
+
+// The fake's own clock, which its delays advance, as the driver's hal::Clock.
+struct FakeMpu6050Clock final : hal::Clock {
+  const FakeMpu6050* chip = nullptr;
+  std::uint64_t now_us() const override { return chip->now_ms * 1000; }
 };
 
 }  // namespace swiftlet::testing
