@@ -3,4 +3,5 @@ idf_component_register(
        esp_i2c_bus.cpp esp_motors.cpp esp_udp.cpp nvs_store.cpp serial_console.cpp status_led.cpp wifi.cpp
   INCLUDE_DIRS .
   REQUIRES swiftlet_core
-  PRIV_REQUIRES driver esp_adc esp_timer esp_wifi esp_netif esp_event nvs_flash lwip esp32-camera)
+  # espressif/esp32-camera comes from idf_component.yml, which adds it to this component.
+  PRIV_REQUIRES driver esp_adc esp_timer esp_wifi esp_netif esp_event nvs_flash lwip)

@@ -5,6 +5,7 @@
 // Between ticks it blocks, so core 1's idle task runs and the task watchdog is fed.
 #include "drone.h"
 #include "driver/gptimer.h"
+#include "esp_attr.h"
 #include "esp_log.h"
 #include "esp_task_wdt.h"
 #include "freertos/FreeRTOS.h"
