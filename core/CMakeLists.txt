@@ -11,6 +11,8 @@ add_library(swiftlet_core STATIC
   src/control/mixer.cpp
   src/drivers/axis_remap.cpp
   src/drivers/battery_monitor.cpp
+  src/drivers/icm42688.cpp
+  src/drivers/inertial_sample.cpp
   src/drivers/motor_protocol.cpp
   src/drivers/mpu6050.cpp
   src/estimation/estimator_bank.cpp

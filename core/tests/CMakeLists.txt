@@ -10,6 +10,7 @@ add_executable(core_tests
   fixed_point_test.cpp
   firmware_support_test.cpp
   flight_controller_test.cpp
+  icm42688_test.cpp
   flight_loop_test.cpp
   flight_state_test.cpp
   loop_stats_test.cpp

@@ -38,25 +38,11 @@ std::uint8_t sample_rate_divider(GyroLowPass lp, float rate_hz, float& actual_hz
 }
 
 Mpu6050Raw parse_burst(const std::uint8_t b[14]) {
-  auto word = [b](int i) { return static_cast<std::int16_t>(static_cast<std::uint16_t>((b[i] << 8) | b[i + 1])); };
   Mpu6050Raw r;
-  for (int i = 0; i < 3; ++i) r.accel[i] = word(2 * i);
-  r.temperature = word(6);
-  for (int i = 0; i < 3; ++i) r.gyro[i] = word(8 + 2 * i);
+  for (int i = 0; i < 3; ++i) r.accel[i] = big_endian_word(b, 2 * i);
+  r.temperature = big_endian_word(b, 6);
+  for (int i = 0; i < 3; ++i) r.gyro[i] = big_endian_word(b, 8 + 2 * i);
   return r;
-}
-
-const char* to_string(Mpu6050Status s) {
-  switch (s) {
-    case Mpu6050Status::kOk: return "ok";
-    case Mpu6050Status::kNoAnswer: return "no answer on the bus (wiring, address, pull-ups)";
-    case Mpu6050Status::kWrongIdentity: return "WHO_AM_I is not 0x68 (not an MPU-6050)";
-    case Mpu6050Status::kConfigMismatch: return "configuration did not read back";
-    case Mpu6050Status::kNotAtRest: return "moved during gyro calibration";
-    case Mpu6050Status::kBiasTooLarge: return "gyro bias beyond its specification";
-    case Mpu6050Status::kNotInitialised: return "not initialised";
-  }
-  return "?";
 }
 
 Mpu6050::Mpu6050(hal::RegisterBus& bus, const hal::Clock& clock, const Mpu6050Settings& settings)
@@ -115,11 +101,7 @@ bool Mpu6050::read(ImuSample& out) {
   Mpu6050Raw raw;
   if (!ready_ || !read_raw(raw)) return false;
   out.timestamp_us = clock_.now_us();
-  const Vec3 gyro{raw.gyro[0] * gyro_scale_, raw.gyro[1] * gyro_scale_, raw.gyro[2] * gyro_scale_};
-  // The chip's accelerometer reads +1 g up its Z when flat (specific force), as ImuSample wants.
-  const Vec3 accel{raw.accel[0] * accel_scale_, raw.accel[1] * accel_scale_, raw.accel[2] * accel_scale_};
-  out.gyro_rad_s = apply(s_.remap, gyro) - bias_rad_s_;
-  out.accel_m_s2 = apply(s_.remap, accel);
+  to_body(raw, gyro_scale_, accel_scale_, s_.remap, bias_rad_s_, out);
   temperature_c_ = raw.temperature / reg::kTempLsbPerDegC + reg::kTempOffsetDegC;
   out.healthy = true;
   return true;
@@ -127,30 +109,12 @@ bool Mpu6050::read(ImuSample& out) {
 
 Mpu6050Status Mpu6050::calibrate_gyro() {
   if (!ready_) return Mpu6050Status::kNotInitialised;
-  // Welford's running mean and variance per axis (no sample buffer: no heap, small stack;
-  // numerically stable in float over the few hundred samples).
-  float mean[3] = {0, 0, 0}, m2[3] = {0, 0, 0};
-  int n = 0;
-  for (int i = 0; i < s_.calibration_samples; ++i) {
-    bus_.delay_ms(1);
-    Mpu6050Raw raw;
-    if (!read_raw(raw)) return Mpu6050Status::kNoAnswer;
-    ++n;
-    for (int a = 0; a < 3; ++a) {
-      const float x = static_cast<float>(raw.gyro[a]) / gyro_lsb_per_dps(s_.gyro_range);
-      const float d = x - mean[a];
-      mean[a] += d / static_cast<float>(n);
-      m2[a] += d * (x - mean[a]);
-    }
-  }
-  for (int a = 0; a < 3; ++a) {
-    const float std_dps = n > 1 ? std::sqrt(m2[a] / static_cast<float>(n - 1)) : 0.0f;
-    if (std_dps > s_.max_rest_std_dps) return Mpu6050Status::kNotAtRest;
-    if (std::fabs(mean[a]) > s_.max_bias_dps) return Mpu6050Status::kBiasTooLarge;
-  }
-  const Vec3 sensor_bias{deg_to_rad(mean[0]), deg_to_rad(mean[1]), deg_to_rad(mean[2])};
-  bias_rad_s_ = apply(s_.remap, sensor_bias);
-  return Mpu6050Status::kOk;
+  Vec3 bias;
+  const ImuStatus r = calibrate_at_rest([this](RawInertial& raw) { return read_raw(raw); },
+                                        [this](std::uint32_t ms) { bus_.delay_ms(ms); }, s_.calibration_samples,
+                                        gyro_lsb_per_dps(s_.gyro_range), s_.rest, s_.remap, bias);
+  if (r == ImuStatus::kOk) bias_rad_s_ = bias;
+  return r;
 }
 
 }  // namespace swiftlet

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "swiftlet/drivers/axis_remap.h"
+#include "swiftlet/drivers/inertial_sample.h"
 #include "swiftlet/hal/hal.h"
 #include "swiftlet/hal/register_bus.h"
 
@@ -24,11 +25,7 @@ float accel_lsb_per_g(AccelRange r);   // 16384, 8192, 4096, 2048 [PS 6.2]
 // and at 1 kHz otherwise [RM 4.2]. The rate actually obtained is returned in `actual_hz`.
 std::uint8_t sample_rate_divider(GyroLowPass lp, float rate_hz, float& actual_hz);
 
-struct Mpu6050Raw {
-  std::int16_t accel[3] = {0, 0, 0};
-  std::int16_t temperature = 0;
-  std::int16_t gyro[3] = {0, 0, 0};
-};
+using Mpu6050Raw = RawInertial;
 // The 14-byte burst from ACCEL_XOUT_H: big-endian words [RM 4.17-4.19].
 Mpu6050Raw parse_burst(const std::uint8_t bytes[14]);
 
@@ -40,23 +37,13 @@ struct Mpu6050Settings {
   float sample_rate_hz = 1000.0f;
   AxisRemap remap;
   // Calibration at rest: the mean of this many samples, 1 ms apart, is the gyro bias; refused
-  // when any axis varies more than max_rest_std_dps (MPU-6050 noise at 98 Hz is ~0.05 deg/s
+  // when any axis varies more than rest.max_std_dps (MPU-6050 noise at 98 Hz is ~0.05 deg/s
   // rms [PS 6.1]: 0.005 deg/s/sqrt(Hz)) or the bias exceeds its ±20 deg/s specification.
   int calibration_samples = 500;
-  float max_rest_std_dps = 0.5f;
-  float max_bias_dps = 20.0f;
+  RestLimits rest;
 };
 
-enum class Mpu6050Status : std::uint8_t {
-  kOk = 0,
-  kNoAnswer,         // the bus got no acknowledge
-  kWrongIdentity,    // WHO_AM_I is not 0x68 (a clone or another chip: see identity())
-  kConfigMismatch,   // a configuration register did not read back as written
-  kNotAtRest,        // calibration refused: the vehicle moved
-  kBiasTooLarge,
-  kNotInitialised,
-};
-const char* to_string(Mpu6050Status s);
+using Mpu6050Status = ImuStatus;
 
 class Mpu6050 final : public hal::Imu {
  public:

@@ -1,0 +1,59 @@
+// The ICM-42688-P driver (SPI on the S3, through hal::RegisterBus): identity, soft reset, both
+// sensors in low-noise mode, ranges and 1 kHz output data rate (read back to verify), burst
+// reads scaled and remapped, and the same gyro calibration at rest as the MPU-6050. A quieter,
+// faster IMU for builders who want one; the register sequence is tested against a register-level
+// fake (core/testing/swiftlet/testing/fake_icm42688.h).
+#pragma once
+
+#include "swiftlet/drivers/inertial_sample.h"
+#include "swiftlet/hal/hal.h"
+#include "swiftlet/hal/register_bus.h"
+
+namespace swiftlet {
+
+// Full-scale ranges as register values (GYRO_CONFIG0, ACCEL_CONFIG0): the MPU-6050's order reversed.
+enum class Icm42688GyroRange : std::uint8_t { k2000dps = 0, k1000dps = 1, k500dps = 2, k250dps = 3 };
+enum class Icm42688AccelRange : std::uint8_t { k16g = 0, k8g = 1, k4g = 2, k2g = 3 };
+
+float gyro_lsb_per_dps(Icm42688GyroRange r);   // 16.4, 32.8, 65.5, 131 [DS section 3, table 1]
+float accel_lsb_per_g(Icm42688AccelRange r);   // 2048, 4096, 8192, 16384 [DS section 3, table 2]
+RawInertial parse_icm42688_burst(const std::uint8_t bytes[14]);  // temperature first
+
+struct Icm42688Settings {
+  Icm42688GyroRange gyro_range = Icm42688GyroRange::k2000dps;
+  Icm42688AccelRange accel_range = Icm42688AccelRange::k8g;
+  AxisRemap remap;
+  int calibration_samples = 500;
+  RestLimits rest{0.3f, 20.0f};  // noise 2.8 mdps/sqrt(Hz) [DS section 3, table 1]: quieter than the MPU-6050
+};
+
+class Icm42688 final : public hal::Imu {
+ public:
+  Icm42688(hal::RegisterBus& bus, const hal::Clock& clock, const Icm42688Settings& settings = {});
+
+  ImuStatus init();
+  ImuStatus calibrate_gyro();
+  // False and out.healthy = false on a bus error, before init, or while the chip still reports
+  // "no data" (-32768) after a reset.
+  bool read(ImuSample& out) override;
+
+  std::uint8_t identity() const { return identity_; }
+  float temperature_c() const { return temperature_c_; }
+  const Vec3& gyro_bias() const { return bias_rad_s_; }
+  std::uint32_t read_errors() const { return read_errors_; }
+
+ private:
+  bool read_raw(RawInertial& raw);
+
+  hal::RegisterBus& bus_;
+  const hal::Clock& clock_;
+  Icm42688Settings s_;
+  float gyro_scale_ = 0.0f, accel_scale_ = 0.0f;
+  float temperature_c_ = 0.0f;
+  Vec3 bias_rad_s_;
+  std::uint8_t identity_ = 0;
+  std::uint32_t read_errors_ = 0;
+  bool ready_ = false;
+};
+
+}  // namespace swiftlet

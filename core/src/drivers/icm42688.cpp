@@ -1,0 +1,109 @@
+#include "swiftlet/drivers/icm42688.h"
+
+#include "swiftlet/drivers/icm42688_registers.h"
+#include "swiftlet/math/angle.h"
+
+namespace swiftlet {
+
+namespace reg = icm42688;
+
+float gyro_lsb_per_dps(Icm42688GyroRange r) {
+  switch (r) {
+    case Icm42688GyroRange::k2000dps: return 16.4f;
+    case Icm42688GyroRange::k1000dps: return 32.8f;
+    case Icm42688GyroRange::k500dps: return 65.5f;
+    case Icm42688GyroRange::k250dps: return 131.0f;
+  }
+  return 16.4f;
+}
+
+float accel_lsb_per_g(Icm42688AccelRange r) {
+  switch (r) {
+    case Icm42688AccelRange::k16g: return 2048.0f;
+    case Icm42688AccelRange::k8g: return 4096.0f;
+    case Icm42688AccelRange::k4g: return 8192.0f;
+    case Icm42688AccelRange::k2g: return 16384.0f;
+  }
+  return 2048.0f;
+}
+
+RawInertial parse_icm42688_burst(const std::uint8_t b[14]) {
+  RawInertial r;
+  r.temperature = big_endian_word(b, 0);
+  for (int i = 0; i < 3; ++i) r.accel[i] = big_endian_word(b, 2 + 2 * i);
+  for (int i = 0; i < 3; ++i) r.gyro[i] = big_endian_word(b, 8 + 2 * i);
+  return r;
+}
+
+Icm42688::Icm42688(hal::RegisterBus& bus, const hal::Clock& clock, const Icm42688Settings& settings)
+    : bus_(bus), clock_(clock), s_(settings) {}
+
+ImuStatus Icm42688::init() {
+  ready_ = false;
+  if (!is_valid(s_.remap)) return ImuStatus::kConfigMismatch;
+  if (!bus_.read_registers(reg::kWhoAmI, &identity_, 1)) return ImuStatus::kNoAnswer;
+  if (identity_ != reg::kWhoAmIValue) return ImuStatus::kWrongIdentity;
+  if (!bus_.write_register(reg::kDeviceConfig, reg::kSoftReset)) return ImuStatus::kNoAnswer;
+  bus_.delay_ms(reg::kResetWaitMs);
+  if (!bus_.write_register(reg::kRegBankSel, 0)) return ImuStatus::kNoAnswer;
+  if (!bus_.write_register(reg::kPwrMgmt0, reg::kGyroAccelLowNoise)) return ImuStatus::kNoAnswer;
+  bus_.delay_ms(reg::kModeWaitMs);
+  const struct { std::uint8_t reg, value; } writes[] = {
+      {reg::kGyroConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.gyro_range) << 5) | reg::kOdr1kHz)},
+      {reg::kAccelConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.accel_range) << 5) | reg::kOdr1kHz)},
+  };
+  for (const auto& w : writes) {
+    if (!bus_.write_register(w.reg, w.value)) return ImuStatus::kNoAnswer;
+  }
+  const std::uint8_t expect[3][2] = {{reg::kPwrMgmt0, reg::kGyroAccelLowNoise},
+                                     {writes[0].reg, writes[0].value},
+                                     {writes[1].reg, writes[1].value}};
+  for (const auto& e : expect) {
+    std::uint8_t back = 0;
+    if (!bus_.read_registers(e[0], &back, 1)) return ImuStatus::kNoAnswer;
+    if (back != e[1]) return ImuStatus::kConfigMismatch;
+  }
+  bus_.delay_ms(reg::kStartupWaitMs);
+  gyro_scale_ = deg_to_rad(1.0f / gyro_lsb_per_dps(s_.gyro_range));
+  accel_scale_ = kGravity / accel_lsb_per_g(s_.accel_range);
+  ready_ = true;
+  return ImuStatus::kOk;
+}
+
+bool Icm42688::read_raw(RawInertial& raw) {
+  std::uint8_t b[reg::kBurstLength];
+  if (!bus_.read_registers(reg::kTempData1, b, sizeof b)) {
+    ++read_errors_;
+    return false;
+  }
+  raw = parse_icm42688_burst(b);
+  if (raw.gyro[0] == reg::kNoData && raw.accel[0] == reg::kNoData) {
+    ++read_errors_;
+    return false;
+  }
+  return true;
+}
+
+bool Icm42688::read(ImuSample& out) {
+  out.healthy = false;
+  out.has_mag = false;
+  RawInertial raw;
+  if (!ready_ || !read_raw(raw)) return false;
+  out.timestamp_us = clock_.now_us();
+  to_body(raw, gyro_scale_, accel_scale_, s_.remap, bias_rad_s_, out);
+  temperature_c_ = raw.temperature / reg::kTempLsbPerDegC + reg::kTempOffsetDegC;
+  out.healthy = true;
+  return true;
+}
+
+ImuStatus Icm42688::calibrate_gyro() {
+  if (!ready_) return ImuStatus::kNotInitialised;
+  Vec3 bias;
+  const ImuStatus r = calibrate_at_rest([this](RawInertial& raw) { return read_raw(raw); },
+                                        [this](std::uint32_t ms) { bus_.delay_ms(ms); }, s_.calibration_samples,
+                                        gyro_lsb_per_dps(s_.gyro_range), s_.rest, s_.remap, bias);
+  if (r == ImuStatus::kOk) bias_rad_s_ = bias;
+  return r;
+}
+
+}  // namespace swiftlet
