@@ -7,11 +7,13 @@
 #include "swiftlet/control/pid.h"
 #include "swiftlet/drivers/battery_monitor.h"
 #include "swiftlet/drivers/motor_protocol.h"
+#include "swiftlet/drivers/icm42688.h"
 #include "swiftlet/drivers/mpu6050.h"
 #include "swiftlet/flight/flight_controller.h"
 #include "swiftlet/link/pairing.h"
 #include "swiftlet/math/euler.h"
 #include "swiftlet/params/parameter_blob.h"
+#include "swiftlet/testing/fake_icm42688.h"
 #include "swiftlet/testing/fake_mpu6050.h"
 #include "swiftlet/testing/toy_rotor_plant.h"
 #include "swiftlet/testing/truth_estimator.h"
@@ -180,6 +182,14 @@ void check_drivers() {
   ImuSample s;
   check(imu.read(s) && near(s.gyro_rad_s.x, 1.7453f, 0.002f) && near(s.accel_m_s2.z, -kGravity, 0.01f),
         "MPU-6050 scales and remaps a burst");
+  static testing::FakeIcm42688 icm_chip;
+  testing::FakeIcm42688Clock icm_clock;
+  icm_clock.chip = &icm_chip;
+  Icm42688 icm(icm_chip, icm_clock);
+  icm_chip.gyro_dps[1] = -50.0f;
+  ImuSample si;
+  check(icm.init() == ImuStatus::kOk && icm.read(si) && near(si.gyro_rad_s.y, 0.8727f, 0.002f),
+        "ICM-42688-P starts, scales and remaps against its register fake");
   check(motor_protocol::dshot_frame(1046, false) == 0x82C6, "DShot frame and CRC");
   check(motor_protocol::dshot_timing(motor_protocol::DshotSpeed::kDshot600, 40000000).one.high == 50,
         "DShot600 bit timing at 40 MHz");

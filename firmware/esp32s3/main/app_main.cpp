@@ -31,23 +31,20 @@ void print_key(const link::PairingKey& key) {
                  "ground station's key here with `swiftlet pair` (docs/firmware.md)");
 }
 
-void start_imu(Drone& d) {
-  if (d.i2c.open(d.board.imu_sda, d.board.imu_scl, d.board.imu_address, d.board.imu_i2c_hz) != ESP_OK) {
-    ESP_LOGE(kTag, "I2C bus on SDA %d / SCL %d would not open", d.board.imu_sda, d.board.imu_scl);
-    return;
-  }
-  const Mpu6050Status s = d.imu.init();
-  if (s != Mpu6050Status::kOk) {
-    ESP_LOGE(kTag, "MPU-6050: %s (WHO_AM_I 0x%02x)", to_string(s), d.imu.identity());
+// Initialises the chosen IMU, then calibrates its gyro at rest (retrying while it is moved).
+template <typename Chip>
+void init_and_calibrate(Drone& d, Chip& chip, const char* name) {
+  const ImuStatus s = chip.init();
+  if (s != ImuStatus::kOk) {
+    ESP_LOGE(kTag, "%s: %s (WHO_AM_I 0x%02x)", name, to_string(s), chip.identity());
     return;
   }
   for (int attempt = 1; attempt <= kCalibrationAttempts; ++attempt) {
-    const Mpu6050Status c = d.imu.calibrate_gyro();
-    if (c == Mpu6050Status::kOk) {
-      const Vec3& b = d.imu.gyro_bias();
-      ESP_LOGI(kTag, "MPU-6050 at %.0f Hz, gyro bias %.2f %.2f %.2f deg/s", static_cast<double>(d.imu.sample_rate_hz()),
-               static_cast<double>(rad_to_deg(b.x)), static_cast<double>(rad_to_deg(b.y)),
-               static_cast<double>(rad_to_deg(b.z)));
+    const ImuStatus c = chip.calibrate_gyro();
+    if (c == ImuStatus::kOk) {
+      const Vec3& b = chip.gyro_bias();
+      ESP_LOGI(kTag, "%s ready, gyro bias %.2f %.2f %.2f deg/s", name, static_cast<double>(rad_to_deg(b.x)),
+               static_cast<double>(rad_to_deg(b.y)), static_cast<double>(rad_to_deg(b.z)));
       d.imu_ok = true;
       return;
     }
@@ -55,6 +52,27 @@ void start_imu(Drone& d) {
              kCalibrationAttempts);
     vTaskDelay(pdMS_TO_TICKS(1000));
   }
+}
+
+void start_imu(Drone& d) {
+  const BoardConfig& b = d.board;
+  if (b.imu_chip == ImuChip::kIcm42688) {
+    if (b.spi_sclk < 0 || b.spi_mosi < 0 || b.spi_miso < 0 || b.spi_cs < 0) {
+      ESP_LOGE(kTag, "ICM-42688-P chosen but its SPI pins are not set (menuconfig: Swiftlet > IMU)");
+      return;
+    }
+    if (d.spi.open(b.spi_sclk, b.spi_mosi, b.spi_miso, b.spi_cs) != ESP_OK) {
+      ESP_LOGE(kTag, "SPI bus would not open");
+      return;
+    }
+    init_and_calibrate(d, d.icm, "ICM-42688-P");
+    return;
+  }
+  if (d.i2c.open(b.imu_sda, b.imu_scl, b.imu_address, b.imu_i2c_hz) != ESP_OK) {
+    ESP_LOGE(kTag, "I2C bus on SDA %d / SCL %d would not open", b.imu_sda, b.imu_scl);
+    return;
+  }
+  init_and_calibrate(d, d.mpu, "MPU-6050");
 }
 
 void boot() {
@@ -72,9 +90,11 @@ void boot() {
   }
   link::DroneLinkSettings ls;
   ls.counter_start = static_cast<std::uint64_t>(nvs.next_boot_count()) << 40;  // drone_link.h
-  Mpu6050Settings imu;
-  imu.remap = board.imu_mount;
-  Drone& d = *new (drone_storage) Drone(board, imu, key, ls);
+  Mpu6050Settings mpu;
+  mpu.remap = board.imu_mount;
+  Icm42688Settings icm;
+  icm.remap = board.imu_mount;
+  Drone& d = *new (drone_storage) Drone(board, mpu, icm, key, ls);
   d.nvs = nvs;
 
   d.motors.open(board);           // outputs at "stopped" from here on

@@ -11,6 +11,16 @@ BoardConfig board_config() {
 #else
   b.preset = &kXiaoEsp32s3Sense;
 #endif
+#if CONFIG_SWIFTLET_IMU_ICM42688
+  b.imu_chip = ImuChip::kIcm42688;
+  b.spi_sclk = CONFIG_SWIFTLET_IMU_SPI_SCLK;
+  b.spi_mosi = CONFIG_SWIFTLET_IMU_SPI_MOSI;
+  b.spi_miso = CONFIG_SWIFTLET_IMU_SPI_MISO;
+  b.spi_cs = CONFIG_SWIFTLET_IMU_SPI_CS;
+#else
+  b.imu_chip = ImuChip::kMpu6050;
+  b.spi_sclk = b.spi_mosi = b.spi_miso = b.spi_cs = -1;
+#endif
   b.imu_sda = CONFIG_SWIFTLET_IMU_SDA;
   b.imu_scl = CONFIG_SWIFTLET_IMU_SCL;
   b.imu_i2c_hz = CONFIG_SWIFTLET_IMU_I2C_HZ;

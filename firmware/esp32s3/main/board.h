@@ -9,10 +9,13 @@
 namespace swiftlet::firmware {
 
 enum class MotorOutput { kBrushed, kEscPwm, kOneShot125, kDshot300, kDshot600 };
+enum class ImuChip { kMpu6050, kIcm42688 };
 
 struct BoardConfig {
   const BoardPreset* preset;
+  ImuChip imu_chip;
   int imu_sda, imu_scl;
+  int spi_sclk, spi_mosi, spi_miso, spi_cs;  // ICM-42688-P; -1 when not set
   unsigned imu_i2c_hz;
   std::uint8_t imu_address;
   AxisRemap imu_mount;

@@ -15,12 +15,14 @@
 #include "esp_camera_source.h"
 #include "esp_clock.h"
 #include "esp_i2c_bus.h"
+#include "esp_spi_bus.h"
 #include "esp_motors.h"
 #include "esp_udp.h"
 #include "hmac_authenticator.h"
 #include "nvs_store.h"
 #include "status_led.h"
 #include "swiftlet/drivers/battery_monitor.h"
+#include "swiftlet/drivers/icm42688.h"
 #include "swiftlet/drivers/mpu6050.h"
 #include "swiftlet/exchange/spsc_queue.h"
 #include "swiftlet/exchange/triple_buffer.h"
@@ -32,11 +34,13 @@
 namespace swiftlet::firmware {
 
 struct Drone {
-  Drone(const BoardConfig& b, const Mpu6050Settings& imu_settings, const link::PairingKey& key,
-        const link::DroneLinkSettings& link_settings)
+  Drone(const BoardConfig& b, const Mpu6050Settings& mpu_settings, const Icm42688Settings& icm_settings,
+        const link::PairingKey& key, const link::DroneLinkSettings& link_settings)
       : board(b),
-        imu(i2c, clock, imu_settings),
-        loop(imu, motors, clock, controller, commands, telemetry),
+        mpu(i2c, clock, mpu_settings),
+        icm(spi, clock, icm_settings),
+        loop(b.imu_chip == ImuChip::kIcm42688 ? static_cast<hal::Imu&>(icm) : static_cast<hal::Imu&>(mpu), motors,
+             clock, controller, commands, telemetry),
         mac(key),
         link(udp, mac, commands, telemetry, requests, replies, link_settings),
         streamer(camera, udp, video::VideoStreamerSettings{}) {}
@@ -44,7 +48,9 @@ struct Drone {
   BoardConfig board;
   EspClock clock;
   EspI2cBus i2c;
-  Mpu6050 imu;
+  EspSpiBus spi;
+  Mpu6050 mpu;    // one of the two is flown: board.imu_chip
+  Icm42688 icm;
   bool imu_ok = false;
   EspMotors motors;
   FlightController controller;
