@@ -15,6 +15,7 @@ add_library(swiftlet_core STATIC
   src/drivers/inertial_sample.cpp
   src/drivers/motor_protocol.cpp
   src/drivers/mpu6050.cpp
+  src/drivers/register_imu.cpp
   src/estimation/estimator_bank.cpp
   src/estimation/inertial_lowpass_ahrs.cpp
   src/estimation/initial_attitude.cpp

@@ -36,10 +36,10 @@ RawInertial parse_icm42688_burst(const std::uint8_t b[14]) {
 }
 
 Icm42688::Icm42688(hal::RegisterBus& bus, const hal::Clock& clock, const Icm42688Settings& settings)
-    : bus_(bus), clock_(clock), s_(settings) {}
+    : RegisterImu(bus, clock, settings), s_(settings) {}
 
 ImuStatus Icm42688::init() {
-  ready_ = false;
+  set_ready(false);
   if (!is_valid(s_.remap)) return ImuStatus::kConfigMismatch;
   if (!bus_.read_registers(reg::kWhoAmI, &identity_, 1)) return ImuStatus::kNoAnswer;
   if (identity_ != reg::kWhoAmIValue) return ImuStatus::kWrongIdentity;
@@ -64,46 +64,17 @@ ImuStatus Icm42688::init() {
     if (back != e[1]) return ImuStatus::kConfigMismatch;
   }
   bus_.delay_ms(reg::kStartupWaitMs);
-  gyro_scale_ = deg_to_rad(1.0f / gyro_lsb_per_dps(s_.gyro_range));
-  accel_scale_ = kGravity / accel_lsb_per_g(s_.accel_range);
-  ready_ = true;
+  set_ready(true, gyro_lsb_per_dps(s_.gyro_range), accel_lsb_per_g(s_.accel_range));
   return ImuStatus::kOk;
 }
 
-bool Icm42688::read_raw(RawInertial& raw) {
+bool Icm42688::read_burst(RawInertial& raw, float& temperature_c) {
   std::uint8_t b[reg::kBurstLength];
-  if (!bus_.read_registers(reg::kTempData1, b, sizeof b)) {
-    ++read_errors_;
-    return false;
-  }
+  if (!bus_.read_registers(reg::kTempData1, b, sizeof b)) return false;
   raw = parse_icm42688_burst(b);
-  if (raw.gyro[0] == reg::kNoData && raw.accel[0] == reg::kNoData) {
-    ++read_errors_;
-    return false;
-  }
+  if (raw.gyro[0] == reg::kNoData && raw.accel[0] == reg::kNoData) return false;
+  temperature_c = raw.temperature / reg::kTempLsbPerDegC + reg::kTempOffsetDegC;
   return true;
-}
-
-bool Icm42688::read(ImuSample& out) {
-  out.healthy = false;
-  out.has_mag = false;
-  RawInertial raw;
-  if (!ready_ || !read_raw(raw)) return false;
-  out.timestamp_us = clock_.now_us();
-  to_body(raw, gyro_scale_, accel_scale_, s_.remap, bias_rad_s_, out);
-  temperature_c_ = raw.temperature / reg::kTempLsbPerDegC + reg::kTempOffsetDegC;
-  out.healthy = true;
-  return true;
-}
-
-ImuStatus Icm42688::calibrate_gyro() {
-  if (!ready_) return ImuStatus::kNotInitialised;
-  Vec3 bias;
-  const ImuStatus r = calibrate_at_rest([this](RawInertial& raw) { return read_raw(raw); },
-                                        [this](std::uint32_t ms) { bus_.delay_ms(ms); }, s_.calibration_samples,
-                                        gyro_lsb_per_dps(s_.gyro_range), s_.rest, s_.remap, bias);
-  if (r == ImuStatus::kOk) bias_rad_s_ = bias;
-  return r;
 }
 
 }  // namespace swiftlet

@@ -46,10 +46,10 @@ Mpu6050Raw parse_burst(const std::uint8_t b[14]) {
 }
 
 Mpu6050::Mpu6050(hal::RegisterBus& bus, const hal::Clock& clock, const Mpu6050Settings& settings)
-    : bus_(bus), clock_(clock), s_(settings) {}
+    : RegisterImu(bus, clock, settings), s_(settings) {}
 
-Mpu6050Status Mpu6050::init() {
-  ready_ = false;
+ImuStatus Mpu6050::init() {
+  set_ready(false);
   if (!is_valid(s_.remap)) return Mpu6050Status::kConfigMismatch;
   if (!bus_.read_registers(reg::kWhoAmI, &identity_, 1)) return Mpu6050Status::kNoAnswer;
   if (identity_ != reg::kWhoAmIValue) return Mpu6050Status::kWrongIdentity;
@@ -78,43 +78,17 @@ Mpu6050Status Mpu6050::init() {
     if (back != w.value) return Mpu6050Status::kConfigMismatch;
   }
   bus_.delay_ms(reg::kStartupWaitMs);
-  gyro_scale_ = deg_to_rad(1.0f / gyro_lsb_per_dps(s_.gyro_range));
-  accel_scale_ = kGravity / accel_lsb_per_g(s_.accel_range);
   actual_rate_hz_ = actual;
-  ready_ = true;
-  return Mpu6050Status::kOk;
+  set_ready(true, gyro_lsb_per_dps(s_.gyro_range), accel_lsb_per_g(s_.accel_range));
+  return ImuStatus::kOk;
 }
 
-bool Mpu6050::read_raw(Mpu6050Raw& raw) {
+bool Mpu6050::read_burst(RawInertial& raw, float& temperature_c) {
   std::uint8_t b[reg::kBurstLength];
-  if (!bus_.read_registers(reg::kAccelXoutH, b, sizeof b)) {
-    ++read_errors_;
-    return false;
-  }
+  if (!bus_.read_registers(reg::kAccelXoutH, b, sizeof b)) return false;
   raw = parse_burst(b);
+  temperature_c = raw.temperature / reg::kTempLsbPerDegC + reg::kTempOffsetDegC;
   return true;
-}
-
-bool Mpu6050::read(ImuSample& out) {
-  out.healthy = false;
-  out.has_mag = false;
-  Mpu6050Raw raw;
-  if (!ready_ || !read_raw(raw)) return false;
-  out.timestamp_us = clock_.now_us();
-  to_body(raw, gyro_scale_, accel_scale_, s_.remap, bias_rad_s_, out);
-  temperature_c_ = raw.temperature / reg::kTempLsbPerDegC + reg::kTempOffsetDegC;
-  out.healthy = true;
-  return true;
-}
-
-Mpu6050Status Mpu6050::calibrate_gyro() {
-  if (!ready_) return Mpu6050Status::kNotInitialised;
-  Vec3 bias;
-  const ImuStatus r = calibrate_at_rest([this](RawInertial& raw) { return read_raw(raw); },
-                                        [this](std::uint32_t ms) { bus_.delay_ms(ms); }, s_.calibration_samples,
-                                        gyro_lsb_per_dps(s_.gyro_range), s_.rest, s_.remap, bias);
-  if (r == ImuStatus::kOk) bias_rad_s_ = bias;
-  return r;
 }
 
 }  // namespace swiftlet

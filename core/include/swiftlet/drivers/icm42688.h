@@ -6,8 +6,7 @@
 #pragma once
 
 #include "swiftlet/drivers/inertial_sample.h"
-#include "swiftlet/hal/hal.h"
-#include "swiftlet/hal/register_bus.h"
+#include "swiftlet/drivers/register_imu.h"
 
 namespace swiftlet {
 
@@ -19,41 +18,25 @@ float gyro_lsb_per_dps(Icm42688GyroRange r);   // 16.4, 32.8, 65.5, 131 [DS sect
 float accel_lsb_per_g(Icm42688AccelRange r);   // 2048, 4096, 8192, 16384 [DS section 3, table 2]
 RawInertial parse_icm42688_burst(const std::uint8_t bytes[14]);  // temperature first
 
-struct Icm42688Settings {
+struct Icm42688Settings : RegisterImuSettings {
+  // Noise 2.8 mdps/sqrt(Hz) [DS section 3, table 1], quieter than the MPU-6050: a tighter rest test.
+  Icm42688Settings() { rest = {0.3f, 20.0f}; }
   Icm42688GyroRange gyro_range = Icm42688GyroRange::k2000dps;
   Icm42688AccelRange accel_range = Icm42688AccelRange::k8g;
-  AxisRemap remap;
-  int calibration_samples = 500;
-  RestLimits rest{0.3f, 20.0f};  // noise 2.8 mdps/sqrt(Hz) [DS section 3, table 1]: quieter than the MPU-6050
 };
 
-class Icm42688 final : public hal::Imu {
+class Icm42688 final : public RegisterImu {
  public:
   Icm42688(hal::RegisterBus& bus, const hal::Clock& clock, const Icm42688Settings& settings = {});
 
+  // Identity, soft reset, low-noise mode, ranges and rate, verify. Blocks ~50 ms.
   ImuStatus init();
-  ImuStatus calibrate_gyro();
-  // False and out.healthy = false on a bus error, before init, or while the chip still reports
-  // "no data" (-32768) after a reset.
-  bool read(ImuSample& out) override;
-
-  std::uint8_t identity() const { return identity_; }
-  float temperature_c() const { return temperature_c_; }
-  const Vec3& gyro_bias() const { return bias_rad_s_; }
-  std::uint32_t read_errors() const { return read_errors_; }
 
  private:
-  bool read_raw(RawInertial& raw);
+  // False also while the chip reports "no data" (-32768) after a reset or brown-out.
+  bool read_burst(RawInertial& raw, float& temperature_c) override;
 
-  hal::RegisterBus& bus_;
-  const hal::Clock& clock_;
   Icm42688Settings s_;
-  float gyro_scale_ = 0.0f, accel_scale_ = 0.0f;
-  float temperature_c_ = 0.0f;
-  Vec3 bias_rad_s_;
-  std::uint8_t identity_ = 0;
-  std::uint32_t read_errors_ = 0;
-  bool ready_ = false;
 };
 
 }  // namespace swiftlet

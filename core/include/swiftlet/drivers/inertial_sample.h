@@ -59,19 +59,4 @@ class RestStatistics {
   int n_ = 0;
 };
 
-// The gyro calibration both drivers run: `samples` bursts 1 ms apart through `read_raw(raw)`
-// (false: the bus failed), then RestStatistics::result.
-template <typename ReadRaw, typename Delay>
-ImuStatus calibrate_at_rest(ReadRaw read_raw, Delay delay_ms, int samples, float lsb_per_dps,
-                            const RestLimits& limits, const AxisRemap& remap, Vec3& bias_rad_s) {
-  RestStatistics rest;
-  for (int i = 0; i < samples; ++i) {
-    delay_ms(1u);
-    RawInertial raw;
-    if (!read_raw(raw)) return ImuStatus::kNoAnswer;
-    rest.add(raw.gyro, lsb_per_dps);
-  }
-  return rest.result(limits, remap, bias_rad_s);
-}
-
 }  // namespace swiftlet

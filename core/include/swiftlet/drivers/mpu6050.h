@@ -9,8 +9,7 @@
 
 #include "swiftlet/drivers/axis_remap.h"
 #include "swiftlet/drivers/inertial_sample.h"
-#include "swiftlet/hal/hal.h"
-#include "swiftlet/hal/register_bus.h"
+#include "swiftlet/drivers/register_imu.h"
 
 namespace swiftlet {
 
@@ -29,56 +28,32 @@ using Mpu6050Raw = RawInertial;
 // The 14-byte burst from ACCEL_XOUT_H: big-endian words [RM 4.17-4.19].
 Mpu6050Raw parse_burst(const std::uint8_t bytes[14]);
 
-struct Mpu6050Settings {
+struct Mpu6050Settings : RegisterImuSettings {
   GyroRange gyro_range = GyroRange::k2000dps;  // a crash or flip exceeds 1000 deg/s
   AccelRange accel_range = AccelRange::k8g;    // motor vibration on a micro quad reaches 4 g
   GyroLowPass low_pass = GyroLowPass::k98Hz;   // well above the 400 Hz loop's control bandwidth,
                                                // well below its 200 Hz Nyquist limit
   float sample_rate_hz = 1000.0f;
-  AxisRemap remap;
-  // Calibration at rest: the mean of this many samples, 1 ms apart, is the gyro bias; refused
-  // when any axis varies more than rest.max_std_dps (MPU-6050 noise at 98 Hz is ~0.05 deg/s
-  // rms [PS 6.1]: 0.005 deg/s/sqrt(Hz)) or the bias exceeds its ±20 deg/s specification.
-  int calibration_samples = 500;
-  RestLimits rest;
+  // Calibration at rest (RegisterImuSettings): refused when any axis varies more than 0.5 deg/s
+  // (MPU-6050 noise at 98 Hz is ~0.05 deg/s rms [PS 6.1]: 0.005 deg/s/sqrt(Hz)) or the bias
+  // exceeds its ±20 deg/s specification.
 };
 
 using Mpu6050Status = ImuStatus;
 
-class Mpu6050 final : public hal::Imu {
+class Mpu6050 final : public RegisterImu {
  public:
   Mpu6050(hal::RegisterBus& bus, const hal::Clock& clock, const Mpu6050Settings& settings = {});
 
   // Identity, reset, wake on the PLL clock, configure, verify. Blocks ~200 ms (delays on the bus).
-  Mpu6050Status init();
-  // Gyro bias from calibration_samples readings at rest. Blocks ~0.5 s.
-  Mpu6050Status calibrate_gyro();
-  void set_gyro_bias(const Vec3& bias_rad_s) { bias_rad_s_ = bias_rad_s; }
-
-  // One burst: body-frame gyro (rad/s, bias removed) and specific force (m/s^2), stamped with
-  // the clock. False and out.healthy = false on a bus error, or before init succeeded.
-  bool read(ImuSample& out) override;
-
-  std::uint8_t identity() const { return identity_; }
+  ImuStatus init();
   float sample_rate_hz() const { return actual_rate_hz_; }
-  float temperature_c() const { return temperature_c_; }
-  const Vec3& gyro_bias() const { return bias_rad_s_; }
-  std::uint32_t read_errors() const { return read_errors_; }
 
  private:
-  bool read_raw(Mpu6050Raw& raw);
+  bool read_burst(RawInertial& raw, float& temperature_c) override;
 
-  hal::RegisterBus& bus_;
-  const hal::Clock& clock_;
   Mpu6050Settings s_;
-  float gyro_scale_ = 0.0f;   // rad/s per LSB
-  float accel_scale_ = 0.0f;  // m/s^2 per LSB
   float actual_rate_hz_ = 0.0f;
-  float temperature_c_ = 0.0f;
-  Vec3 bias_rad_s_;
-  std::uint8_t identity_ = 0;
-  std::uint32_t read_errors_ = 0;
-  bool ready_ = false;
 };
 
 }  // namespace swiftlet
