@@ -2,8 +2,8 @@
 # Prints the flight core's code size for one target (from `size -t` over the core archive) and
 # fails when it outgrows the budget: the core must stay small enough for a 400 Hz task in
 # internal flash/IRAM next to Wi-Fi, camera and lwIP. 80 KiB since the core took in the video
-# sender (~11 KB, core 0) and the chip drivers (~4 KB, start-up); the control path itself is
-# ~50 KB (docs/firmware.md has the breakdown).
+# sender (~11 KB, core 0) and the drivers and firmware support (~13 KB, mostly start-up); the
+# control path itself is ~50 KB (docs/firmware.md has the breakdown).
 # usage: check-size.sh CORE-SIZE.TXT [TEXT_BUDGET_BYTES]
 file=$1
 budget=${2:-81920}
