@@ -97,7 +97,8 @@ void boot() {
   Drone& d = *new (drone_storage) Drone(board, mpu, icm, key, ls);
   d.nvs = nvs;
 
-  d.motors.open(board);           // outputs at "stopped" from here on
+  const esp_err_t motors = d.motors.open(board);  // outputs at "stopped" from here on
+  if (motors != ESP_OK) ESP_LOGE(kTag, "motor outputs would not open (%s): check the motor pins", esp_err_to_name(motors));
   d.motors.write(MotorOutputs::stopped());
   ParameterTable& p = d.controller.parameters();
   p.set(ParamId::kCtlRateHz, board.control_rate_hz);
