@@ -10,15 +10,11 @@
 #include <ctime>
 #include <unistd.h>
 
+#include "swiftlet/link/pairing.h"
+
 namespace swiftlet::ports {
 
 namespace {
-int hex_value(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 bool create_key(const std::string& path, LinkKey& key, std::string& error) {
   std::ifstream random("/dev/urandom", std::ios::binary);
@@ -38,7 +34,7 @@ bool create_key(const std::string& path, LinkKey& key, std::string& error) {
     return false;
   }
   char hex[65];
-  for (std::size_t i = 0; i < key.size(); ++i) std::snprintf(hex + 2 * i, 3, "%02x", key[i]);
+  link::key_to_hex(key, hex);
   hex[64] = '\n';
   const bool ok = ::write(fd, hex, sizeof hex) == static_cast<ssize_t>(sizeof hex);
   ::close(fd);
@@ -83,13 +79,9 @@ bool load_key(const std::string& given_path, bool create, LinkKey& key, std::str
     error = path + ": expected 64 hex characters (32 bytes)";
     return false;
   }
-  for (std::size_t i = 0; i < key.size(); ++i) {
-    const int hi = hex_value(text[2 * i]), lo = hex_value(text[2 * i + 1]);
-    if (hi < 0 || lo < 0) {
-      error = path + ": not hexadecimal";
-      return false;
-    }
-    key[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  if (!link::parse_key_hex(text.data(), text.size(), key)) {
+    error = path + ": not hexadecimal";
+    return false;
   }
   return true;
 }

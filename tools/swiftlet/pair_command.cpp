@@ -7,7 +7,6 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -28,13 +27,9 @@ struct PairOptions {
 };
 
 std::string key_line(const ports::LinkKey& key) {
-  std::string line = "key ";
-  char hex[3];
-  for (std::uint8_t b : key) {
-    std::snprintf(hex, sizeof hex, "%02x", b);
-    line += hex;
-  }
-  return line + "\n";
+  char hex[65];
+  link::key_to_hex(key, hex);
+  return std::string("key ") + hex + "\n";
 }
 
 // 115200 8N1, raw, when the port is a terminal (a USB Serial/JTAG port ignores the speed).

@@ -23,6 +23,26 @@ bool equals(const char* a, std::size_t n, const char* word) {
 }
 }  // namespace
 
+bool parse_key_hex(const char* text, std::size_t length, PairingKey& key) {
+  if (length != 2 * key.size()) return false;
+  PairingKey k{};
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const int hi = hex_value(text[2 * i]), lo = hex_value(text[2 * i + 1]);
+    if (hi < 0 || lo < 0) return false;
+    k[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  }
+  key = k;
+  return true;
+}
+
+void key_to_hex(const PairingKey& key, char out[65]) {
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    out[2 * i] = kHex[key[i] >> 4];
+    out[2 * i + 1] = kHex[key[i] & 0xF];
+  }
+  out[64] = '\0';
+}
+
 ConsoleLine parse_console_line(const char* line, std::size_t length) {
   ConsoleLine out;
   std::size_t begin = 0, end = length;
@@ -38,14 +58,7 @@ ConsoleLine parse_console_line(const char* line, std::size_t length) {
   if (equals(word, word_length, "status") && arg == end) out.command = ConsoleCommand::kStatus;
   else if (equals(word, word_length, "reboot") && arg == end) out.command = ConsoleCommand::kReboot;
   else if (equals(word, word_length, "key")) {
-    out.command = ConsoleCommand::kMalformed;
-    if (end - arg != 64) return out;
-    for (std::size_t i = 0; i < 32; ++i) {
-      const int hi = hex_value(line[arg + 2 * i]), lo = hex_value(line[arg + 2 * i + 1]);
-      if (hi < 0 || lo < 0) return out;
-      out.key[i] = static_cast<std::uint8_t>(hi * 16 + lo);
-    }
-    out.command = ConsoleCommand::kKey;
+    out.command = parse_key_hex(line + arg, end - arg, out.key) ? ConsoleCommand::kKey : ConsoleCommand::kMalformed;
   } else {
     out.command = ConsoleCommand::kUnknown;
   }

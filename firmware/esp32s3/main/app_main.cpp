@@ -3,7 +3,6 @@
 // refuses, with a reason in telemetry, until the link, IMU, attitude estimate and throttle
 // allow it). A missing camera means no video, said in the log and in `status`; a missing or
 // failed IMU means the drone never arms (arming refusal "IMU unhealthy", LED "fault").
-#include <cstdio>
 #include <new>
 
 #include "drone.h"
@@ -25,7 +24,7 @@ alignas(Drone) std::uint8_t drone_storage[sizeof(Drone)];
 
 void print_key(const link::PairingKey& key) {
   char hex[65];
-  for (std::size_t i = 0; i < key.size(); ++i) std::snprintf(hex + 2 * i, 3, "%02x", key[i]);
+  link::key_to_hex(key, hex);
   ESP_LOGW(kTag, "new link key: %s", hex);
   ESP_LOGW(kTag, "put it in ~/.config/swiftlet/link.key on the ground station (mode 0600), or send the "
                  "ground station's key here with `swiftlet pair` (docs/firmware.md)");

@@ -21,6 +21,12 @@ struct ConsoleLine {
   PairingKey key{};  // for kKey
 };
 
+// 64 hex digits (either case) to the key; false, key untouched, for any other length or digit.
+// The key file on the host and the drone's console line both use it.
+bool parse_key_hex(const char* text, std::size_t length, PairingKey& key);
+// The key as 64 lowercase hex digits and a NUL.
+void key_to_hex(const PairingKey& key, char out[65]);
+
 // "key <64 hex digits>", "status", "reboot"; surrounding spaces and a trailing \r are ignored.
 // A key line with anything but exactly 64 hex digits is kMalformed (nothing stored).
 ConsoleLine parse_console_line(const char* line, std::size_t length);
