@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "swiftlet/control/low_pass.h"
+
 namespace swiftlet {
 
 struct BatteryMonitorSettings {
@@ -23,15 +25,15 @@ class BatteryMonitor {
   void update(float pin_mv, float dt_s);
 
   bool present() const { return cells_ > 0; }
-  float volts() const { return volts_; }
+  float volts() const { return volts_.value(); }
   int cells() const { return cells_; }
-  float cell_volts() const { return cells_ > 0 ? volts_ / static_cast<float>(cells_) : 0.0f; }
+  float cell_volts() const { return cells_ > 0 ? volts() / static_cast<float>(cells_) : 0.0f; }
   bool low() const { return present() && cell_volts() < s_.cell_low_v; }
   bool critical() const { return present() && cell_volts() < s_.cell_critical_v; }
 
  private:
   BatteryMonitorSettings s_;
-  float volts_ = 0.0f;
+  LowPass<float> volts_;
   int cells_ = 0;
 };
 
