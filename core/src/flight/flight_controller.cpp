@@ -117,7 +117,7 @@ MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& co
     const MixerResult mix = mixer_.mix({throttle, torque.roll, torque.pitch, torque.yaw});
     motors = mix.motors;
     saturated = mix.saturated;
-    motor_test_.request(0, 0.0f, 0.0f, now_us);  // arming ends a bench test
+    if (motor_test_.running()) motor_test_.request(0, 0.0f, 0.0f, now_us);  // arming ends a bench test
   } else {
     controller_.reset();  // integrators, filters and braking state start clean on every arm
     if (motor_test_requested_) {
