@@ -2,7 +2,7 @@
 // map: WHO_AM_I 0x47, SOFT_RESET_CONFIG that restores the reset values, sensors off until
 // PWR_MGMT0 turns them on (data registers then read -32768, "no data"), and data registers
 // computed from a physical state at the range GYRO_CONFIG0 / ACCEL_CONFIG0 select. Its clock is
-// advanced by the driver's delays (FakeMpu6050Clock works with it through `now_ms`).
+// advanced by the driver's delays (FakeIcm42688Clock below).
 #pragma once
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "swiftlet/drivers/icm42688_registers.h"
-#include "swiftlet/hal/hal.h"
+#include "swiftlet/testing/fake_chip_clock.h"
 #include "swiftlet/hal/register_bus.h"
 
 namespace swiftlet::testing {
@@ -82,9 +82,6 @@ class FakeIcm42688 final : public hal::RegisterBus {
   std::uint8_t regs_[128] = {};
 };
 
-struct FakeIcm42688Clock final : hal::Clock {
-  const FakeIcm42688* chip = nullptr;
-  std::uint64_t now_us() const override { return chip->now_ms * 1000; }
-};
+using FakeIcm42688Clock = FakeChipClock<FakeIcm42688>;
 
 }  // namespace swiftlet::testing

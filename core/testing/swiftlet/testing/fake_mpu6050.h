@@ -12,7 +12,7 @@
 #include <cstdint>
 
 #include "swiftlet/drivers/mpu6050_registers.h"
-#include "swiftlet/hal/hal.h"
+#include "swiftlet/testing/fake_chip_clock.h"
 #include "swiftlet/hal/register_bus.h"
 
 namespace swiftlet::testing {
@@ -108,10 +108,6 @@ class FakeMpu6050 final : public hal::RegisterBus {
   std::uint64_t reset_until_ms_ = 0;
 };
 
-// The fake's own clock, which its delays advance, as the driver's hal::Clock.
-struct FakeMpu6050Clock final : hal::Clock {
-  const FakeMpu6050* chip = nullptr;
-  std::uint64_t now_us() const override { return chip->now_ms * 1000; }
-};
+using FakeMpu6050Clock = FakeChipClock<FakeMpu6050>;
 
 }  // namespace swiftlet::testing
