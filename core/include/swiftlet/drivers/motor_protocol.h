@@ -29,11 +29,9 @@ enum class DshotSpeed : std::uint16_t { kDshot150 = 150, kDshot300 = 300, kDshot
 inline constexpr std::uint16_t kDshotStop = 0;
 inline constexpr std::uint16_t kDshotMinThrottle = 48;
 inline constexpr std::uint16_t kDshotMaxThrottle = 2047;
-// Special commands, sent with the telemetry bit set and repeated (6x for settings); values from
+// Special commands (the firmware does not send them yet: direction is set in the ESC's own
+// configurator), sent with the telemetry bit set and repeated (6x for settings); values from
 // BLHeli_S's "Dshotprog spec" command list, which BLHeli_32 and Bluejay share.
-inline constexpr std::uint16_t kDshotBeep1 = 1;
-inline constexpr std::uint16_t kDshotSpinNormal = 20;
-inline constexpr std::uint16_t kDshotSpinReversed = 21;
 inline constexpr std::uint16_t kDshotSaveSettings = 12;
 
 // Command in [0, 1] to the 11-bit value: 0 (stop) when not armed, else 48..2047.
