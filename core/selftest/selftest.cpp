@@ -177,7 +177,7 @@ void check_drivers() {
   testing::FakeMpu6050Clock clock;
   clock.chip = &chip;
   Mpu6050 imu(chip, clock);
-  check(imu.init() == Mpu6050Status::kOk, "MPU-6050 starts against the register fake");
+  check(imu.init() == ImuStatus::kOk, "MPU-6050 starts against the register fake");
   chip.gyro_dps[0] = 100.0f;
   ImuSample s;
   check(imu.read(s) && near(s.gyro_rad_s.x, 1.7453f, 0.002f) && near(s.accel_m_s2.z, -kGravity, 0.01f),

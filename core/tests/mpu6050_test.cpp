@@ -32,7 +32,7 @@ TEST(Mpu6050, StartUpSequenceLeavesTheChipConfigured) {
   s.low_pass = GyroLowPass::k42Hz;
   s.sample_rate_hz = 500.0f;
   Rig r(s);
-  ASSERT_EQ(r.imu.init(), Mpu6050Status::kOk);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
   EXPECT_EQ(r.imu.identity(), 0x68);
   EXPECT_EQ(r.chip.reg(reg::kPwrMgmt1), 0x01);  // awake, PLL on the X gyro
   EXPECT_EQ(r.chip.reg(reg::kConfig), 3);       // DLPF_CFG 3
@@ -62,7 +62,7 @@ TEST(Mpu6050, SampleRateDivider) {
 
 TEST(Mpu6050, ParsesTheBigEndianBurst) {
   const std::uint8_t b[14] = {0x12, 0x34, 0xFF, 0xFE, 0x80, 0x00, 0x01, 0x00, 0x7F, 0xFF, 0x00, 0x01, 0xC0, 0x00};
-  const Mpu6050Raw r = parse_burst(b);
+  const RawInertial r = parse_mpu6050_burst(b);
   EXPECT_EQ(r.accel[0], 0x1234);
   EXPECT_EQ(r.accel[1], -2);
   EXPECT_EQ(r.accel[2], -32768);
@@ -80,7 +80,7 @@ TEST_P(EveryRange, ScalesToSiUnits) {
   s.accel_range = static_cast<AccelRange>(GetParam());
   s.remap = {{0, 1, 2}, {1, 1, 1}};  // identity, to check the scaling alone
   Rig r(s);
-  ASSERT_EQ(r.imu.init(), Mpu6050Status::kOk);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
   const float full_dps = 250.0f * static_cast<float>(1 << GetParam());
   const float full_g = 2.0f * static_cast<float>(1 << GetParam());
   r.chip.gyro_dps[0] = 0.5f * full_dps;
@@ -106,7 +106,7 @@ INSTANTIATE_TEST_SUITE_P(GyroAndAccelRanges, EveryRange, ::testing::Range(0, 4))
 
 TEST(Mpu6050, DefaultMountReadsLevelAndRotatesIntoTheBodyFrame) {
   Rig r;  // chip flat, component side up, X forward: body = (x, -y, -z)
-  ASSERT_EQ(r.imu.init(), Mpu6050Status::kOk);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
   r.chip.gyro_dps[0] = 10.0f;   // rolling right about the chip's X (forward)
   r.chip.gyro_dps[1] = 20.0f;   // about the chip's Y (left): body -y
   r.chip.gyro_dps[2] = 30.0f;   // about the chip's Z (up): yawing left, body -z
@@ -129,25 +129,25 @@ TEST(Mpu6050, RemapRefusesMirrorImages) {
   Mpu6050Settings s;
   s.remap = {{0, 1, 2}, {1, 1, -1}};
   Rig r(s);
-  EXPECT_EQ(r.imu.init(), Mpu6050Status::kConfigMismatch);
+  EXPECT_EQ(r.imu.init(), ImuStatus::kConfigMismatch);
 }
 
 TEST(Mpu6050, SaysWhatIsWrongAtStartUp) {
   {
     Rig r;
     r.chip.unplugged = true;
-    EXPECT_EQ(r.imu.init(), Mpu6050Status::kNoAnswer);
+    EXPECT_EQ(r.imu.init(), ImuStatus::kNoAnswer);
   }
   {
     Rig r;
     r.chip.who_am_i = 0x70;  // an MPU-6500 sold as an MPU-6050
-    EXPECT_EQ(r.imu.init(), Mpu6050Status::kWrongIdentity);
+    EXPECT_EQ(r.imu.init(), ImuStatus::kWrongIdentity);
     EXPECT_EQ(r.imu.identity(), 0x70);
   }
   {
     Rig r;
     r.chip.ignore_writes_to = reg::kGyroConfig;
-    EXPECT_EQ(r.imu.init(), Mpu6050Status::kConfigMismatch);
+    EXPECT_EQ(r.imu.init(), ImuStatus::kConfigMismatch);
     ImuSample out;
     EXPECT_FALSE(r.imu.read(out));  // never reads an unconfigured chip
     EXPECT_FALSE(out.healthy);
@@ -156,7 +156,7 @@ TEST(Mpu6050, SaysWhatIsWrongAtStartUp) {
 
 TEST(Mpu6050, ReadErrorIsCountedAndUnhealthy) {
   Rig r;
-  ASSERT_EQ(r.imu.init(), Mpu6050Status::kOk);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
   r.chip.fail_reads_after = 1;
   ImuSample out;
   EXPECT_TRUE(r.imu.read(out));
@@ -167,7 +167,7 @@ TEST(Mpu6050, ReadErrorIsCountedAndUnhealthy) {
 
 TEST(Mpu6050, CalibratesTheGyroBiasAtRest) {
   Rig r;
-  ASSERT_EQ(r.imu.init(), Mpu6050Status::kOk);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
   r.chip.gyro_dps[0] = 1.5f;
   r.chip.gyro_dps[1] = -2.0f;
   r.chip.gyro_dps[2] = 0.75f;
@@ -176,7 +176,7 @@ TEST(Mpu6050, CalibratesTheGyroBiasAtRest) {
     static int k = 0;
     c.gyro_dps[0] = 1.5f + 0.1f * static_cast<float>((k++ % 5) - 2);
   };
-  ASSERT_EQ(r.imu.calibrate_gyro(), Mpu6050Status::kOk);
+  ASSERT_EQ(r.imu.calibrate_gyro(), ImuStatus::kOk);
   r.chip.before_sample = nullptr;
   r.chip.gyro_dps[0] = 1.5f;
   ImuSample out;
@@ -190,18 +190,18 @@ TEST(Mpu6050, CalibratesTheGyroBiasAtRest) {
 
 TEST(Mpu6050, CalibrationRefusesWhenMovedOrBiasedBeyondSpec) {
   Rig r;
-  ASSERT_EQ(r.imu.init(), Mpu6050Status::kOk);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
   r.chip.before_sample = [](FakeMpu6050& c) {
     static int k = 0;
     c.gyro_dps[2] = 30.0f * std::sin(0.05f * static_cast<float>(k++));  // picked up mid-calibration
   };
-  EXPECT_EQ(r.imu.calibrate_gyro(), Mpu6050Status::kNotAtRest);
+  EXPECT_EQ(r.imu.calibrate_gyro(), ImuStatus::kNotAtRest);
   EXPECT_EQ(r.imu.gyro_bias(), Vec3{});  // nothing learnt from a bad run
   r.chip.before_sample = nullptr;
   r.chip.gyro_dps[2] = 25.0f;  // steady but beyond the ±20 deg/s bias specification
-  EXPECT_EQ(r.imu.calibrate_gyro(), Mpu6050Status::kBiasTooLarge);
+  EXPECT_EQ(r.imu.calibrate_gyro(), ImuStatus::kBiasTooLarge);
   Mpu6050 cold(r.chip, r.clock);
-  EXPECT_EQ(cold.calibrate_gyro(), Mpu6050Status::kNotInitialised);
+  EXPECT_EQ(cold.calibrate_gyro(), ImuStatus::kNotInitialised);
 }
 
 }  // namespace

@@ -37,8 +37,8 @@ std::uint8_t sample_rate_divider(GyroLowPass lp, float rate_hz, float& actual_hz
   return static_cast<std::uint8_t>(div);
 }
 
-Mpu6050Raw parse_burst(const std::uint8_t b[14]) {
-  Mpu6050Raw r;
+RawInertial parse_mpu6050_burst(const std::uint8_t b[14]) {
+  RawInertial r;
   for (int i = 0; i < 3; ++i) r.accel[i] = big_endian_word(b, 2 * i);
   r.temperature = big_endian_word(b, 6);
   for (int i = 0; i < 3; ++i) r.gyro[i] = big_endian_word(b, 8 + 2 * i);
@@ -50,13 +50,13 @@ Mpu6050::Mpu6050(hal::RegisterBus& bus, const hal::Clock& clock, const Mpu6050Se
 
 ImuStatus Mpu6050::init() {
   set_ready(false);
-  if (!is_valid(s_.remap)) return Mpu6050Status::kConfigMismatch;
-  if (!bus_.read_registers(reg::kWhoAmI, &identity_, 1)) return Mpu6050Status::kNoAnswer;
-  if (identity_ != reg::kWhoAmIValue) return Mpu6050Status::kWrongIdentity;
+  if (!is_valid(s_.remap)) return ImuStatus::kConfigMismatch;
+  if (!bus_.read_registers(reg::kWhoAmI, &identity_, 1)) return ImuStatus::kNoAnswer;
+  if (identity_ != reg::kWhoAmIValue) return ImuStatus::kWrongIdentity;
   // Reset, then reset the signal paths, as the register map's reset procedure asks [RM 4.28].
-  if (!bus_.write_register(reg::kPwrMgmt1, reg::kDeviceReset)) return Mpu6050Status::kNoAnswer;
+  if (!bus_.write_register(reg::kPwrMgmt1, reg::kDeviceReset)) return ImuStatus::kNoAnswer;
   bus_.delay_ms(reg::kResetWaitMs);
-  if (!bus_.write_register(reg::kSignalPathReset, reg::kSignalPathResetAll)) return Mpu6050Status::kNoAnswer;
+  if (!bus_.write_register(reg::kSignalPathReset, reg::kSignalPathResetAll)) return ImuStatus::kNoAnswer;
   bus_.delay_ms(reg::kResetWaitMs);
   float actual = 0.0f;
   const std::uint8_t div = sample_rate_divider(s_.low_pass, s_.sample_rate_hz, actual);
@@ -70,12 +70,12 @@ ImuStatus Mpu6050::init() {
       {reg::kIntEnable, reg::kDataReadyEnable},
   };
   for (const auto& w : writes) {
-    if (!bus_.write_register(w.reg, w.value)) return Mpu6050Status::kNoAnswer;
+    if (!bus_.write_register(w.reg, w.value)) return ImuStatus::kNoAnswer;
   }
   for (const auto& w : writes) {
     std::uint8_t back = 0;
-    if (!bus_.read_registers(w.reg, &back, 1)) return Mpu6050Status::kNoAnswer;
-    if (back != w.value) return Mpu6050Status::kConfigMismatch;
+    if (!bus_.read_registers(w.reg, &back, 1)) return ImuStatus::kNoAnswer;
+    if (back != w.value) return ImuStatus::kConfigMismatch;
   }
   bus_.delay_ms(reg::kStartupWaitMs);
   actual_rate_hz_ = actual;
@@ -86,7 +86,7 @@ ImuStatus Mpu6050::init() {
 bool Mpu6050::read_burst(RawInertial& raw, float& temperature_c) {
   std::uint8_t b[reg::kBurstLength];
   if (!bus_.read_registers(reg::kAccelXoutH, b, sizeof b)) return false;
-  raw = parse_burst(b);
+  raw = parse_mpu6050_burst(b);
   temperature_c = raw.temperature / reg::kTempLsbPerDegC + reg::kTempOffsetDegC;
   return true;
 }

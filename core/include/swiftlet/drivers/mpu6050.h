@@ -24,9 +24,8 @@ float accel_lsb_per_g(AccelRange r);   // 16384, 8192, 4096, 2048 [PS 6.2]
 // and at 1 kHz otherwise [RM 4.2]. The rate actually obtained is returned in `actual_hz`.
 std::uint8_t sample_rate_divider(GyroLowPass lp, float rate_hz, float& actual_hz);
 
-using Mpu6050Raw = RawInertial;
 // The 14-byte burst from ACCEL_XOUT_H: big-endian words [RM 4.17-4.19].
-Mpu6050Raw parse_burst(const std::uint8_t bytes[14]);
+RawInertial parse_mpu6050_burst(const std::uint8_t bytes[14]);
 
 struct Mpu6050Settings : RegisterImuSettings {
   GyroRange gyro_range = GyroRange::k2000dps;  // a crash or flip exceeds 1000 deg/s
@@ -38,8 +37,6 @@ struct Mpu6050Settings : RegisterImuSettings {
   // (MPU-6050 noise at 98 Hz is ~0.05 deg/s rms [PS 6.1]: 0.005 deg/s/sqrt(Hz)) or the bias
   // exceeds its ±20 deg/s specification.
 };
-
-using Mpu6050Status = ImuStatus;
 
 class Mpu6050 final : public RegisterImu {
  public:
