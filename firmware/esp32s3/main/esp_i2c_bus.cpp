@@ -1,7 +1,6 @@
 #include "esp_i2c_bus.h"
 
-#include "freertos/FreeRTOS.h"
-#include "freertos/task.h"
+#include "esp_delay.h"
 
 namespace swiftlet::firmware {
 
@@ -37,6 +36,6 @@ bool EspI2cBus::read_registers(std::uint8_t reg, std::uint8_t* out, std::size_t 
   return i2c_master_transmit_receive(device_, &reg, 1, out, n, kTimeoutMs) == ESP_OK;
 }
 
-void EspI2cBus::delay_ms(std::uint32_t ms) { vTaskDelay(pdMS_TO_TICKS(ms) > 0 ? pdMS_TO_TICKS(ms) : 1); }
+void EspI2cBus::delay_ms(std::uint32_t ms) { delay_at_least_ms(ms); }
 
 }  // namespace swiftlet::firmware

@@ -1,7 +1,6 @@
 #include "esp_spi_bus.h"
 
-#include "freertos/FreeRTOS.h"
-#include "freertos/task.h"
+#include "esp_delay.h"
 
 namespace swiftlet::firmware {
 
@@ -45,6 +44,6 @@ bool EspSpiBus::read_registers(std::uint8_t reg, std::uint8_t* out, std::size_t 
   return spi_device_polling_transmit(device_, &t) == ESP_OK;
 }
 
-void EspSpiBus::delay_ms(std::uint32_t ms) { vTaskDelay(pdMS_TO_TICKS(ms) > 0 ? pdMS_TO_TICKS(ms) : 1); }
+void EspSpiBus::delay_ms(std::uint32_t ms) { delay_at_least_ms(ms); }
 
 }  // namespace swiftlet::firmware
