@@ -29,7 +29,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   using Request = boost::beast::http::request<boost::beast::http::empty_body>;
   void read();
   void handle(Request req);
-  // Empty when the request may go on; otherwise it has been answered (401).
+  // True when the request may go on; false when it has been answered (401). A token from the
+  // URL comes back in `set_cookie` for the response to set.
   bool authorize(const Request& req, std::string& set_cookie);
   template <class Body>
   void send(boost::beast::http::response<Body> response, bool keep_alive, const std::string& set_cookie = {});

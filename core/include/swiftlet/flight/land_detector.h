@@ -42,7 +42,6 @@ class LandDetector {
     still_s_ = still && touchdown_ ? still_s_ + dt_s : 0.0f;
     return still_s_ >= s_.still_time_s;
   }
-  bool touchdown_seen() const { return touchdown_; }
 
  private:
   LandDetectorSettings s_;
