@@ -96,6 +96,7 @@ TEST(DroneLink, SignedCommandReachesTheControlTaskStampedWithItsArrival) {
 TEST(DroneLink, EveryBadPacketIsDroppedAndCountedByReason) {
   Rig r;
   const auto good = r.ground.command(CommandMessage{});
+  r.deliver({});  // empty: counted, and the drain goes on to the next
   r.deliver(good);
   r.deliver(good);  // replayed
   auto flipped = r.ground.command(CommandMessage{});
@@ -113,12 +114,12 @@ TEST(DroneLink, EveryBadPacketIsDroppedAndCountedByReason) {
   r.link.poll(1000);
   const DroneLinkStats& s = r.link.stats();
   EXPECT_EQ(s.received, 1u);
-  EXPECT_EQ(s.rejected, 7u);
+  EXPECT_EQ(s.rejected, 8u);
   auto count = [&](LinkError e) { return s.by_reason[static_cast<std::size_t>(e)]; };
   EXPECT_EQ(count(LinkError::kReplayed), 1u);
   EXPECT_EQ(count(LinkError::kBadSignature), 2u);
   EXPECT_EQ(count(LinkError::kUnsigned), 1u);
-  EXPECT_EQ(count(LinkError::kTooShort), 1u);
+  EXPECT_EQ(count(LinkError::kTooShort), 2u);
   EXPECT_EQ(count(LinkError::kTooLong), 1u);
   EXPECT_EQ(count(LinkError::kBadMagic), 1u);
 }

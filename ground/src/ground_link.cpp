@@ -77,7 +77,7 @@ int GroundLink::poll() {
   hal::Endpoint from;
   for (;;) {
     const std::size_t n = udp_.receive(rx_, kMaxPacket, from);
-    if (n == 0) break;
+    if (n == hal::kNoDatagram) break;
     if (n > kMaxPacket) {
       reject(LinkError::kTooLong);
       continue;

@@ -176,7 +176,7 @@ struct FakeUdp final : hal::Udp {
     sent.emplace_back(d, d + n);
     return true;
   }
-  std::size_t receive(std::uint8_t*, std::size_t, hal::Endpoint&) override { return 0; }
+  std::size_t receive(std::uint8_t*, std::size_t, hal::Endpoint&) override { return hal::kNoDatagram; }
 };
 
 TEST(VideoStreamer, SendsEveryChunkAndReleasesEveryFrame) {

@@ -84,13 +84,13 @@ bool PosixUdp::send(const hal::Endpoint& to, const std::uint8_t* data, std::size
 }
 
 std::size_t PosixUdp::receive(std::uint8_t* buffer, std::size_t capacity, hal::Endpoint& from) {
-  if (fd_ < 0) return 0;
+  if (fd_ < 0) return hal::kNoDatagram;
   sockaddr_in a{};
   socklen_t len = sizeof a;
   // MSG_TRUNC: the return value is the datagram's real length even when it did not fit.
   const ssize_t n = recvfrom(fd_, buffer, capacity, MSG_DONTWAIT | MSG_TRUNC,
                              reinterpret_cast<sockaddr*>(&a), &len);
-  if (n <= 0) return 0;  // nothing pending (EAGAIN) or an empty datagram
+  if (n < 0) return hal::kNoDatagram;  // nothing pending (EAGAIN)
   from = {ntohl(a.sin_addr.s_addr), ntohs(a.sin_port)};
   const auto size = static_cast<std::size_t>(n);
   return size > capacity ? capacity + 1 : size;

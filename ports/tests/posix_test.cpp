@@ -21,11 +21,30 @@ TEST(PosixUdp, LoopbackDatagramsBothWaysAndOversizeIsReported) {
   hal::Endpoint from;
   EXPECT_EQ(b.receive(buf, sizeof buf, from), 5u);
   EXPECT_EQ(from, a.local());
-  EXPECT_EQ(b.receive(buf, sizeof buf, from), 0u);  // nothing more: never blocks
+  EXPECT_EQ(b.receive(buf, sizeof buf, from), hal::kNoDatagram);  // nothing more: never blocks
   std::uint8_t big[64] = {};
   ASSERT_TRUE(a.send(b.local(), big, sizeof big));
   ASSERT_TRUE(b.wait_readable(1000));
   EXPECT_EQ(b.receive(buf, sizeof buf, from), sizeof buf + 1);  // truncated: flagged
+}
+
+// An empty datagram is taken and reported as size 0, not mistaken for "nothing waiting": the
+// datagram behind it is still there for the same drain loop.
+TEST(PosixUdp, AnEmptyDatagramIsReportedAndDoesNotHideTheNext) {
+  PosixUdp a, b;
+  ASSERT_TRUE(a.open({0x7f000001, 0})) << a.error();
+  ASSERT_TRUE(b.open({0x7f000001, 0})) << b.error();
+  const std::uint8_t msg[3] = {7, 8, 9};
+  ASSERT_TRUE(a.send(b.local(), msg, 0));
+  ASSERT_TRUE(a.send(b.local(), msg, sizeof msg));
+  ASSERT_TRUE(b.wait_readable(1000));
+  std::uint8_t buf[16];
+  hal::Endpoint from;
+  EXPECT_EQ(b.receive(buf, sizeof buf, from), 0u);
+  EXPECT_EQ(from, a.local());
+  ASSERT_TRUE(b.wait_readable(1000));
+  EXPECT_EQ(b.receive(buf, sizeof buf, from), 3u);
+  EXPECT_EQ(b.receive(buf, sizeof buf, from), hal::kNoDatagram);
 }
 
 TEST(PosixUdp, BindFailureIsReported) {

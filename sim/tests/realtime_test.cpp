@@ -98,7 +98,7 @@ struct Relay {
       while (running.load()) {
         if (!socket.wait_readable(2)) continue;
         std::size_t n;
-        while ((n = socket.receive(buf, sizeof buf - 1, from)) > 0) {
+        while ((n = socket.receive(buf, sizeof buf - 1, from)) != hal::kNoDatagram) {
           if (cut.load()) continue;
           if (from == drone) {
             if (client.valid()) socket.send(client, buf, n);

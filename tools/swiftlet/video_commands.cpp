@@ -27,6 +27,7 @@ struct WatchOptions {
   std::string address = "127.0.0.1:14651";
   double seconds = 0.0;
   std::string concealment = "motion";
+  std::string size = "640x480";
   std::string save_last;
   bool json = false;
 };
@@ -38,6 +39,7 @@ void watch(const WatchOptions& o) {
   if (!ground::parse_concealment(o.concealment.c_str(), settings.concealment)) {
     fail_with("unknown concealment '" + o.concealment + "' (paper, previous or motion)");
   }
+  if (!parse_frame_size(o.size, settings.size)) fail_with("bad --size '" + o.size + "' (WxH, e.g. 640x480; 0x0: any)");
   ports::PosixUdp udp;
   if (!udp.open(bind)) fail_with(udp.error());
   ground::VideoReceiver rx(settings);
@@ -50,7 +52,7 @@ void watch(const WatchOptions& o) {
   while (!g_stop.load() && (o.seconds <= 0.0 || static_cast<double>(now - t0) < o.seconds * 1e6)) {
     hal::Endpoint from;
     std::size_t n;
-    while ((n = udp.receive(buffer, sizeof buffer - 1, from)) > 0) {
+    while ((n = udp.receive(buffer, sizeof buffer - 1, from)) != hal::kNoDatagram) {
       now = sim::monotonic_ns() / 1000;
       rx.on_datagram(buffer, n, now);  // an oversized datagram arrives as capacity + 1: rejected
     }
@@ -98,6 +100,7 @@ void add_video_commands(CLI::App& app) {
   w->add_option("--address", o->address, "UDP address to listen on (ip[:port], default 127.0.0.1:14651)");
   w->add_option("--seconds", o->seconds, "stop after S seconds (default: Ctrl-C)")->check(CLI::Range(0.0, 1e7));
   w->add_option("--concealment", o->concealment, "paper, previous or motion (default)");
+  w->add_option("--size", o->size, "the stream's frame size, WxH (default 640x480; 0x0: any); frames of another size are dropped");
   w->add_option("--save-last", o->save_last, "write the last frame shown to this JPEG file");
   w->add_flag("--json", o->json, "print the statistics as JSON");
   w->callback(guarded([o] { watch(*o); }));

@@ -164,7 +164,7 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
   hal::Endpoint from;
   for (int i = 0; i < kMaxDatagramsPerPoll; ++i) {
     const std::size_t n = udp_.receive(rx_, kMaxPacket, from);
-    if (n == 0) break;
+    if (n == hal::kNoDatagram) break;
     if (n > kMaxPacket) {
       reject(LinkError::kTooLong);
       continue;

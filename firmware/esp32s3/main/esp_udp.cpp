@@ -30,7 +30,7 @@ std::size_t EspUdp::receive(std::uint8_t* buffer, std::size_t capacity, hal::End
   sockaddr_in at{};
   socklen_t len = sizeof at;
   const int n = recvfrom(fd_, scratch_, sizeof scratch_, MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&at), &len);
-  if (n <= 0) return 0;
+  if (n < 0) return hal::kNoDatagram;  // nothing pending (EAGAIN); 0 is an empty datagram
   from.ipv4 = ntohl(at.sin_addr.s_addr);
   from.port = ntohs(at.sin_port);
   if (static_cast<std::size_t>(n) > capacity) return capacity + 1;

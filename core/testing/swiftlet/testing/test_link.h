@@ -39,7 +39,7 @@ struct FakeUdp final : hal::Udp {
     return true;
   }
   std::size_t receive(std::uint8_t* buffer, std::size_t capacity, hal::Endpoint& from) override {
-    if (inbox.empty()) return 0;
+    if (inbox.empty()) return hal::kNoDatagram;
     Datagram d = inbox.front();
     inbox.pop_front();
     from = d.peer;
