@@ -1,12 +1,14 @@
-# The ground station (host): the link client and the video receiver; HTTP/WebSocket and bridges
-# later.
+# The ground station (host): the link client, the video receiver and its thread, the
+# HTTP/WebSocket server, the station between them, and the process that runs them (GcsRuntime).
 add_library(swiftlet_ground STATIC
   src/access_token.cpp
   src/concealment.cpp
   src/frame_decoder.cpp
   src/frame_reassembler.cpp
+  src/gcs_runtime.cpp
   src/ground_link.cpp
   src/ground_station.cpp
+  src/host_policy.cpp
   src/http_server.cpp
   src/http_session.cpp
   src/web_socket_session.cpp
@@ -14,20 +16,23 @@ add_library(swiftlet_ground STATIC
   src/pilot_gate.cpp
   src/static_files.cpp
   src/video_receiver.cpp
+  src/video_service.cpp
 )
 target_include_directories(swiftlet_ground PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Boost 1.74 REQUIRED)  # Asio and Beast, header-only (Debian libboost-dev)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(swiftlet_ground PUBLIC swiftlet_core swiftlet_ports_libjpeg Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(swiftlet_ground PUBLIC swiftlet_core swiftlet_ports_libjpeg swiftlet_ports_posix Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 swiftlet_host_warnings(swiftlet_ground)
 
 if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(ground_tests
     tests/access_token_test.cpp
+    tests/gcs_runtime_test.cpp
     tests/ground_link_test.cpp
     tests/ground_station_test.cpp
+    tests/host_policy_test.cpp
     tests/static_files_test.cpp
     tests/http_server_test.cpp
     tests/page_messages_test.cpp

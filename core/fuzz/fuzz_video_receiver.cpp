@@ -9,6 +9,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   swiftlet::ground::VideoReceiverSettings settings;
   settings.reassembly.max_frames = 3;
+  settings.size = {0, 0};  // any size and rate: the decoder behind the guards is what is fuzzed
+  settings.max_fps = 0.0;
   settings.concealment = static_cast<swiftlet::ground::Concealment>(size % 3);
   swiftlet::ground::VideoReceiver rx(settings);
   std::uint64_t now = 1;

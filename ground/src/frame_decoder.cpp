@@ -22,14 +22,22 @@ void FrameDecoder::set_geometry(const JpegHeader& header, DecodedFrame& out) con
   out.whole = false;
 }
 
-bool FrameDecoder::header_for(const AssembledFrame& frame, const JpegHeader*& header) {
-  // The header chunks are present: parse them (and remember them for frames that lose them).
+namespace {
+// The bytes of the frame's own header when every chunk holding it arrived, else 0.
+std::size_t header_bytes(const AssembledFrame& frame) {
   const std::size_t header_end = frame.has_resync() ? frame.scan_offset : frame.frame_length;
   const std::size_t header_chunks =
       frame.has_resync() ? (header_end + frame.chunk_size - 1) / frame.chunk_size : 1;
   bool present = header_chunks <= frame.present.size();
   for (std::size_t i = 0; present && i < header_chunks; ++i) present = frame.present[i] != 0;
-  if (present && video::parse_jpeg_header(frame.bytes.data(), header_end, frame_header_) == video::JpegError::kOk) {
+  return present ? header_end : 0;
+}
+}  // namespace
+
+bool FrameDecoder::header_for(const AssembledFrame& frame, const JpegHeader*& header) {
+  // The header chunks are present: parse them (and remember them for frames that lose them).
+  const std::size_t header_end = header_bytes(frame);
+  if (header_end > 0 && video::parse_jpeg_header(frame.bytes.data(), header_end, frame_header_) == video::JpegError::kOk) {
     if (frame.has_resync()) {
       cached_header_ = frame_header_;
       cached_hash_ = frame.header_hash;
@@ -43,6 +51,17 @@ bool FrameDecoder::header_for(const AssembledFrame& frame, const JpegHeader*& he
     header = &cached_header_;
     return true;
   }
+  return false;
+}
+
+bool FrameDecoder::admits(const AssembledFrame& frame) {
+  // The same header decode() would use: the frame's own (checked here), or the cached one,
+  // which was checked when it was the frame's own.
+  const std::size_t header_end = header_bytes(frame);
+  if (size_.any() || header_end == 0) return true;
+  if (video::parse_jpeg_header(frame.bytes.data(), header_end, probe_) != video::JpegError::kOk) return true;
+  if (probe_.width == size_.width && probe_.height == size_.height) return true;
+  ++stats_.wrong_size;
   return false;
 }
 

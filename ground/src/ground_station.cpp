@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swiftlet/ground/json_text.h"
 #include "swiftlet/ground/page_messages.h"
 #include "swiftlet/ground/telemetry_json.h"
 #include "swiftlet/params/parameters.h"
@@ -13,7 +14,7 @@ using nlohmann::json;
 GroundStation::GroundStation(GroundLink& link, HttpServer& server, Clock clock, GroundStationSettings s)
     : link_(link), server_(server), clock_(std::move(clock)), s_(s), gate_(s.gate) {
   WebSocketHandlers h;
-  h.on_open = [this](WebClientId id) { server_.send(id, json{{"t", "hello"}, {"client", id}}.dump()); };
+  h.on_open = [this](WebClientId id) { server_.send(id, json_text(json{{"t", "hello"}, {"client", id}})); };
   h.on_message = [this](WebClientId id, std::string_view text) { on_message(id, text); };
   h.on_close = [this](WebClientId id) { gate_.on_disconnect(id); };
   server_.set_websocket_handlers(std::move(h));
@@ -23,7 +24,7 @@ GroundStation::~GroundStation() { server_.set_websocket_handlers({}); }
 
 void GroundStation::refuse(WebClientId client, const std::string& why) {
   ++stats_.page_refused;
-  server_.send(client, json{{"t", "error"}, {"why", why}}.dump());
+  server_.send(client, json_text(json{{"t", "error"}, {"why", why}}));
 }
 
 void GroundStation::on_message(WebClientId client, std::string_view text) {
@@ -40,7 +41,7 @@ void GroundStation::on_message(WebClientId client, std::string_view text) {
     }
   } else if (std::holds_alternative<KillMessage>(r.message)) {
     gate_.on_kill(client, now);
-    server_.broadcast(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(client)}}.dump());
+    server_.broadcast(json_text(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(client)}}));
   } else if (std::holds_alternative<ParamListRequest>(r.message)) {
     link_.list_params(now);
   } else if (const auto* get = std::get_if<ParamGetRequest>(&r.message)) {
@@ -64,14 +65,14 @@ void GroundStation::forward_replies() {
       j["unit"] = d.unit;
       j["description"] = d.description;
     }
-    server_.broadcast(j.dump());
+    server_.broadcast(json_text(j));
   }
   for (const link::StatusTextMessage& m : link_.take_status_texts()) {
-    server_.broadcast(json{{"t", "status"}, {"severity", m.severity}, {"text", m.text}}.dump());
+    server_.broadcast(json_text(json{{"t", "status"}, {"severity", m.severity}, {"text", m.text}}));
   }
 }
 
-void GroundStation::publish_telemetry(std::uint64_t now, const VideoReceiver* video) {
+void GroundStation::publish_telemetry(std::uint64_t now, const VideoSummary* video) {
   const std::uint32_t packets = link_.stats().telemetry;
   if (now - rate_window_start_us_ >= 1'000'000) {
     stats_.link_rx_hz = static_cast<double>(packets - rate_window_packets_) * 1e6 /
@@ -93,18 +94,20 @@ void GroundStation::publish_telemetry(std::uint64_t now, const VideoReceiver* vi
               {"commands_withheld", gate_.stats().withheld},
               {"page_refused", stats_.page_refused}};
   if (video != nullptr) {
-    const VideoStats& v = video->stats();
+    const VideoStats& v = video->stats;
     j["video"] = {{"frames_shown", v.frames_shown},
                   {"frames_concealed", v.frames_concealed},
                   {"frames_dropped", v.frames_dropped},
                   {"concealed_percent", v.concealed_percent()},
-                  {"latency_p50_ms", static_cast<double>(video->latency_percentile_us(0.5)) / 1000.0}};
+                  {"frames_wrong_size", video->decoder.wrong_size},
+                  {"frames_over_rate", v.frames_over_rate},
+                  {"latency_p50_ms", static_cast<double>(video->latency_p50_us) / 1000.0}};
   }
-  server_.publish_telemetry(std::make_shared<const std::string>(j.dump()));
+  server_.publish_telemetry(std::make_shared<const std::string>(json_text(j)));
   ++stats_.telemetry_published;
 }
 
-void GroundStation::tick(const VideoReceiver* video) {
+void GroundStation::tick(const VideoSummary* video) {
   const std::uint64_t now = clock_();
   if (now >= next_heartbeat_us_) {
     link_.send_heartbeat(now);
@@ -113,7 +116,10 @@ void GroundStation::tick(const VideoReceiver* video) {
   link_.poll();
   forward_replies();
   if (now >= next_command_us_) {
-    next_command_us_ = now + s_.command_period_us;
+    // On the 20 ms grid, not 20 ms after a late tick (that ran at 48 Hz); after a long stall,
+    // a fresh start rather than a burst.
+    next_command_us_ = now - next_command_us_ > s_.command_period_us ? now + s_.command_period_us
+                                                                     : next_command_us_ + s_.command_period_us;
     if (const auto c = gate_.command(now)) {
       if (link_.send_command(*c, now)) ++stats_.commands_sent;
     }

@@ -1,5 +1,7 @@
 #include "swiftlet/ground/http_server.h"
 
+#include <boost/asio/write.hpp>
+
 #include "http_session.h"
 #include "web_socket_session.h"
 
@@ -10,9 +12,36 @@ using tcp = asio::ip::tcp;
 
 void HttpServer::State::accept() {
   acceptor.async_accept([self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
-    if (ec == asio::error::operation_aborted) return;
-    if (!ec) std::make_shared<HttpSession>(std::move(socket), self)->start();
+    if (ec == asio::error::operation_aborted || !self->acceptor.is_open()) return;
+    if (ec) {
+      // Out of file descriptors (or another failure): the pending connection stays queued, so
+      // trying again at once would spin. Wait, then try again.
+      ++self->stats.accept_errors;
+      self->backoff.expires_after(std::chrono::milliseconds(self->settings.accept_backoff_ms));
+      self->backoff.async_wait([self](boost::system::error_code e) {
+        if (!e && self->acceptor.is_open()) self->accept();
+      });
+      return;
+    }
+    if (self->stats.connections >= self->settings.max_connections) {
+      self->refuse_busy(std::move(socket));
+    } else {
+      std::make_shared<HttpSession>(std::move(socket), ConnectionSlot(self))->start();
+    }
     self->accept();
+  });
+}
+
+void HttpServer::State::refuse_busy(tcp::socket socket) {
+  ++stats.refused_busy;
+  static const std::string kBusy =
+      "HTTP/1.1 503 Service Unavailable\r\nServer: swiftlet-gcs\r\nContent-Type: text/plain; charset=utf-8\r\n"
+      "Content-Length: 21\r\nConnection: close\r\n\r\ntoo many connections\n";
+  auto held = std::make_shared<tcp::socket>(std::move(socket));
+  asio::async_write(*held, asio::buffer(kBusy), [held](boost::system::error_code, std::size_t) {
+    boost::system::error_code ignored;
+    held->shutdown(tcp::socket::shutdown_both, ignored);
+    held->close(ignored);
   });
 }
 
@@ -29,6 +58,7 @@ HttpServer::HttpServer(asio::io_context& io, HttpServerSettings settings)
 HttpServer::~HttpServer() {
   boost::system::error_code ignored;
   state_->acceptor.close(ignored);
+  state_->backoff.cancel();
   state_->handlers = {};  // the caller's handlers may be gone after this
   // Sessions hold the server state and the state holds them: break the cycle.
   const auto mjpeg = std::move(state_->mjpeg);

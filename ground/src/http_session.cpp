@@ -8,6 +8,7 @@
 #include <boost/beast/websocket.hpp>
 
 #include "swiftlet/ground/access_token.h"
+#include "swiftlet/ground/host_policy.h"
 #include "swiftlet/ground/static_files.h"
 #include "web_socket_session.h"
 
@@ -23,7 +24,13 @@ std::string_view view(boost::beast::string_view s) { return {s.data(), s.size()}
 constexpr std::size_t kMaxHeaderBytes = 8 * 1024;  // GET requests only: no bodies
 constexpr std::size_t kMaxFileBytes = 8 * 1024 * 1024;
 constexpr const char* kBoundary = "swiftletframe";
+std::chrono::milliseconds ms(std::uint64_t n) { return std::chrono::milliseconds(n); }
 }  // namespace
+
+void HttpSession::count_failure(const beast::error_code& ec) {
+  if (ec == beast::error::timeout) ++server().stats.timed_out;
+  else if (ec != http::error::end_of_stream && ec != asio::error::eof) ++server().stats.refused;
+}
 
 void HttpSession::close() {
   if (closed_) return;
@@ -31,16 +38,22 @@ void HttpSession::close() {
   beast::error_code ignored;
   stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
   stream_.socket().close(ignored);
-  server_->mjpeg.erase(shared_from_this());
-  server_->stats.mjpeg_clients = server_->mjpeg.size();
+  server().mjpeg.erase(shared_from_this());  // after an upgrade the slot has moved on; closed_ is set
+  server().stats.mjpeg_clients = server().mjpeg.size();
 }
 
 void HttpSession::offer(const std::shared_ptr<const std::vector<std::uint8_t>>& jpeg) {
   if (writing_) {
-    ++server_->stats.frames_skipped;
+    if (std::chrono::steady_clock::now() - write_start_ > ms(server().settings.write_timeout_ms)) {
+      ++server().stats.timed_out;  // a viewer that stopped reading
+      close();
+      return;
+    }
+    ++server().stats.frames_skipped;
     return;
   }
   writing_ = true;
+  write_start_ = std::chrono::steady_clock::now();
   frame_ = jpeg;
   part_header_ = std::string("--") + kBoundary + "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
                  std::to_string(jpeg->size()) + "\r\n\r\n";
@@ -49,7 +62,7 @@ void HttpSession::offer(const std::shared_ptr<const std::vector<std::uint8_t>>& 
   asio::async_write(stream_.socket(), buffers, [self = shared_from_this()](beast::error_code ec, std::size_t) {
     self->writing_ = false;
     if (ec) self->close();
-    else ++self->server_->stats.frames_sent;
+    else ++self->server().stats.frames_sent;
   });
 }
 
@@ -57,13 +70,24 @@ void HttpSession::read() {
   parser_.emplace();
   parser_->header_limit(kMaxHeaderBytes);
   parser_->body_limit(0);
+  // The whole request within the header timeout; on a kept-alive connection, the next one within
+  // the idle timeout. A slow or silent client is closed either way.
+  const HttpServerSettings& s = server().settings;
+  stream_.expires_after(ms(answered_ ? s.idle_timeout_ms : s.header_timeout_ms));
   http::async_read(stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
     if (ec) {
-      if (ec != http::error::end_of_stream && ec != asio::error::eof) ++self->server_->stats.refused;
+      self->count_failure(ec);
       self->close();
       return;
     }
-    self->handle(self->parser_->release());
+    // Whatever one request's handling throws (a file that vanished, memory) ends this
+    // connection only, never the ground station.
+    try {
+      self->handle(self->parser_->release());
+    } catch (const std::exception&) {
+      ++self->server().stats.handler_errors;
+      self->close();
+    }
   });
 }
 
@@ -74,19 +98,23 @@ void HttpSession::send(http::response<Body> response, bool keep_alive, const std
   response.keep_alive(keep_alive);
   response.prepare_payload();
   auto holder = std::make_shared<http::response<Body>>(std::move(response));
+  stream_.expires_after(ms(server().settings.write_timeout_ms));
   http::async_write(stream_, *holder, [self = shared_from_this(), holder, keep_alive](beast::error_code ec, std::size_t) {
     if (ec || !keep_alive) {
+      if (ec) self->count_failure(ec);
       self->close();
       return;
     }
+    self->answered_ = true;
     self->read();
   });
 }
 
 void HttpSession::error(http::status status, const std::string& why, unsigned version) {
-  if (status == http::status::unauthorized) ++server_->stats.unauthorized;
-  else if (status == http::status::forbidden) ++server_->stats.forbidden_origin;
-  else ++server_->stats.refused;
+  if (status == http::status::unauthorized) ++server().stats.unauthorized;
+  else if (status == http::status::misdirected_request) ++server().stats.bad_host;
+  else if (status == http::status::forbidden) ++server().stats.forbidden_origin;
+  else ++server().stats.refused;
   http::response<http::string_body> r{status, version};
   r.set(http::field::content_type, "text/plain; charset=utf-8");
   r.body() = why + "\n";
@@ -94,7 +122,7 @@ void HttpSession::error(http::status status, const std::string& why, unsigned ve
 }
 
 bool HttpSession::authorize(const Request& req, std::string& set_cookie) {
-  const std::string& token = server_->settings.token;
+  const std::string& token = server().settings.token;
   if (token.empty()) return true;
   if (token_matches(cookie_value(view(req[http::field::cookie]), kTokenCookie), token)) return true;
   if (token_matches(query_value(view(req.target()), "token"), token)) {
@@ -107,7 +135,12 @@ bool HttpSession::authorize(const Request& req, std::string& set_cookie) {
 }
 
 void HttpSession::handle(Request req) {
-  ++server_->stats.requests;
+  ++server().stats.requests;
+  // DNS rebinding (host_policy.h): only a Host that names this server is answered at all.
+  if (!host_allowed(view(req[http::field::host]), server().settings.hosts)) {
+    error(http::status::misdirected_request, "unknown Host: open the ground station by its address", req.version());
+    return;
+  }
   if (req.method() != http::verb::get) {
     error(http::status::method_not_allowed, "only GET", req.version());
     return;
@@ -128,7 +161,7 @@ void HttpSession::handle(Request req) {
     http::response<http::string_body> r{http::status::ok, req.version()};
     r.set(http::field::content_type, "application/json");
     r.set(http::field::cache_control, "no-store");
-    r.body() = *server_->telemetry;
+    r.body() = *server().telemetry;
     send(std::move(r), req.keep_alive(), set_cookie);
     return;
   }
@@ -141,7 +174,7 @@ void HttpSession::serve_file(const Request& req, const std::string& set_cookie) 
     error(http::status::bad_request, to_string(res.error), req.version());
     return;
   }
-  const std::filesystem::path path = std::filesystem::path(server_->settings.web_root) / res.file->relative_path;
+  const std::filesystem::path path = std::filesystem::path(server().settings.web_root) / res.file->relative_path;
   std::error_code fe;
   if (!std::filesystem::is_regular_file(path, fe) || std::filesystem::file_size(path, fe) > kMaxFileBytes) {
     error(http::status::not_found, "not found", req.version());
@@ -160,30 +193,31 @@ void HttpSession::upgrade(Request req) {
     error(http::status::bad_request, "/ws is a WebSocket", req.version());
     return;
   }
-  // Cross-site WebSocket hijacking: browsers send Origin; only our own page may connect.
-  // Clients without one (scripts, tests) are not browsers and are held off by the token.
-  const std::string_view origin = view(req[http::field::origin]);
-  const std::string own = "http://" + std::string(view(req[http::field::host]));
-  if (!origin.empty() && origin != own) {
+  // Cross-site WebSocket hijacking: browsers send Origin; only our own page may connect (its
+  // Host has passed host_allowed). Clients without one (scripts, tests) are not browsers and
+  // are held off by the token.
+  if (!origin_allowed(view(req[http::field::origin]), view(req[http::field::host]))) {
     error(http::status::forbidden, "WebSocket from another origin refused", req.version());
     return;
   }
-  closed_ = true;  // the stream moves to the WebSocket session
-  std::make_shared<WebSocketSession>(std::move(stream_), server_)->accept(std::move(req));
+  closed_ = true;  // the stream and its connection slot move to the WebSocket session
+  std::make_shared<WebSocketSession>(std::move(stream_), std::move(slot_))->accept(std::move(req));
 }
 
 void HttpSession::start_mjpeg() {
   mjpeg_header_ = std::string("HTTP/1.1 200 OK\r\nServer: swiftlet-gcs\r\nContent-Type: multipart/x-mixed-replace; boundary=") +
                   kBoundary + "\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n";
+  stream_.expires_never();  // frames go out on the socket itself; offer() times out a stuck one
   writing_ = true;
+  write_start_ = std::chrono::steady_clock::now();
   asio::async_write(stream_.socket(), asio::buffer(mjpeg_header_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
     self->writing_ = false;
     if (ec) {
       self->close();
       return;
     }
-    self->server_->mjpeg.insert(self);
-    self->server_->stats.mjpeg_clients = self->server_->mjpeg.size();
+    self->server().mjpeg.insert(self);
+    self->server().stats.mjpeg_clients = self->server().mjpeg.size();
     self->watch_close();
   });
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,8 +18,8 @@ namespace swiftlet::ground {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(boost::asio::ip::tcp::socket socket, std::shared_ptr<HttpServer::State> server)
-      : stream_(std::move(socket)), server_(std::move(server)) {}
+  HttpSession(boost::asio::ip::tcp::socket socket, ConnectionSlot slot)
+      : stream_(std::move(socket)), slot_(std::move(slot)) {}
 
   void start() { read(); }
   void close();
@@ -40,14 +41,19 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void start_mjpeg();
   void watch_close();  // an MJPEG client never sends again; a completed read means it has gone
 
+  HttpServer::State& server() const { return slot_.server(); }
+  void count_failure(const boost::beast::error_code& ec);  // a read or write that ended badly
+
   boost::beast::tcp_stream stream_;
-  std::shared_ptr<HttpServer::State> server_;
+  ConnectionSlot slot_;
   boost::beast::flat_buffer buffer_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::empty_body>> parser_;
   std::string mjpeg_header_, part_header_;
   std::shared_ptr<const std::vector<std::uint8_t>> frame_;
   std::array<char, 64> sink_{};
+  std::chrono::steady_clock::time_point write_start_{};
   bool writing_ = false;
+  bool answered_ = false;  // a request has been answered: the next read waits idle_timeout_ms
   bool closed_ = false;
 };
 

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swiftlet/ground/json_text.h"
+
 namespace swiftlet::ground {
 
 namespace {
@@ -93,7 +95,8 @@ PageMessageResult parse_page_message(std::string_view text) {
     if (!read_name(o, r.name, e) || !read_number(o, "value", r.value, e)) return refuse(e);
     return {true, r, {}};
   }
-  return refuse("unknown message type '" + type.substr(0, 32) + "'");
+  // Quoted back in the refusal, cut short, and never inside a UTF-8 character.
+  return refuse("unknown message type '" + std::string(utf8_prefix(type, 32)) + "'");
 }
 
 }  // namespace swiftlet::ground

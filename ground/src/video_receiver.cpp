@@ -7,7 +7,17 @@
 namespace swiftlet::ground {
 
 VideoReceiver::VideoReceiver(VideoReceiverSettings settings)
-    : reassembler_(settings.reassembly), concealer_(settings.concealment) {}
+    : settings_(settings), reassembler_(settings.reassembly), decoder_(settings.size), concealer_(settings.concealment) {}
+
+bool VideoReceiver::take_decode_token(std::uint64_t now_us) {
+  if (settings_.max_fps <= 0.0) return true;
+  const double elapsed_s = static_cast<double>(now_us - tokens_at_us_) * 1e-6;
+  tokens_at_us_ = now_us;
+  decode_tokens_ = std::min(kDecodeBurst, decode_tokens_ + elapsed_s * settings_.max_fps);
+  if (decode_tokens_ < 1.0) return false;
+  decode_tokens_ -= 1.0;
+  return true;
+}
 
 void VideoReceiver::on_datagram(const std::uint8_t* data, std::size_t size, std::uint64_t now_us) {
   ++stats_.datagrams;
@@ -36,11 +46,23 @@ bool VideoReceiver::poll(std::uint64_t now_us, bool all) {
 
 void VideoReceiver::show(const AssembledFrame& frame, std::uint64_t now_us) {
   // Frames that never produced a chunk are gaps in the ID sequence.
-  if (any_shown_) {
+  if (any_seen_) {
     const auto gap = static_cast<std::int32_t>(frame.frame_id - last_frame_id_);
     if (gap > 1) stats_.frames_dropped += static_cast<std::uint32_t>(gap - 1);
   }
-  if (!decoder_.decode(frame, decoded_)) {
+  any_seen_ = true;
+  last_frame_id_ = frame.frame_id;
+  // Another size first (cheap, and forged frames must not spend the real stream's decode rate).
+  if (!decoder_.admits(frame)) {
+    ++stats_.frames_dropped;
+    return;
+  }
+  if (!take_decode_token(now_us)) {
+    ++stats_.frames_dropped;
+    ++stats_.frames_over_rate;
+    return;
+  }
+  if (!decoder_.decode(frame, decoded_)) {  // nothing decodable
     ++stats_.frames_dropped;
     return;
   }
@@ -52,8 +74,6 @@ void VideoReceiver::show(const AssembledFrame& frame, std::uint64_t now_us) {
   shown_.shown_us = now_us;
   shown_.mcus = decoded_.mcu_count();
   shown_.mcus_concealed = concealed;
-  any_shown_ = true;
-  last_frame_id_ = frame.frame_id;
   ++stats_.frames_shown;
   if (concealed == 0) {
     ++stats_.frames_complete;

@@ -9,8 +9,8 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 namespace websocket = beast::websocket;
 
-WebSocketSession::WebSocketSession(beast::tcp_stream stream, std::shared_ptr<HttpServer::State> server)
-    : ws_(std::move(stream)), server_(std::move(server)) {}
+WebSocketSession::WebSocketSession(beast::tcp_stream stream, ConnectionSlot slot)
+    : ws_(std::move(stream)), slot_(std::move(slot)) {}
 
 void WebSocketSession::accept(http::request<http::empty_body> request) {
   beast::get_lowest_layer(ws_).expires_never();  // the WebSocket's own timeouts take over
@@ -20,22 +20,28 @@ void WebSocketSession::accept(http::request<http::empty_body> request) {
   ws_.set_option(timeouts);
   ws_.set_option(websocket::stream_base::decorator(
       [](websocket::response_type& r) { r.set(http::field::server, "swiftlet-gcs"); }));
-  ws_.read_message_max(server_->settings.ws_max_message);
+  ws_.read_message_max(server().settings.ws_max_message);
   auto held = std::make_shared<http::request<http::empty_body>>(std::move(request));
   ws_.async_accept(*held, [self = shared_from_this(), held](beast::error_code ec) {
     if (ec) {
-      ++self->server_->stats.refused;
+      ++self->server().stats.refused;
       self->close();
       return;
     }
-    HttpServer::State& s = *self->server_;
+    HttpServer::State& s = self->server();
     self->id_ = s.next_client++;
     self->open_ = true;
     self->tokens_ = s.settings.ws_burst;
     self->last_refill_ = Clock::now();
     s.sockets[self->id_] = self;
     s.stats.ws_clients = s.sockets.size();
-    if (s.handlers.on_open) s.handlers.on_open(self->id_);
+    try {
+      if (s.handlers.on_open) s.handlers.on_open(self->id_);
+    } catch (const std::exception&) {
+      ++s.stats.handler_errors;
+      self->close();
+      return;
+    }
     self->offer_telemetry(s.telemetry);
     self->read();
   });
@@ -45,7 +51,7 @@ void WebSocketSession::read() {
   ws_.async_read(in_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
     if (ec) {
       // Beast has already sent the close frame (1009) for an oversized message.
-      if (ec == websocket::error::message_too_big) ++self->server_->stats.ws_refused;
+      if (ec == websocket::error::message_too_big) ++self->server().stats.ws_refused;
       self->close();
       return;
     }
@@ -59,14 +65,14 @@ bool WebSocketSession::take_token() {
   const Clock::time_point now = Clock::now();
   const double elapsed = std::chrono::duration<double>(now - last_refill_).count();
   last_refill_ = now;
-  tokens_ = std::min(server_->settings.ws_burst, tokens_ + elapsed * server_->settings.ws_rate);
+  tokens_ = std::min(server().settings.ws_burst, tokens_ + elapsed * server().settings.ws_rate);
   if (tokens_ < 1.0) return false;
   tokens_ -= 1.0;
   return true;
 }
 
 void WebSocketSession::on_message() {
-  HttpServer::State& s = *server_;
+  HttpServer::State& s = server();
   if (!take_token()) {
     ++s.stats.ws_rate_limited;
     return;
@@ -78,29 +84,37 @@ void WebSocketSession::on_message() {
   }
   ++s.stats.ws_messages;
   const std::string text = beast::buffers_to_string(in_.data());
-  if (s.handlers.on_message) s.handlers.on_message(id_, text);
+  if (!s.handlers.on_message) return;
+  // One page's message must not end the ground station: whatever its handler throws ends this
+  // page's session only, and is counted.
+  try {
+    s.handlers.on_message(id_, text);
+  } catch (const std::exception&) {
+    ++s.stats.handler_errors;
+    close();
+  }
 }
 
 bool WebSocketSession::stalled() const {
-  return writing_ && Clock::now() - write_start_ > std::chrono::milliseconds(server_->settings.ws_stall_ms);
+  return writing_ && Clock::now() - write_start_ > std::chrono::milliseconds(server().settings.ws_stall_ms);
 }
 
 void WebSocketSession::offer_telemetry(const std::shared_ptr<const std::string>& json) {
   if (closed_) return;
   if (stalled()) {
-    ++server_->stats.ws_closed_slow;
+    ++server().stats.ws_closed_slow;
     close();
     return;
   }
-  if (telemetry_ && telemetry_ != sent_telemetry_) ++server_->stats.ws_telemetry_skipped;
+  if (telemetry_ && telemetry_ != sent_telemetry_) ++server().stats.ws_telemetry_skipped;
   telemetry_ = json;
   write_next();
 }
 
 void WebSocketSession::enqueue(std::shared_ptr<const std::string> text) {
   if (closed_) return;
-  if (queue_.size() >= server_->settings.ws_max_queued || stalled()) {
-    ++server_->stats.ws_closed_slow;
+  if (queue_.size() >= server().settings.ws_max_queued || stalled()) {
+    ++server().stats.ws_closed_slow;
     close();
     return;
   }
@@ -115,7 +129,7 @@ void WebSocketSession::write_next() {
     queue_.pop_front();
   } else if (telemetry_ && telemetry_ != sent_telemetry_) {
     writing_ = sent_telemetry_ = telemetry_;
-    ++server_->stats.ws_telemetry_sent;
+    ++server().stats.ws_telemetry_sent;
   } else {
     return;
   }
@@ -140,7 +154,7 @@ void WebSocketSession::close() {
   socket.close(ignored);
   queue_.clear();
   if (!open_) return;
-  HttpServer::State& s = *server_;
+  HttpServer::State& s = server();
   s.sockets.erase(id_);
   s.stats.ws_clients = s.sockets.size();
   if (s.handlers.on_close) s.handlers.on_close(id_);

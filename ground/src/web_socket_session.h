@@ -16,7 +16,7 @@ namespace swiftlet::ground {
 
 class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
  public:
-  WebSocketSession(boost::beast::tcp_stream stream, std::shared_ptr<HttpServer::State> server);
+  WebSocketSession(boost::beast::tcp_stream stream, ConnectionSlot slot);
   void accept(boost::beast::http::request<boost::beast::http::empty_body> request);
 
   void offer_telemetry(const std::shared_ptr<const std::string>& json);
@@ -32,8 +32,10 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
   void write_next();
   bool stalled() const;
 
+  HttpServer::State& server() const { return slot_.server(); }
+
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
-  std::shared_ptr<HttpServer::State> server_;
+  ConnectionSlot slot_;
   boost::beast::flat_buffer in_;
   std::deque<std::shared_ptr<const std::string>> queue_;
   std::shared_ptr<const std::string> telemetry_, sent_telemetry_, writing_;

@@ -10,6 +10,7 @@
 
 #include "http_server_fixture.h"
 #include "swiftlet/ground/ground_station.h"
+#include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/drone_link.h"
 #include "swiftlet/testing/test_link.h"
 
@@ -153,6 +154,43 @@ TEST_F(GroundStationTest, MalformedMessagesAreAnsweredAndCounted) {
   run_ms(100);
   EXPECT_EQ(commands_seen_, 0);
   EXPECT_EQ(station_->stats().page_refused, 2u);
+}
+
+// A message type of 31 ASCII bytes and a two-byte character: the refusal quotes the type cut at
+// 32 bytes, which once split the character, made json::dump() throw and ended the process.
+TEST_F(GroundStationTest, AMessageTypeCutInsideAUtf8CharacterIsRefusedAndTheStationLives) {
+  auto page = open_page();
+  await(*page, "hello");
+  const std::string type = std::string(31, 'a') + "\xc3\xa9" + "bbbb";
+  page->text(true);
+  page->write(asio::buffer(R"({"t":")" + type + R"("})"));
+  const json e = await(*page, "error");
+  EXPECT_EQ(e["why"].get<std::string>(), "unknown message type '" + std::string(31, 'a') + "'");
+  // The same page still flies: its session and the station are both alive.
+  say(*page, pilot(0.3f, false, true));
+  settle();
+  run_ms(100);
+  EXPECT_GE(commands_seen_, 1);
+  EXPECT_EQ(stats().handler_errors, 0u);
+}
+
+// A status text from the drone that is not UTF-8 reaches the pages with U+FFFD in place of the
+// bad bytes, instead of throwing out of the station's tick.
+TEST_F(GroundStationTest, AStatusTextThatIsNotUtf8ReachesThePageReplaced) {
+  auto page = open_page();
+  await(*page, "hello");
+  link::StatusTextMessage m;
+  m.severity = 4;
+  std::snprintf(m.text, sizeof m.text, "motor \xff\xfe hot");
+  std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
+  const std::size_t n = link::encode(m, payload, sizeof payload);
+  link::PacketSealer sealer(mac_, 1000);
+  const std::size_t size = sealer.seal(link::MessageType::kStatusText, payload, n, 0, packet, sizeof packet);
+  ASSERT_GT(size, 0u);
+  on_io([&] { ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)}); });
+  run_ms(5);
+  const json st = await(*page, "status");
+  EXPECT_EQ(st["text"].get<std::string>(), "motor \xef\xbf\xbd\xef\xbf\xbd hot");
 }
 
 TEST_F(GroundStationTest, ParameterSetFromThePageReadsBack) {

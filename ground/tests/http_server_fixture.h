@@ -65,7 +65,7 @@ class HttpServerTest : public ::testing::Test {
     return out;
   }
   std::string get(const std::string& target) {
-    return request("GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    return request("GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n");
   }
   void publish(std::size_t bytes, std::uint8_t fill) {
     auto jpeg = std::make_shared<const std::vector<std::uint8_t>>(bytes, fill);

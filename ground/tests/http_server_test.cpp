@@ -3,6 +3,7 @@
 // WebSocket and token tests (web_socket_test.cpp) share this fixture.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,9 @@
 #include <thread>
 
 #include <boost/asio.hpp>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "http_server_fixture.h"
 
@@ -31,7 +35,7 @@ TEST_F(HttpServerTest, ServesTheWebRootAndRefusesTheRest) {
     EXPECT_NE(r.find("400"), std::string::npos) << t;
     EXPECT_EQ(r.find("secret\n"), std::string::npos) << t;
   }
-  EXPECT_NE(request("POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\n\r\n").find("405"), std::string::npos);
+  EXPECT_NE(request("POST / HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 0\r\n\r\n").find("405"), std::string::npos);
   // A header past the limit is refused without an answer; garbage likewise.
   EXPECT_EQ(request("GET / HTTP/1.1\r\nX: " + std::string(20000, 'a') + "\r\n\r\n").find("200"), std::string::npos);
   EXPECT_EQ(request("\x16\x03\x01 not http\r\n\r\n").find("200"), std::string::npos);
@@ -80,7 +84,7 @@ TEST_F(HttpServerTest, MjpegStreamCarriesEachPublishedFrame) {
   asio::io_context client;
   tcp::socket s(client);
   s.connect({asio::ip::make_address("127.0.0.1"), server_->port()});
-  asio::write(s, asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: x\r\n\r\n")));
+  asio::write(s, asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
   std::string head(256, '\0');
   head.resize(s.read_some(asio::buffer(head)));
   EXPECT_NE(head.find("multipart/x-mixed-replace; boundary=swiftletframe"), std::string::npos);
@@ -101,7 +105,7 @@ TEST_F(HttpServerTest, AStalledClientSkipsFramesAndDoesNotSlowAnother) {
   tcp::socket stalled(client), live(client);
   for (tcp::socket* s : {&stalled, &live}) {
     s->connect({asio::ip::make_address("127.0.0.1"), server_->port()});
-    asio::write(*s, asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: x\r\n\r\n")));
+    asio::write(*s, asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
   }
   while (stats().mjpeg_clients < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   // 40 frames of 400 KB: far more than the stalled client's socket buffers hold. The live
@@ -123,6 +127,125 @@ TEST_F(HttpServerTest, AStalledClientSkipsFramesAndDoesNotSlowAnother) {
   }
   EXPECT_EQ(live_parts, 40u);  // the reader gets every frame, whatever the stalled one does
   EXPECT_GT(stats().frames_skipped, 10u);
+}
+
+// DNS rebinding: a page from a name the attacker re-points at 127.0.0.1 sends that name as
+// Host, and as Origin on the WebSocket. Neither a file, the telemetry nor the socket is served.
+TEST_F(HttpServerTest, AHostThatDoesNotNameThisServerIsRefused) {
+  const auto with_host = [&](const std::string& target, const std::string& host, const std::string& extra = {}) {
+    return request("GET " + target + " HTTP/1.1\r\nHost: " + host + "\r\n" + extra + "Connection: close\r\n\r\n");
+  };
+  EXPECT_NE(with_host("/api/telemetry", "evil.example:" + std::to_string(server_->port())).find("421"), std::string::npos);
+  EXPECT_NE(with_host("/", "evil.example").find("421"), std::string::npos);
+  EXPECT_NE(with_host("/", "").find("421"), std::string::npos);
+  const std::string upgrade =
+      "Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Version: 13\r\n"
+      "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nOrigin: http://evil.example\r\n";
+  const std::string ws = request("GET /ws HTTP/1.1\r\nHost: evil.example\r\n" + upgrade + "\r\n");
+  EXPECT_NE(ws.find("421"), std::string::npos);
+  EXPECT_EQ(ws.find("101"), std::string::npos);
+  EXPECT_EQ(stats().bad_host, 4u);
+  EXPECT_NE(with_host("/", "localhost:" + std::to_string(server_->port())).find("200 OK"), std::string::npos);
+}
+
+class HttpLimitsTest : public HttpServerTest {
+ protected:
+  void configure(HttpServerSettings& s) override {
+    s.header_timeout_ms = 300;
+    s.idle_timeout_ms = 500;
+    s.max_connections = 4;
+    s.accept_backoff_ms = 100;
+  }
+  tcp::socket connect() {
+    tcp::socket s(client_);
+    s.connect({asio::ip::make_address("127.0.0.1"), server_->port()});
+    return s;
+  }
+  // Milliseconds until the server closes `s` (reads and discards what it sends), or -1 after
+  // `budget_ms`.
+  static long closed_after_ms(tcp::socket& s, long budget_ms) {
+    const auto start = std::chrono::steady_clock::now();
+    s.non_blocking(true);
+    char buf[4096];
+    for (;;) {
+      boost::system::error_code ec;
+      s.read_some(asio::buffer(buf), ec);
+      const long elapsed = static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                 std::chrono::steady_clock::now() - start).count());
+      if (ec && ec != asio::error::would_block) return elapsed;
+      if (elapsed > budget_ms) return -1;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  bool wait_until(const std::function<bool()>& done, int budget_ms = 3000) {
+    for (int i = 0; i < budget_ms && !done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return done();
+  }
+  asio::io_context client_;
+};
+
+TEST_F(HttpLimitsTest, ARequestThatDoesNotArriveWholeInTimeIsClosed) {
+  tcp::socket slow = connect();
+  asio::write(slow, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n")));  // never ends
+  const long ms = closed_after_ms(slow, 3000);
+  EXPECT_GE(ms, 250);
+  EXPECT_LE(ms, 2000);
+  EXPECT_EQ(stats().timed_out, 1u);
+}
+
+TEST_F(HttpLimitsTest, AKeptAliveConnectionIsClosedWhenIdle) {
+  tcp::socket s = connect();
+  asio::write(s, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
+  const long ms = closed_after_ms(s, 4000);  // the response, then silence until the idle limit
+  EXPECT_GE(ms, 450);
+  EXPECT_LE(ms, 2500);
+  EXPECT_EQ(stats().requests, 1u);
+  EXPECT_EQ(stats().timed_out, 1u);
+}
+
+TEST_F(HttpLimitsTest, ConnectionsBeyondTheCapGet503AndTheCapFreesUp) {
+  std::vector<tcp::socket> held;
+  for (int i = 0; i < 4; ++i) held.push_back(connect());
+  ASSERT_TRUE(wait_until([&] { return stats().connections == 4; }));
+  tcp::socket extra = connect();
+  std::string reply(256, '\0');
+  reply.resize(extra.read_some(asio::buffer(reply)));
+  EXPECT_NE(reply.find("503"), std::string::npos);
+  EXPECT_EQ(stats().refused_busy, 1u);
+  held.pop_back();  // one closes: there is room again
+  ASSERT_TRUE(wait_until([&] { return stats().connections == 3; }));
+  EXPECT_NE(get("/").find("200 OK"), std::string::npos);
+}
+
+// Out of file descriptors, accept fails while the connection stays queued: the server must wait
+// before trying again (it once spun on it), and serve the queue when descriptors are back.
+TEST_F(HttpLimitsTest, AcceptFailuresBackOffAndRecover) {
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &saved), 0);
+  tcp::socket waiting(client_);
+  waiting.open(tcp::v4());
+  // No free descriptor at all: the limit just above the highest open one, the holes below filled.
+  int highest = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) {
+    highest = std::max(highest, std::stoi(e.path().filename().string()));
+  }
+  rlimit tight = saved;
+  tight.rlim_cur = static_cast<rlim_t>(highest) + 1;
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &tight), 0);
+  std::vector<int> fillers;
+  for (int fd; (fd = ::dup(waiting.native_handle())) >= 0;) fillers.push_back(fd);
+  waiting.connect({asio::ip::make_address("127.0.0.1"), server_->port()});  // queued by the kernel
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::uint64_t errors = stats().accept_errors;
+  for (const int fd : fillers) ::close(fd);
+  ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &saved), 0);
+  EXPECT_GE(errors, 1u);
+  EXPECT_LE(errors, 10u);  // about one per 100 ms, not thousands
+  asio::write(waiting, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")));
+  std::string reply(512, '\0');
+  boost::system::error_code ec;
+  reply.resize(asio::read(waiting, asio::buffer(reply), asio::transfer_at_least(12), ec));
+  EXPECT_NE(reply.find("200 OK"), std::string::npos);
 }
 
 }  // namespace

@@ -13,21 +13,8 @@ namespace swiftlet::ground {
 namespace {
 
 using Datagram = std::vector<std::uint8_t>;
+using testing::datagrams_for;
 
-std::vector<Datagram> datagrams_for(const std::vector<std::uint8_t>& f, std::uint32_t id,
-                                    video::ChunkerSettings s = {}) {
-  video::VideoChunker chunker(s);
-  EXPECT_TRUE(chunker.begin_frame(f.data(), f.size(), id, id * 40000));
-  std::vector<Datagram> out;
-  std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
-  while (!chunker.done()) {
-    const std::size_t n = chunker.next_chunk(payload, sizeof payload);
-    const std::size_t size = link::frame(link::MessageType::kVideoChunk, 0, 0, payload, n, false,
-                                         packet, sizeof packet);
-    out.emplace_back(packet, packet + size);
-  }
-  return out;
-}
 
 void feed(VideoReceiver& rx, const std::vector<Datagram>& ds, std::uint64_t now) {
   for (const Datagram& d : ds) rx.on_datagram(d.data(), d.size(), now);
@@ -164,6 +151,53 @@ TEST(VideoReceiver, MemoryStaysBoundedUnderAFloodOfFramesThatNeverComplete) {
   EXPECT_LE(popped, 8u);  // the finished backlog is bounded too
   EXPECT_GT(r.stats().frames_evicted, 4000u);
   EXPECT_GT(r.stats().frames_discarded, 4000u);
+}
+
+// The video port is open to anyone: a frame claiming 65520 x 128 pixels (from a few KB) or any
+// size but the stream's is dropped before decoding, and its header is not cached either.
+TEST(VideoReceiver, FramesOfAnotherSizeThanTheStreamsAreDropped) {
+  VideoReceiver rx;  // the stream's size: VGA
+  std::uint32_t id = 1;
+  for (const auto& [w, h] : std::vector<std::pair<std::uint16_t, std::uint16_t>>{{65520, 128}, {320, 240}, {640, 481}}) {
+    feed(rx, datagrams_for(testing::jpeg_claiming_size(w, h), id), id * 40000);
+    EXPECT_FALSE(rx.poll(id * 40000)) << w << "x" << h;
+    ++id;
+  }
+  EXPECT_EQ(rx.decoder_stats().wrong_size, 3u);
+  EXPECT_EQ(rx.stats().frames_shown, 0u);
+  EXPECT_EQ(rx.stats().frames_dropped, 3u);
+  feed(rx, datagrams_for(testing::panning_jpeg(1), id), id * 40000);  // the real stream goes on
+  ASSERT_TRUE(rx.poll(id * 40000));
+  EXPECT_EQ(rx.shown().image.width, 640);
+  VideoReceiverSettings any;
+  any.size = {0, 0};
+  VideoReceiver open(any);
+  feed(open, datagrams_for(testing::jpeg_claiming_size(320, 240), 1), 0);
+  EXPECT_TRUE(open.poll(0));
+}
+
+// At most max_fps frames decoded per second (bursts of 4): a flood of complete forged frames
+// costs bounded decoding time; the real stream's 25-30 FPS is untouched.
+TEST(VideoReceiver, FramesBeyondTheDecodeRateAreDroppedAndCounted) {
+  VideoReceiverSettings s;
+  s.max_fps = 30.0;
+  VideoReceiver rx(s);
+  const auto f = testing::panning_jpeg(1);
+  std::uint64_t now = 1'000'000;
+  for (std::uint32_t id = 1; id <= 100; ++id, now += 1000) {  // 1000 FPS for 0.1 s
+    feed(rx, datagrams_for(f, id), now);
+    rx.poll(now);
+  }
+  EXPECT_LE(rx.stats().frames_shown, 4u + 3u + 1u);  // the burst plus 30/s for 0.1 s
+  EXPECT_GE(rx.stats().frames_over_rate, 90u);
+  EXPECT_EQ(rx.stats().frames_shown + rx.stats().frames_dropped, 100u);  // each counted once
+  VideoReceiver real(s);
+  for (std::uint32_t id = 1; id <= 50; ++id, now += 40000) {  // 25 FPS
+    feed(real, datagrams_for(f, id), now);
+    real.poll(now);
+  }
+  EXPECT_EQ(real.stats().frames_shown, 50u);
+  EXPECT_EQ(real.stats().frames_over_rate, 0u);
 }
 
 TEST(Concealer, NeverWritesOutsideLostMcus) {

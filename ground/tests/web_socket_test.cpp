@@ -198,7 +198,7 @@ TEST_F(TokenTest, EveryRequestNeedsTheToken) {
   EXPECT_NE(first.find("Set-Cookie: swiftlet_token=0123456789abcdef0123456789abcdef; Path=/; HttpOnly; SameSite=Strict"),
             std::string::npos);
   const std::string later = request(
-      "GET /js/app.js HTTP/1.1\r\nHost: x\r\nCookie: swiftlet_token=0123456789abcdef0123456789abcdef\r\n"
+      "GET /js/app.js HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: swiftlet_token=0123456789abcdef0123456789abcdef\r\n"
       "Connection: close\r\n\r\n");
   EXPECT_NE(later.find("200 OK"), std::string::npos);
   beast::error_code ec;

@@ -1,6 +1,7 @@
 // Subcommands of the `swiftlet` command-line tool, one registration function each.
 #pragma once
 
+#include <cstdio>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -29,6 +30,18 @@ void add_video_bench_command(CLI::App& app);
 void add_video_commands(CLI::App& app);
 void add_gcs_command(CLI::App& app);
 void add_pair_command(CLI::App& app);
+
+// "640x480" -> {640, 480}; "0x0" means any size. False on anything else.
+template <typename Size>
+bool parse_frame_size(const std::string& text, Size& out) {
+  unsigned w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || x != 'x' || w > 8192 || h > 8192) return false;
+  if ((w == 0) != (h == 0)) return false;
+  out.width = static_cast<decltype(out.width)>(w);
+  out.height = static_cast<decltype(out.height)>(h);
+  return true;
+}
 
 // Prints "error: ..." and exits the command with status 1.
 [[noreturn]] inline void fail_with(const std::string& message) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "swiftlet/ground/json_text.h"
 #include "swiftlet/ground/telemetry_json.h"
 #include "hmac_authenticator.h"
 #include "key_file.h"
@@ -163,7 +164,7 @@ void print_status(const link::TelemetryMessage& t, bool json) {
   const FlightTelemetry& f = t.flight;
   const EulerZyx e = euler_from_quaternion(f.attitude);
   if (json) {
-    std::cout << ground::telemetry_to_json(t).dump() << "\n";
+    std::cout << ground::json_text(ground::telemetry_to_json(t)) << "\n";
     return;
   }
   std::printf("%s%s%s  roll %.1f  pitch %.1f  yaw %.1f deg  loop %.1f Hz (jitter p99 %u us)  "
@@ -192,7 +193,7 @@ void print_params(const std::vector<link::ParamValueMessage>& values, bool json)
       std::printf("%-22s %g  (%s)\n", v.name, static_cast<double>(v.value), to_string(v.result));
     }
   }
-  if (json) std::cout << all.dump() << "\n";
+  if (json) std::cout << ground::json_text(all) << "\n";  // names come from the drone
 }
 
 void run_param(const LinkOptions& o, const std::string& action) {

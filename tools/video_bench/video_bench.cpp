@@ -187,6 +187,8 @@ Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOp
   for (int rep = 0; rep < std::max(1, options.repeats); ++rep) {
     ground::VideoReceiverSettings rs;
     rs.concealment = options.concealment;
+    rs.size = {0, 0};   // any: the input files set the size
+    rs.max_fps = 0.0;   // frames arrive faster than real time here
     ground::VideoReceiver rx(rs);
     double busy = 0.0;
     std::uint64_t now = 0;

@@ -33,12 +33,26 @@ struct DecoderStats {
   std::uint32_t corrupt_runs = 0;     // a run of chunks that stopped on corrupt data
   std::uint32_t resync_mismatches = 0;// a chunk's resync point disagreed with the decode
   std::uint32_t header_from_cache = 0;
+  std::uint32_t wrong_size = 0;       // a header of another size than the stream's: dropped
+};
+
+// The size of the stream's frames. The video port is open to anyone, and the header parser
+// admits up to 65 534 MCUs (65520 x 128 pixels from a few KB of chunks); a frame of any other
+// size than the stream's is dropped before decoding, so forged frames cost no more than real
+// ones. 0 x 0 accepts any size (the benchmark's own files).
+struct FrameSize {
+  std::uint16_t width = 640, height = 480;  // the OV5640's VGA, as the drone streams it
+  bool any() const { return width == 0 && height == 0; }
 };
 
 class FrameDecoder {
  public:
+  explicit FrameDecoder(FrameSize size = {}) : size_(size) {}
+  // False (counted in wrong_size) when the frame's header is present and gives another size than
+  // the stream's: drop the frame without decoding it. Cheap: it parses only the header.
+  bool admits(const AssembledFrame& frame);
   // False only when nothing could be decoded and no geometry is known (no header ever seen);
-  // `out` then is empty.
+  // `out` then is empty. Call admits() first.
   bool decode(const AssembledFrame& frame, DecodedFrame& out);
 
   const DecoderStats& stats() const { return stats_; }
@@ -49,8 +63,10 @@ class FrameDecoder {
   void decode_runs(const AssembledFrame& frame, const video::JpegHeader& header, DecodedFrame& out);
   void set_geometry(const video::JpegHeader& header, DecodedFrame& out) const;
 
+  FrameSize size_;
   DecoderStats stats_;
   std::string error_;
+  video::JpegHeader probe_;  // admits()' scratch
   video::JpegHeader frame_header_;
   video::JpegHeader cached_header_;
   std::uint32_t cached_hash_ = 0;

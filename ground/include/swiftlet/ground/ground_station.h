@@ -19,7 +19,7 @@
 #include "swiftlet/ground/ground_link.h"
 #include "swiftlet/ground/http_server.h"
 #include "swiftlet/ground/pilot_gate.h"
-#include "swiftlet/ground/video_receiver.h"
+#include "swiftlet/ground/video_service.h"
 
 namespace swiftlet::ground {
 
@@ -49,7 +49,7 @@ class GroundStation {
 
   // Runs the link: heartbeats, commands, replies to the pages, telemetry. Call every few ms.
   // `video` (optional) adds the video statistics to the telemetry.
-  void tick(const VideoReceiver* video = nullptr);
+  void tick(const VideoSummary* video = nullptr);
 
   const PilotGate& gate() const { return gate_; }
   const GroundStationStats& stats() const { return stats_; }
@@ -58,7 +58,7 @@ class GroundStation {
   void on_message(WebClientId client, std::string_view text);
   void refuse(WebClientId client, const std::string& why);
   void forward_replies();
-  void publish_telemetry(std::uint64_t now, const VideoReceiver* video);
+  void publish_telemetry(std::uint64_t now, const VideoSummary* video);
 
   GroundLink& link_;
   HttpServer& server_;

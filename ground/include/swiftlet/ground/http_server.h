@@ -8,10 +8,15 @@
 // - a WebSocket client is sent the newest telemetry when its last write has gone out (stale
 //   snapshots are skipped); replies (send/broadcast) queue, at most ws_max_queued, and a client
 //   that lets them pile up beyond that or leaves a write unfinished for ws_stall_ms is closed.
-// Safety: a WebSocket upgrade from a page of another origin is refused (a web site open in the
-// same browser must not fly the drone); messages above ws_max_message bytes close the socket
-// (code 1009); messages beyond ws_rate per second are dropped and counted; when a token is set,
-// every request must carry it (see access_token.h).
+// Safety: a request whose Host does not name this server is refused (DNS rebinding, see
+// host_policy.h), and so is a WebSocket upgrade from a page of another origin (a web site open
+// in the same browser must not fly the drone); messages above ws_max_message bytes close the
+// socket (code 1009); messages beyond ws_rate per second are dropped and counted; when a token is
+// set, every request must carry it (see access_token.h).
+// Resources: a request must arrive whole within header_timeout_ms, a kept-alive connection may
+// wait idle_timeout_ms for its next one, a response must be taken within write_timeout_ms; at
+// most max_connections are open at once (beyond: 503 and closed); a failed accept (out of file
+// descriptors) is retried after accept_backoff_ms, not at once.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +28,8 @@
 
 #include <boost/asio/io_context.hpp>
 
+#include "swiftlet/ground/host_policy.h"
+
 namespace swiftlet::ground {
 
 struct HttpServerSettings {
@@ -30,6 +37,12 @@ struct HttpServerSettings {
   std::uint16_t port = 8080;          // 0: any free port (tests)
   std::string web_root;               // folder of index.html and the page's files
   std::string token;                  // empty: none needed (localhost only; the caller enforces)
+  HostPolicy hosts;                   // the Host names answered besides the loopback ones
+  std::uint64_t header_timeout_ms = 10'000;
+  std::uint64_t idle_timeout_ms = 30'000;
+  std::uint64_t write_timeout_ms = 30'000;
+  std::size_t max_connections = 64;   // HTTP, MJPEG and WebSocket together; a page uses ~8
+  std::uint64_t accept_backoff_ms = 100;
   std::size_t ws_max_message = 4096;  // bytes; the page's messages are < 300
   double ws_rate = 120.0;             // messages per second per client (the page sends 50)
   double ws_burst = 60.0;
@@ -42,6 +55,11 @@ struct HttpServerStats {
   std::uint64_t refused = 0;        // 400 (bad target), 404, 405, malformed requests
   std::uint64_t unauthorized = 0;   // 401: no or wrong token
   std::uint64_t forbidden_origin = 0;
+  std::uint64_t bad_host = 0;       // 403: the Host header does not name this server
+  std::uint64_t timed_out = 0;      // closed: request not whole in time, idle too long, write stuck
+  std::uint64_t refused_busy = 0;   // 503: max_connections already open
+  std::uint64_t accept_errors = 0;  // failed accepts (each followed by accept_backoff_ms)
+  std::size_t connections = 0;      // open now
   std::uint64_t frames_sent = 0;    // MJPEG parts written, all clients
   std::uint64_t frames_skipped = 0; // not written: that client was still busy with the last
   std::size_t mjpeg_clients = 0;
@@ -51,6 +69,7 @@ struct HttpServerStats {
   std::uint64_t ws_refused = 0;        // binary messages, oversized (socket closed)
   std::uint64_t ws_telemetry_sent = 0, ws_telemetry_skipped = 0;
   std::uint64_t ws_closed_slow = 0;    // queue overflow or a stalled write
+  std::uint64_t handler_errors = 0;    // a request or message whose handling threw: that session closed
 };
 
 using WebClientId = std::uint64_t;  // 1, 2, ... per WebSocket opened; never reused

@@ -19,6 +19,11 @@ namespace swiftlet::ground {
 struct VideoReceiverSettings {
   ReassemblySettings reassembly;
   Concealment concealment = Concealment::kMotion;  // the best measured (docs/video.md)
+  FrameSize size;              // the stream's; frames of another size are dropped
+  // At most this many frames decoded per second (bursts of 4), so a flood of forged frames
+  // costs bounded time; the OV5640 streams 25-30. 0: no limit (benchmarks run faster than real
+  // time).
+  double max_fps = 60.0;
 };
 
 struct VideoStats {
@@ -29,6 +34,7 @@ struct VideoStats {
   std::uint32_t frames_complete = 0;   // shown with every MCU received
   std::uint32_t frames_concealed = 0;  // shown with some MCUs concealed
   std::uint32_t frames_dropped = 0;    // never shown: no chunk arrived, or nothing decodable
+  std::uint32_t frames_over_rate = 0;  // of those, dropped beyond max_fps
   std::uint64_t mcus_shown = 0, mcus_concealed = 0;
   double concealed_percent() const {
     return mcus_shown == 0 ? 0.0 : 100.0 * static_cast<double>(mcus_concealed) / static_cast<double>(mcus_shown);
@@ -64,6 +70,9 @@ class VideoReceiver {
  private:
   void show(const AssembledFrame& frame, std::uint64_t now_us);
 
+  bool take_decode_token(std::uint64_t now_us);
+
+  VideoReceiverSettings settings_;
   FrameReassembler reassembler_;
   FrameDecoder decoder_;
   Concealer concealer_;
@@ -71,10 +80,13 @@ class VideoReceiver {
   ShownFrame shown_;
   DecodedFrame decoded_;
   AssembledFrame assembled_;
-  bool any_shown_ = false;
+  bool any_seen_ = false;  // a frame has been decoded or dropped: last_frame_id_ is valid
   std::uint32_t last_frame_id_ = 0;
   std::vector<std::uint64_t> latencies_;  // ring of the last kLatencyWindow
   std::size_t latency_next_ = 0;
+  double decode_tokens_ = kDecodeBurst;
+  std::uint64_t tokens_at_us_ = 0;
+  static constexpr double kDecodeBurst = 4.0;
   static constexpr std::size_t kLatencyWindow = 512;
 };
 

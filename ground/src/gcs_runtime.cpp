@@ -1,0 +1,93 @@
+#include "swiftlet/ground/gcs_runtime.h"
+
+#include <chrono>
+#include <csignal>
+#include <future>
+#include <stdexcept>
+
+#include <boost/asio/post.hpp>
+
+namespace swiftlet::ground {
+
+namespace asio = boost::asio;
+
+std::uint64_t GcsRuntime::now_us() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
+}
+
+GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settings) : s_(std::move(settings)) {
+  if (!link_udp_.open(s_.link_bind)) throw std::runtime_error("link socket: " + link_udp_.error());
+  if (!video_udp_.open(s_.video_bind)) throw std::runtime_error("video port: " + video_udp_.error());
+  link_ = std::make_unique<GroundLink>(link_udp_, mac, s_.drone, s_.counter_start);
+  try {
+    server_ = std::make_unique<HttpServer>(io_, s_.http);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("cannot serve on ") + s_.http.address + ":" + std::to_string(s_.http.port) +
+                             ": " + e.what());
+  }
+  station_ = std::make_unique<GroundStation>(*link_, *server_, now_us, s_.station);
+  HttpServer* server = server_.get();
+  video_ = std::make_unique<VideoService>(
+      video_udp_, s_.video, s_.video_service, [this, server](std::shared_ptr<const std::vector<std::uint8_t>> jpeg) {
+        asio::post(io_, [server, jpeg = std::move(jpeg)]() mutable { server->publish_frame(std::move(jpeg)); });
+      });
+  timer_ = std::make_unique<asio::steady_timer>(io_);
+  if (s_.stop_on_signals) {
+    signals_ = std::make_unique<asio::signal_set>(io_, SIGINT, SIGTERM);
+    signals_->async_wait([this](const boost::system::error_code& ec, int) {
+      if (!ec) io_.stop();
+    });
+  }
+}
+
+GcsRuntime::~GcsRuntime() {
+  video_.reset();  // no more frames posted
+  station_.reset();
+  server_.reset();
+}
+
+std::uint16_t GcsRuntime::http_port() const { return server_->port(); }
+
+void GcsRuntime::tick() {
+  // A failure in one tick (a bug, memory) is counted and the loop goes on: the ground station
+  // must not end mid-flight.
+  try {
+    const VideoSummary video = video_->summary();
+    station_->tick(&video);
+    video_->set_viewers(server_->stats().mjpeg_clients);
+  } catch (const std::exception&) {
+    ++tick_errors_;
+  }
+  if (stop_at_us_ != 0 && now_us() >= stop_at_us_) {
+    io_.stop();
+    return;
+  }
+  timer_->expires_after(std::chrono::milliseconds(s_.tick_ms));
+  timer_->async_wait([this](const boost::system::error_code& ec) {
+    if (!ec) tick();
+  });
+}
+
+void GcsRuntime::run(double seconds) {
+  stop_at_us_ = seconds > 0.0 ? now_us() + static_cast<std::uint64_t>(seconds * 1e6) : 0;
+  running_ = true;
+  asio::post(io_, [this] { tick(); });
+  io_.run();
+  running_ = false;
+  io_.restart();
+}
+
+void GcsRuntime::stop() { io_.stop(); }
+
+GcsStats GcsRuntime::stats() {
+  auto collect = [this] {
+    return GcsStats{server_->stats(), station_->stats(), link_->stats(), video_->summary(), tick_errors_};
+  };
+  if (!running_) return collect();
+  std::promise<GcsStats> p;
+  asio::post(io_, [&] { p.set_value(collect()); });
+  return p.get_future().get();
+}
+
+}  // namespace swiftlet::ground
