@@ -9,7 +9,8 @@
 
 #include "hmac_authenticator.h"
 #include "key_file.h"
-#include "swiftlet/sim/response_metrics.h"
+#include "swiftlet/exchange/triple_buffer.h"
+#include "swiftlet/sim/jitter_histogram.h"
 #include "udp_socket.h"
 
 namespace swiftlet::sim {
@@ -85,8 +86,23 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
 
   const std::uint64_t period_ns = static_cast<std::uint64_t>(1e9 / static_cast<double>(sim.control_rate_hz()));
   const std::uint64_t end_ns = o.duration_s > 0.0 ? t0 + static_cast<std::uint64_t>(o.duration_s * 1e9) : ~0ull;
-  std::vector<std::uint32_t> jitter;
-  jitter.reserve(o.duration_s > 0.0 ? static_cast<std::size_t>(o.duration_s * sim.control_rate_hz()) + 16 : 1 << 20);
+  JitterHistogram jitter;
+  // The series per tick only on request, for a bounded run (the link bench).
+  std::vector<std::uint32_t> series;
+  const std::size_t series_cap = o.keep_jitter_series && o.duration_s > 0.0
+                                     ? static_cast<std::size_t>(o.duration_s * sim.control_rate_hz()) + 16
+                                     : 0;
+  series.reserve(series_cap);
+  // Battery and height cross from the control thread (the model) to the comms thread (the
+  // telemetry) like every other cross-thread value: through a triple buffer.
+  TripleBuffer<link::PortReadings> port_readings;
+  auto read_port = [&sim] {
+    link::PortReadings port;
+    port.battery_v = sim.model().battery_voltage();
+    port.height_m = -sim.model().state().position.z;  // NED: z down; the sim's rangefinder
+    return port;
+  };
+  port_readings.write(read_port());  // before the threads start: the first telemetry has it
   std::uint64_t last_tick = 0;
   std::vector<std::uint8_t> load(1000, 0x55);
   double load_credit = 0.0;
@@ -101,8 +117,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   auto comms_step = [&] {
     const std::uint64_t now = now_us();
     link::PortReadings port;
-    port.battery_v = sim.model().battery_voltage();
-    port.height_m = -sim.model().state().position.z;  // NED: z down; the sim's rangefinder
+    port_readings.read(port);
     drone_link.poll(now, port);
     if (o.camera) {
       if (!o.video_to.valid() && drone_link.peer().valid()) {
@@ -123,10 +138,13 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     if (last_tick != 0) {
       const std::uint64_t period = start - last_tick;
       const std::uint64_t dev = period > period_ns ? period - period_ns : period_ns - period;
-      jitter.push_back(static_cast<std::uint32_t>(std::min<std::uint64_t>(dev / 1000, 0xFFFFFFFFu)));
+      const auto us = static_cast<std::uint32_t>(std::min<std::uint64_t>(dev / 1000, 0xFFFFFFFFu));
+      jitter.add(us);
+      if (series.size() < series_cap) series.push_back(us);
     }
     last_tick = start;
     sim.tick();
+    port_readings.write(read_port());
     if (o.camera) camera.pose_input().write({sim.model().state().position, sim.model().state().attitude});
     link::serve_parameters(requests, replies, sim.controller().parameters());
     if (o.on_tick) o.on_tick(sim.controller().telemetry().command_sequence, monotonic_ns());
@@ -172,14 +190,14 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   summary.ticks = sim.ticks();
   summary.seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
   summary.achieved_rate_hz = summary.seconds > 0 ? static_cast<double>(summary.ticks) / summary.seconds : 0.0;
-  summary.jitter_p50_us = nearest_rank(jitter, 0.50);
-  summary.jitter_p99_us = nearest_rank(jitter, 0.99);
-  summary.jitter_max_us = jitter.empty() ? 0 : *std::max_element(jitter.begin(), jitter.end());
+  summary.jitter_p50_us = jitter.percentile(0.50);
+  summary.jitter_p99_us = jitter.percentile(0.99);
+  summary.jitter_max_us = jitter.max();
   summary.link = drone_link.stats();
   camera.stop();
   summary.video = streamer.stats();
   summary.camera = camera.stats();
-  if (o.keep_jitter_series) summary.jitter_series = std::move(jitter);
+  summary.jitter_series = std::move(series);
   return summary;
 }
 

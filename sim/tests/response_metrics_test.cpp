@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <random>
+
+#include "swiftlet/sim/jitter_histogram.h"
 #include "swiftlet/sim/response_metrics.h"
 
 namespace swiftlet::sim {
@@ -58,6 +61,28 @@ TEST(ResponseMetrics, DisturbanceDecayingOscillation) {
   EXPECT_GE(m.oscillations, 2);
   EXPECT_LE(m.oscillations, 4);
   EXPECT_GT(m.settling_2pct, m.settling_5pct);
+}
+
+// The whole-run jitter histogram gives the same percentiles as the nearest rank of the samples
+// it replaced, and the exact maximum beyond its last bin.
+TEST(JitterHistogram, PercentilesMatchTheNearestRankOfTheSamples) {
+  std::mt19937 rng(7);
+  std::exponential_distribution<double> jitter(1.0 / 40.0);
+  std::vector<std::uint32_t> samples;
+  JitterHistogram h;
+  EXPECT_EQ(h.percentile(0.5), 0u);
+  for (int i = 0; i < 20000; ++i) {
+    const auto us = static_cast<std::uint32_t>(jitter(rng));
+    samples.push_back(us);
+    h.add(us);
+  }
+  for (const double p : {0.0, 0.01, 0.5, 0.9, 0.99, 0.999, 1.0}) {
+    EXPECT_EQ(h.percentile(p), nearest_rank(samples, p)) << p;
+  }
+  h.add(250000);  // a 0.25 s stall: past the last bin
+  EXPECT_EQ(h.max(), 250000u);
+  EXPECT_EQ(h.percentile(1.0), 250000u);
+  EXPECT_EQ(h.count(), 20001u);
 }
 
 }  // namespace

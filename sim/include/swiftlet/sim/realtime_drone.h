@@ -40,7 +40,7 @@ struct RealtimeOptions {
   video::ChunkerSettings chunker;
   hal::Endpoint video_to;
   std::uint32_t spin_us = 500;  // sleep until this long before each deadline, then spin (0: sleep only)
-  bool keep_jitter_series = false;  // fill RealtimeSummary::jitter_series (one value per tick)
+  bool keep_jitter_series = false;  // fill RealtimeSummary::jitter_series (one value per tick; needs duration_s)
   // Called on the control thread after every tick with the sequence number of the command the
   // tick flew and the monotonic time (ns): for measuring command-to-motor latency.
   std::function<void(std::uint32_t, std::uint64_t)> on_tick;
