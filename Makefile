@@ -25,6 +25,12 @@ bench: deps
 	@build-release/bin/core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	@scripts/count-instructions.sh build-release/bin/core_step_probe
 	@scripts/count-video-instructions.sh build-release/bin/video_probe
+	@scripts/count-link-instructions.sh build-release/bin/link_probe
+
+# Every libFuzzer harness for SECONDS each (make fuzz SECONDS=600 for a campaign); findings and
+# their reproducers are left in build/fuzz-campaign/.
+fuzz: build
+	@scripts/fuzz.sh $(SECONDS) build/fuzz-campaign --all build/fuzz-targets.txt
 
 demo: build
 	@scripts/demo.sh build/bin/swiftlet

@@ -116,8 +116,10 @@ TEST(DroneLink, EveryBadPacketIsDroppedAndCountedByReason) {
   EXPECT_EQ(s.received, 1u);
   EXPECT_EQ(s.rejected, 8u);
   auto count = [&](LinkError e) { return s.by_reason[static_cast<std::size_t>(e)]; };
-  EXPECT_EQ(count(LinkError::kReplayed), 1u);
-  EXPECT_EQ(count(LinkError::kBadSignature), 2u);
+  // The intruder's first counter is one the window has seen: refused before its MAC is even
+  // computed (cheap first), so it counts as replayed, not as a bad signature.
+  EXPECT_EQ(count(LinkError::kReplayed), 2u);
+  EXPECT_EQ(count(LinkError::kBadSignature), 1u);
   EXPECT_EQ(count(LinkError::kUnsigned), 1u);
   EXPECT_EQ(count(LinkError::kTooShort), 2u);
   EXPECT_EQ(count(LinkError::kTooLong), 1u);

@@ -273,6 +273,34 @@ TEST(Authentication, SignedPacketsVerifyOnceAndTamperingIsCaught) {
   EXPECT_EQ(verify(unsigned_packet.data(), unsigned_packet.size(), hu, mac, w), LinkError::kUnsigned);
 }
 
+// A counter the window already refuses is turned away before the MAC is computed (a flood of
+// replays costs no HMAC each), and a forged packet, fresh counter or not, never moves the window.
+TEST(Authentication, RefusedCountersCostNoMacAndForgeriesNeverMoveTheWindow) {
+  struct CountingMac final : MessageAuthenticator {
+    XorMac inner{7};
+    mutable int calls = 0;
+    void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[kTagSize]) const override {
+      ++calls;
+      inner.tag(data, size, out);
+    }
+  } mac;
+  ReplayWindow w;
+  const auto p = signed_command(1, mac.inner);
+  Header h;
+  ASSERT_EQ(parse_header(p.data(), p.size(), h), LinkError::kOk);
+  ASSERT_EQ(verify(p.data(), p.size(), h, mac, w), LinkError::kOk);
+  EXPECT_EQ(mac.calls, 1);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(verify(p.data(), p.size(), h, mac, w), LinkError::kReplayed);
+  EXPECT_EQ(mac.calls, 1);  // no MAC for any of the hundred replays
+  auto forged = signed_command(2, mac.inner);
+  forged.back() ^= 0x01;
+  Header hf;
+  ASSERT_EQ(parse_header(forged.data(), forged.size(), hf), LinkError::kOk);
+  const std::uint64_t before = w.highest();
+  EXPECT_EQ(verify(forged.data(), forged.size(), hf, mac, w), LinkError::kBadSignature);
+  EXPECT_EQ(w.highest(), before);
+}
+
 TEST(Authentication, ReplayWindowAcceptsReorderingButNotRepeatsOrOldPackets) {
   ReplayWindow w;
   for (std::uint64_t c : {5u, 3u, 4u, 10u, 6u}) {

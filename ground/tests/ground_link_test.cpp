@@ -36,8 +36,10 @@ TEST(GroundLink, AcceptsTheDronesTelemetryAndCountsForgeries) {
   Drone drone{mac}, impostor{wrong};
   TelemetryMessage t;
   t.port.battery_v = 3.9f;
-  udp.inbox.push_back(drone.message(MessageType::kTelemetry, t));
+  // The impostor first: with the same counter after the drone's it would be refused as
+  // replayed before its tag is checked.
   udp.inbox.push_back(impostor.message(MessageType::kTelemetry, t));
+  udp.inbox.push_back(drone.message(MessageType::kTelemetry, t));
   EXPECT_EQ(g.poll(), 1);
   ASSERT_TRUE(g.has_telemetry());
   EXPECT_NEAR(g.telemetry().port.battery_v, 3.9f, 0.01f);

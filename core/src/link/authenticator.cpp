@@ -36,13 +36,16 @@ LinkError verify(const std::uint8_t* packet, std::size_t size, const Header& hea
   const std::size_t signed_part = size - kTagSize;
   ByteReader r(packet + size - kAuthSize, 8);
   const std::uint64_t counter = r.u64();
+  // Cheap first: a counter the window already refuses costs no HMAC (~18 000 instructions on
+  // x86, scripts/count-link-instructions.sh). check() changes nothing, so a forged counter
+  // gains an attacker nothing; only a packet whose tag is right moves the window.
+  const LinkError e = window.check(counter);
+  if (e != LinkError::kOk) return e;
   std::uint8_t expected[kTagSize];
   mac.tag(packet, signed_part, expected);
   std::uint8_t diff = 0;  // constant time: no early exit on the first differing byte
   for (std::size_t i = 0; i < kTagSize; ++i) diff |= static_cast<std::uint8_t>(expected[i] ^ packet[signed_part + i]);
   if (diff != 0) return LinkError::kBadSignature;
-  const LinkError e = window.check(counter);
-  if (e != LinkError::kOk) return e;
   window.accept(counter);
   return LinkError::kOk;
 }
