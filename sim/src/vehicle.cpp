@@ -37,6 +37,21 @@ struct Reader {
     }
     return static_cast<float>(v);
   }
+  // An optional field of another JSON type is an error with its name, not nlohmann's type_error.
+  std::string text(const std::string& field, const std::string& fallback) const {
+    if (!j.contains(field)) return fallback;
+    if (!j.at(field).is_string()) fail(field, "must be a string");
+    return j.at(field).get<std::string>();
+  }
+  bool flag(const json& obj, const std::string& field, const std::string& where, bool fallback) const {
+    if (!obj.contains(field)) return fallback;
+    if (!obj.at(field).is_boolean()) fail(where + "." + field, "must be true or false");
+    return obj.at(field).get<bool>();
+  }
+  const json& section(const std::string& field) const {
+    if (!j.at(field).is_object()) fail(field, "must be an object");
+    return j.at(field);
+  }
 };
 
 }  // namespace
@@ -53,8 +68,8 @@ Vehicle load_vehicle(const std::string& path) {
   if (!j.is_object()) throw std::runtime_error(path + ": top level must be an object");
   const Reader r{path, j};
   Vehicle v;
-  v.name = j.value("name", std::filesystem::path(path).stem().string());
-  v.source = j.value("source", "");
+  v.name = r.text("name", std::filesystem::path(path).stem().string());
+  v.source = r.text("source", "");
   v.mass = r.number(j, "mass", "", true, 0, 1e-3, 100);
   if (!j.contains("inertia") || !j["inertia"].is_array() || j["inertia"].size() != 3) {
     r.fail("inertia", "must be [Ixx, Iyy, Izz]");
@@ -89,9 +104,9 @@ Vehicle load_vehicle(const std::string& path) {
   v.rotational_damping =
       r.number(j, "rotational_damping", "", false, v.rotational_damping, 0, 10);
   if (j.contains("battery")) {
-    const json& b = j["battery"];
+    const json& b = r.section("battery");
     BatterySpec& s = v.battery;
-    s.enabled = b.value("enabled", true);
+    s.enabled = r.flag(b, "enabled", "battery", true);
     s.cells = static_cast<int>(r.number(b, "cells", "battery", true, 1, 1, 12));
     s.capacity_ah = r.number(b, "capacity_ah", "battery", true, 0, 0.01, 100);
     s.internal_resistance = r.number(b, "internal_resistance", "battery", false, s.internal_resistance, 0, 10);
@@ -102,7 +117,7 @@ Vehicle load_vehicle(const std::string& path) {
     s.efficiency = r.number(b, "efficiency", "battery", false, s.efficiency, 0.05, 1);
   }
   if (j.contains("imu")) {
-    const json& m = j["imu"];
+    const json& m = r.section("imu");
     ImuSpec& s = v.imu;
     s.gyro_noise_density = r.number(m, "gyro_noise_density", "imu", false, s.gyro_noise_density, 0, 1);
     s.accel_noise_density = r.number(m, "accel_noise_density", "imu", false, s.accel_noise_density, 0, 10);
