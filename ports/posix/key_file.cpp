@@ -69,12 +69,17 @@ bool load_key(const std::string& given_path, bool create, LinkKey& key, std::str
     error = path + ": readable by group or others; chmod 600 it (anyone who reads it can fly the drone)";
     return false;
   }
-  std::ifstream in(path);
-  std::string text;
-  if (!std::getline(in, text)) {
+  // The first line, read no further than a key line can be (a stray huge file costs nothing).
+  std::ifstream in(path, std::ios::binary);
+  char head[66];
+  in.read(head, sizeof head);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  if (got == 0) {
     error = path + ": cannot read";
     return false;
   }
+  std::string text(head, got);
+  text = text.substr(0, text.find('\n'));
   if (text.size() != 64) {
     error = path + ": expected 64 hex characters (32 bytes)";
     return false;
