@@ -1,11 +1,14 @@
 # Swiftlet's front door. `make` builds into build/ (CLI at build/bin/swiftlet), `make test`
 # runs every test (unit, cross builds, QEMU self-test), `make bench` the benchmarks.
 # PRESET=asan|tsan picks a sanitizer build; SWIFTLET_WERROR=1 turns warnings into errors (CI).
+# `make fuzz SECONDS=n` runs every fuzz harness for n seconds.
 
 PRESET ?= dev
 CMAKE_FLAGS := $(if $(SWIFTLET_WERROR),-DSWIFTLET_WERROR=ON,)
 
-.PHONY: all build test bench demo deps clean
+SECONDS ?= 60
+
+.PHONY: all build test bench demo deps clean fuzz
 
 all: build
 

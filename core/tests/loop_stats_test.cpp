@@ -54,7 +54,7 @@ TEST(LoopStats, P99SeparatesRareFromCommonJitter) {
   std::uint64_t t = 0;
   s.on_tick(t);
   for (int i = 0; i < 400; ++i) {
-    t += i % 2 == 0 ? 2503 : 2497;  // +-3 us everywhere
+    t += i % 2 == 0 ? 2503u : 2497u;  // +-3 us everywhere
     if (i == 100) t += 900;          // one late tick
     s.on_tick(t);
   }

@@ -54,6 +54,13 @@ if(SWIFTLET_BUILD_TESTS)
   add_test(NAME gcs.loopback_end_to_end
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/gcs_loopback.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(gcs.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)
+  # Under a sanitizer the simulated camera renders and JPEG-encodes every frame in instrumented
+  # code and manages ~10 FPS here (42 frames in 4 s under ASan, measured), so these two tests
+  # check that frames flow and arrive complete at 5 FPS, not the 25 FPS rate.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    set_tests_properties(video.loopback_end_to_end gcs.loopback_end_to_end PROPERTIES
+                         ENVIRONMENT "SWIFTLET_MIN_FPS=5" LABELS sanitizer-relaxed)
+  endif()
   # The page in Debian's chromium (playwright-core from npm); the screenshot is kept as an artifact.
   add_test(NAME web.page_e2e
            COMMAND sh ${CMAKE_SOURCE_DIR}/web/tests/page_e2e.sh $<TARGET_FILE:swiftlet>

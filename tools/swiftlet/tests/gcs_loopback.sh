@@ -20,5 +20,7 @@ code=$(curl -s -o /dev/null -w '%{http_code}' --path-as-is "$url/../../etc/passw
 [ "$code" = "400" ] || fail "traversal answered $code"
 curl -s --max-time 2 "$url/video.mjpeg" -o "$dir/stream" 
 parts=$(grep -a -c "^--swiftletframe" "$dir/stream")
-[ "${parts:-0}" -ge 35 ] || fail "only ${parts:-0} MJPEG parts in 2 s"
+# SWIFTLET_MIN_FPS: lower in sanitizer builds (set by tools/swiftlet/CMakeLists.txt, which says why).
+min_parts=$(( ${SWIFTLET_MIN_FPS:-18} * 2 - 1 ))
+[ "${parts:-0}" -ge "$min_parts" ] || fail "only ${parts:-0} MJPEG parts in 2 s (at least $min_parts expected)"
 echo "ok: $parts MJPEG parts in 2 s"

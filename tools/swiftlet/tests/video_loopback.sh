@@ -20,7 +20,9 @@ value() { sed -n "s/.*\"$1\":\([0-9.]*\).*/\1/p" "$dir/watch.json"; }
 shown=$(value frames_shown)
 complete=$(value frames_complete)
 malformed=$(value malformed)
-[ "${shown:-0}" -ge 75 ] || fail "only ${shown:-0} frames in 4 s"
+# SWIFTLET_MIN_FPS: lower in sanitizer builds (set by tools/swiftlet/CMakeLists.txt, which says why).
+min_fps=${SWIFTLET_MIN_FPS:-19}
+[ "${shown:-0}" -ge $((min_fps * 4)) ] || fail "only ${shown:-0} frames in 4 s (at least $((min_fps * 4)) expected)"
 [ "$shown" = "$complete" ] || fail "$complete of $shown frames complete over loopback"
 [ "$malformed" = "0" ] || fail "$malformed malformed datagrams"
 [ "$(value width)" = "640" ] || fail "not VGA"
