@@ -48,6 +48,9 @@ class GcsRuntimeTest : public ::testing::Test {
     drone_thread_.join();
     gcs_->stop();
     runner_.join();
+    gcs_.reset();
+    std::error_code ignored;
+    std::filesystem::remove_all(web_, ignored);
   }
   // The drone's side: every command datagram, counted.
   void count_commands() {
