@@ -7,14 +7,11 @@
 
 #include <boost/asio/post.hpp>
 
+#include "swiftlet/ground/steady_clock.h"
+
 namespace swiftlet::ground {
 
 namespace asio = boost::asio;
-
-std::uint64_t GcsRuntime::now_us() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
-}
 
 GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settings) : s_(std::move(settings)) {
   if (!link_udp_.open(s_.link_bind)) throw std::runtime_error("link socket: " + link_udp_.error());
@@ -26,7 +23,7 @@ GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settin
     throw std::runtime_error(std::string("cannot serve on ") + s_.http.address + ":" + std::to_string(s_.http.port) +
                              ": " + e.what());
   }
-  station_ = std::make_unique<GroundStation>(*link_, *server_, now_us, s_.station);
+  station_ = std::make_unique<GroundStation>(*link_, *server_, steady_now_us, s_.station);
   HttpServer* server = server_.get();
   video_ = std::make_unique<VideoService>(
       video_udp_, s_.video, s_.video_service, [this, server](std::shared_ptr<const std::vector<std::uint8_t>> jpeg) {
@@ -59,7 +56,7 @@ void GcsRuntime::tick() {
   } catch (const std::exception&) {
     ++tick_errors_;
   }
-  if (stop_at_us_ != 0 && now_us() >= stop_at_us_) {
+  if (stop_at_us_ != 0 && steady_now_us() >= stop_at_us_) {
     io_.stop();
     return;
   }
@@ -70,7 +67,7 @@ void GcsRuntime::tick() {
 }
 
 void GcsRuntime::run(double seconds) {
-  stop_at_us_ = seconds > 0.0 ? now_us() + static_cast<std::uint64_t>(seconds * 1e6) : 0;
+  stop_at_us_ = seconds > 0.0 ? steady_now_us() + static_cast<std::uint64_t>(seconds * 1e6) : 0;
   running_ = true;
   asio::post(io_, [this] { tick(); });
   io_.run();

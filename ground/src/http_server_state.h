@@ -48,7 +48,6 @@ class ConnectionSlot {
     if (server_) server_->stats.connections--;
   }
   HttpServer::State& server() const { return *server_; }
-  const std::shared_ptr<HttpServer::State>& shared() const { return server_; }
 
  private:
   std::shared_ptr<HttpServer::State> server_;

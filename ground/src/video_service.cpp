@@ -1,7 +1,6 @@
 #include "swiftlet/ground/video_service.h"
 
-#include <chrono>
-
+#include "swiftlet/ground/steady_clock.h"
 #include "swiftlet/link/protocol.h"
 
 namespace swiftlet::ground {
@@ -13,11 +12,6 @@ VideoService::VideoService(ports::PosixUdp& socket, VideoReceiverSettings receiv
 VideoService::~VideoService() {
   stop_.store(true);
   thread_.join();
-}
-
-std::uint64_t VideoService::now_us() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
 }
 
 VideoSummary VideoService::summary() const {
@@ -36,9 +30,9 @@ void VideoService::run() {
     for (; received < 512; ++received) {
       const std::size_t n = socket_.receive(buffer, sizeof buffer - 1, from);
       if (n == hal::kNoDatagram) break;
-      receiver_.on_datagram(buffer, n, now_us());  // oversized ones arrive as capacity + 1: rejected
+      receiver_.on_datagram(buffer, n, steady_now_us());  // oversized ones arrive as capacity + 1: rejected
     }
-    const bool shown = receiver_.poll(now_us());
+    const bool shown = receiver_.poll(steady_now_us());
     if (shown && viewers_.load(std::memory_order_relaxed) > 0 && sink_) {
       sink_(std::make_shared<const std::vector<std::uint8_t>>(jpeg::encode(receiver_.shown().image, {settings_.quality, true})));
       ++encoded;

@@ -62,7 +62,6 @@ class GcsRuntime {
 
  private:
   void tick();
-  static std::uint64_t now_us();
 
   GcsSettings s_;
   ports::PosixUdp link_udp_, video_udp_;

@@ -45,7 +45,6 @@ class VideoService {
 
  private:
   void run();
-  static std::uint64_t now_us();
 
   ports::PosixUdp& socket_;
   VideoReceiver receiver_;
