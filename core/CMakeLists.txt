@@ -24,6 +24,7 @@ add_library(swiftlet_core STATIC
   src/link/drone_link.cpp
   src/link/pairing.cpp
   src/link/protocol.cpp
+  src/link/sender_table.cpp
   src/flight/controller_settings.cpp
   src/flight/flight_controller.cpp
   src/flight/flight_loop.cpp

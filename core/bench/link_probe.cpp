@@ -12,14 +12,22 @@
 #include "hmac_authenticator.h"
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/protocol.h"
+#include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::bench {
 
+constexpr std::uint32_t kSession = 0x5E55A001u;
+
+// What DroneLink does per datagram before the payload: admit, and record a valid counter.
 __attribute__((noinline)) link::LinkError measure_admit(const std::uint8_t* packet, std::size_t size,
                                                         const link::MessageAuthenticator& mac,
-                                                        link::ReplayWindow& window) {
+                                                        link::SenderTable& senders) {
   link::Header h;
-  return link::admit(packet, size, mac, window, true, h);
+  link::AdmissionPolicy policy;
+  policy.session = kSession;
+  const link::LinkError e = link::admit(packet, size, mac, senders, policy, h);
+  if (e == link::LinkError::kOk) senders.accept(h.sender, h.counter);
+  return e;
 }
 
 }  // namespace swiftlet::bench
@@ -27,7 +35,7 @@ __attribute__((noinline)) link::LinkError measure_admit(const std::uint8_t* pack
 int main(int argc, char** argv) {
   using namespace swiftlet;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: link_probe accept|bad-tag|replayed|garbage [N]\n");
+    std::fprintf(stderr, "usage: link_probe accept|bad-tag|replayed|garbage|reflected|old-session [N]\n");
     return 2;
   }
   const char* mode = argv[1];
@@ -40,18 +48,24 @@ int main(int argc, char** argv) {
   c.throttle = 0.4f;
   std::uint8_t payload[64];
   const std::size_t payload_size = link::encode(c, payload, sizeof payload);
-  link::ReplayWindow window;
+  link::SenderTable senders;
   std::vector<std::uint8_t> packet(link::kMaxPacket);
   long refused = 0;
+  auto is = [mode](const char* m) { return std::strcmp(mode, m) == 0; };
   for (long i = 0; i < n; ++i) {
-    const std::uint64_t counter = std::strcmp(mode, "replayed") == 0 ? 1 : static_cast<std::uint64_t>(i) + 2;
-    const std::size_t framed = link::frame(link::MessageType::kCommand, static_cast<std::uint32_t>(i), 0, payload,
-                                           payload_size, true, packet.data(), packet.size());
+    link::Header h;
+    h.type = link::MessageType::kCommand;
+    h.flags = static_cast<std::uint8_t>(link::kFlagSigned | (is("reflected") ? link::kFlagFromDrone : 0));
+    h.sequence = static_cast<std::uint32_t>(i);
+    h.sender = 0x6A0D0001u;
+    h.session = is("old-session") ? bench::kSession + 1 : bench::kSession;
+    const std::uint64_t counter = is("replayed") ? 1 : static_cast<std::uint64_t>(i) + 2;
+    const std::size_t framed = link::frame(h, payload, payload_size, packet.data(), packet.size());
     std::size_t size = link::sign(packet.data(), framed, counter, mac);
-    if (std::strcmp(mode, "bad-tag") == 0) packet[size - 1] ^= 0x5a;
-    if (std::strcmp(mode, "garbage") == 0) packet[0] ^= 0xff;
-    if (i == 0 && std::strcmp(mode, "replayed") == 0) window.accept(1);
-    refused += bench::measure_admit(packet.data(), size, mac, window) != link::LinkError::kOk ? 1 : 0;
+    if (is("bad-tag")) packet[size - 1] ^= 0x5a;
+    if (is("garbage")) packet[0] ^= 0xff;
+    if (i == 0 && is("replayed")) senders.accept(h.sender, 1);
+    refused += bench::measure_admit(packet.data(), size, mac, senders) != link::LinkError::kOk ? 1 : 0;
   }
   std::printf("%s: %ld of %ld refused\n", mode, refused, n);
   return 0;

@@ -4,6 +4,7 @@ swiftlet_fuzz_target(fuzz_link_decoders
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link_decoders.cpp
           ${CMAKE_SOURCE_DIR}/core/src/link/protocol.cpp
           ${CMAKE_SOURCE_DIR}/core/src/link/authenticator.cpp
+          ${CMAKE_SOURCE_DIR}/core/src/link/sender_table.cpp
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/link_decoders
   MAX_LEN 1300)
 swiftlet_fuzz_target(fuzz_jpeg_scanner

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "swiftlet/link/authenticator.h"
+#include "swiftlet/link/sender_table.h"
 #include "swiftlet/link/protocol.h"
 
 namespace {
@@ -39,9 +40,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   Header h;
   if (parse_header(data, size, h) != LinkError::kOk) return 0;
-  static ReplayWindow window;
+  static SenderTable senders;  // both directions' admission, and the table's bookkeeping
   static const FixedMac mac;
-  if (h.is_signed()) verify(data, size, h, mac, window);
+  for (const bool from_drone : {false, true}) {
+    AdmissionPolicy policy;
+    policy.from_drone = from_drone;
+    policy.session = from_drone ? 0 : 7;
+    Header admitted;
+    if (admit(data, size, mac, senders, policy, admitted) == LinkError::kOk) {
+      senders.accept(admitted.sender, admitted.counter);
+    }
+  }
   decode_as(h.type, data + kHeaderSize, h.payload_length);
   return 0;
 }

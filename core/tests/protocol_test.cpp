@@ -7,6 +7,7 @@
 
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/protocol.h"
+#include "swiftlet/link/sender_table.h"
 #include "swiftlet/testing/test_link.h"
 
 namespace swiftlet::link {
@@ -14,8 +15,15 @@ namespace {
 
 std::vector<std::uint8_t> packet(MessageType type, const std::uint8_t* payload, std::size_t n,
                                  bool signed_packet = false) {
+  Header h;
+  h.type = type;
+  h.flags = signed_packet ? kFlagSigned : 0;
+  h.sequence = 7;
+  h.timestamp_us = 123456;
+  h.sender = 0xA1B2C3D4u;
+  h.session = 0x01020304u;
   std::vector<std::uint8_t> p(kMaxPacket);
-  const std::size_t size = frame(type, 7, 123456, payload, n, signed_packet, p.data(), p.size());
+  const std::size_t size = frame(h, payload, n, p.data(), p.size());
   EXPECT_GT(size, 0u);
   p.resize(size + (signed_packet ? kAuthSize : 0));
   return p;
@@ -33,7 +41,10 @@ TEST(Protocol, HeaderRoundTrip) {
   EXPECT_EQ(h.payload_length, 3u);
   EXPECT_EQ(h.sequence, 7u);
   EXPECT_EQ(h.timestamp_us, 123456u);
+  EXPECT_EQ(h.sender, 0xA1B2C3D4u);
+  EXPECT_EQ(h.session, 0x01020304u);
   EXPECT_FALSE(h.is_signed());
+  EXPECT_FALSE(h.from_drone());
 }
 
 TEST(Protocol, EveryMalformedHeaderHasItsError) {
@@ -45,7 +56,7 @@ TEST(Protocol, EveryMalformedHeaderHasItsError) {
     p[at] = v;
     return parse_header(p.data(), p.size(), h);
   };
-  EXPECT_EQ(parse_header(good.data(), 15, h), LinkError::kTooShort);
+  EXPECT_EQ(parse_header(good.data(), kHeaderSize - 1, h), LinkError::kTooShort);
   EXPECT_EQ(parse_header(good.data(), good.size() - 1, h), LinkError::kTooShort);
   auto longer = good;
   longer.push_back(0);
@@ -55,11 +66,14 @@ TEST(Protocol, EveryMalformedHeaderHasItsError) {
   EXPECT_EQ(with(0, 'X'), LinkError::kBadMagic);
   EXPECT_EQ(with(2, kVersion + 1), LinkError::kBadVersion);
   EXPECT_EQ(with(2, 1), LinkError::kBadVersion);  // version 1 telemetry had no height: refused, not misread
+  EXPECT_EQ(with(2, 2), LinkError::kBadVersion);  // version 2 had no sender or session
   EXPECT_EQ(with(3, 0), LinkError::kUnknownType);
   EXPECT_EQ(with(3, 200), LinkError::kUnknownType);
   EXPECT_EQ(with(3, 9), LinkError::kOk);  // video chunk (its payload: video_chunk.h)
   EXPECT_EQ(with(3, 10), LinkError::kUnknownType);
   EXPECT_EQ(with(4, 0x80), LinkError::kBadFlags);
+  EXPECT_EQ(with(4, 0x04), LinkError::kBadFlags);
+  EXPECT_EQ(with(4, kFlagFromDrone), LinkError::kOk);
   EXPECT_EQ(with(5, 1), LinkError::kBadFlags);
   EXPECT_EQ(with(4, kFlagSigned), LinkError::kTooShort);  // signed but no auth trailer
   EXPECT_EQ(parse_header(nullptr, 0, h), LinkError::kTooShort);
@@ -201,6 +215,8 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   m.port.battery_v = 3.912f;
   m.port.height_m = -1.23f;
   m.link.rejected = 17;
+  m.link.has_pilot = true;
+  m.link.pilot = 0xCAFEF00Du;
   std::uint8_t buf[kMaxTelemetryPacket];
   const std::size_t n = encode(m, buf, sizeof buf);
   ASSERT_EQ(n, kTelemetryPayloadSize);
@@ -226,11 +242,16 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   EXPECT_NEAR(d.port.battery_v, 3.912f, 1e-3f);
   EXPECT_NEAR(d.port.height_m, -1.23f, 0.005f);
   EXPECT_EQ(d.link.rejected, 17u);
+  EXPECT_TRUE(d.link.has_pilot);
+  EXPECT_EQ(d.link.pilot, 0xCAFEF00Du);
   m.port.height_m = std::numeric_limits<float>::quiet_NaN();  // no height sensor
   TelemetryMessage none;
   ASSERT_EQ(decode(buf, encode(m, buf, sizeof buf), none), LinkError::kOk);
   EXPECT_FALSE(none.has_height());
   EXPECT_TRUE(d.has_height());
+  buf[n - 5] = 2;  // the has-pilot flag is 0 or 1
+  EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
+  buf[n - 5] = 1;
   buf[4] = 9;  // state out of range
   EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
   EXPECT_EQ(decode(buf, n - 1, d), LinkError::kBadLength);
@@ -238,39 +259,60 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
 
 using XorMac = testing::ToyMac;
 
-std::vector<std::uint8_t> signed_command(std::uint64_t counter, const MessageAuthenticator& mac) {
+constexpr std::uint32_t kSender = 0x11111111u;
+constexpr std::uint32_t kSession = 0x5e551011u;
+
+std::vector<std::uint8_t> signed_command(std::uint64_t counter, const MessageAuthenticator& mac,
+                                         std::uint32_t sender = kSender, std::uint32_t session = kSession) {
   std::uint8_t payload[kCommandPayloadSize];
   encode(CommandMessage{}, payload, sizeof payload);
-  std::vector<std::uint8_t> p(kMaxPacket);
-  const std::size_t n = frame(MessageType::kCommand, 1, 2, payload, sizeof payload, true, p.data(), p.size());
-  p.resize(sign(p.data(), n, counter, mac));
+  return testing::datagram(testing::ground_header(MessageType::kCommand, sender, session), payload,
+                           sizeof payload, counter, mac);
+}
+
+// What the drone admits: ground datagrams, signed, for its session.
+AdmissionPolicy at_drone() {
+  AdmissionPolicy p;
+  p.session = kSession;
   return p;
+}
+
+// admit() then, for a datagram it passes, accept() -- what DroneLink and GroundLink do.
+LinkError admit_and_accept(const std::vector<std::uint8_t>& p, const MessageAuthenticator& mac,
+                           SenderTable& senders, const AdmissionPolicy& policy = at_drone()) {
+  Header h;
+  const LinkError e = admit(p.data(), p.size(), mac, senders, policy, h);
+  if (e == LinkError::kOk && h.is_signed()) senders.accept(h.sender, h.counter);
+  return e;
 }
 
 TEST(Authentication, SignedPacketsVerifyOnceAndTamperingIsCaught) {
   const XorMac mac(7), other(8);
-  ReplayWindow w;
+  SenderTable senders;
   const auto p = signed_command(1, mac);
   Header h;
   ASSERT_EQ(parse_header(p.data(), p.size(), h), LinkError::kOk);
   ASSERT_TRUE(h.is_signed());
-  EXPECT_EQ(verify(p.data(), p.size(), h, mac, w), LinkError::kOk);
-  EXPECT_EQ(verify(p.data(), p.size(), h, mac, w), LinkError::kReplayed);
-  ReplayWindow fresh;
-  EXPECT_EQ(verify(p.data(), p.size(), h, other, fresh), LinkError::kBadSignature);  // wrong key
+  EXPECT_EQ(h.counter, 1u);
+  EXPECT_EQ(admit_and_accept(p, mac, senders), LinkError::kOk);
+  EXPECT_EQ(admit_and_accept(p, mac, senders), LinkError::kReplayed);
+  SenderTable fresh;
+  EXPECT_EQ(admit_and_accept(p, other, fresh), LinkError::kBadSignature);  // wrong key
   for (std::size_t i = 0; i < p.size(); ++i) {  // a flipped bit anywhere breaks it
     auto q = p;
     q[i] ^= 0x10;
     Header hq;
     if (parse_header(q.data(), q.size(), hq) != LinkError::kOk) continue;  // caught earlier
-    ReplayWindow wq;
-    EXPECT_EQ(verify(q.data(), q.size(), hq, mac, wq), LinkError::kBadSignature) << "byte " << i;
+    SenderTable sq;
+    const LinkError e = admit_and_accept(q, mac, sq);
+    EXPECT_TRUE(e == LinkError::kBadSignature || e == LinkError::kWrongDirection) << "byte " << i;
   }
   const std::uint8_t payload[6] = {};
   const auto unsigned_packet = packet(MessageType::kHeartbeat, payload, 6);
-  Header hu;
-  ASSERT_EQ(parse_header(unsigned_packet.data(), unsigned_packet.size(), hu), LinkError::kOk);
-  EXPECT_EQ(verify(unsigned_packet.data(), unsigned_packet.size(), hu, mac, w), LinkError::kUnsigned);
+  EXPECT_EQ(admit_and_accept(unsigned_packet, mac, senders), LinkError::kUnsigned);
+  AdmissionPolicy lax = at_drone();
+  lax.require_signing = false;
+  EXPECT_EQ(admit_and_accept(unsigned_packet, mac, senders, lax), LinkError::kOk);
 }
 
 // A counter the window already refuses is turned away before the MAC is computed (a flood of
@@ -284,21 +326,102 @@ TEST(Authentication, RefusedCountersCostNoMacAndForgeriesNeverMoveTheWindow) {
       inner.tag(data, size, out);
     }
   } mac;
-  ReplayWindow w;
+  SenderTable senders;
   const auto p = signed_command(1, mac.inner);
-  Header h;
-  ASSERT_EQ(parse_header(p.data(), p.size(), h), LinkError::kOk);
-  ASSERT_EQ(verify(p.data(), p.size(), h, mac, w), LinkError::kOk);
+  ASSERT_EQ(admit_and_accept(p, mac, senders), LinkError::kOk);
   EXPECT_EQ(mac.calls, 1);
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(verify(p.data(), p.size(), h, mac, w), LinkError::kReplayed);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(admit_and_accept(p, mac, senders), LinkError::kReplayed);
   EXPECT_EQ(mac.calls, 1);  // no MAC for any of the hundred replays
   auto forged = signed_command(2, mac.inner);
   forged.back() ^= 0x01;
-  Header hf;
-  ASSERT_EQ(parse_header(forged.data(), forged.size(), hf), LinkError::kOk);
-  const std::uint64_t before = w.highest();
-  EXPECT_EQ(verify(forged.data(), forged.size(), hf, mac, w), LinkError::kBadSignature);
-  EXPECT_EQ(w.highest(), before);
+  EXPECT_EQ(admit_and_accept(forged, mac, senders), LinkError::kBadSignature);
+  EXPECT_EQ(senders.check(kSender, 2), LinkError::kOk);  // counter 2 still unused: no move
+}
+
+// A drone datagram sent back to the drone, or a ground datagram to the ground, is refused from
+// the header alone -- before the counter or the MAC -- and moves nothing.
+TEST(Authentication, ReflectionsAreRefusedBeforeAnyWindowOrMac) {
+  struct CountingMac final : MessageAuthenticator {
+    XorMac inner{7};
+    mutable int calls = 0;
+    void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[kTagSize]) const override {
+      ++calls;
+      inner.tag(data, size, out);
+    }
+  } mac;
+  std::uint8_t hb[8];
+  HeartbeatMessage drone_hb;
+  const std::size_t n = encode(drone_hb, hb, sizeof hb);
+  Header dh = testing::ground_header(MessageType::kHeartbeat, kDroneSender, kSession);
+  dh.flags |= kFlagFromDrone;
+  const auto from_drone = testing::datagram(dh, hb, n, 5, mac.inner);
+  SenderTable drone_side, ground_side;
+  EXPECT_EQ(admit_and_accept(from_drone, mac, drone_side), LinkError::kWrongDirection);
+  const auto command = signed_command(5, mac.inner);
+  AdmissionPolicy at_ground;
+  at_ground.from_drone = true;
+  EXPECT_EQ(admit_and_accept(command, mac, ground_side, at_ground), LinkError::kWrongDirection);
+  EXPECT_EQ(mac.calls, 0);
+  EXPECT_EQ(drone_side.find(kDroneSender), -1);
+  EXPECT_EQ(ground_side.find(kSender), -1);
+  // A "drone" datagram of a ground-only type is refused too.
+  Header bogus = testing::ground_header(MessageType::kCommand, kDroneSender, kSession);
+  bogus.flags |= kFlagFromDrone;
+  std::uint8_t payload[kCommandPayloadSize] = {};
+  EXPECT_EQ(admit_and_accept(testing::datagram(bogus, payload, sizeof payload, 6, mac.inner), mac, ground_side,
+                             at_ground),
+            LinkError::kUnknownType);
+  // The drone's datagram is fine where it belongs.
+  EXPECT_EQ(admit_and_accept(from_drone, mac, ground_side, at_ground), LinkError::kOk);
+}
+
+// An authentic datagram for another boot of the drone is refused and moves no window.
+TEST(Authentication, ADatagramForAnotherSessionIsRefusedAfterTheMac) {
+  const XorMac mac(7);
+  SenderTable senders;
+  EXPECT_EQ(admit_and_accept(signed_command(10, mac, kSender, kSession + 1), mac, senders),
+            LinkError::kWrongSession);
+  EXPECT_EQ(senders.find(kSender), -1);
+  EXPECT_EQ(admit_and_accept(signed_command(10, mac, kSender, 0), mac, senders), LinkError::kWrongSession);
+  EXPECT_EQ(admit_and_accept(signed_command(10, mac), mac, senders), LinkError::kOk);
+}
+
+TEST(SenderTable, EachSenderHasItsOwnWindow) {
+  const XorMac mac(7);
+  SenderTable senders;
+  // A later sender counts from far higher (its clock started later): the first keeps its window.
+  EXPECT_EQ(admit_and_accept(signed_command(1000, mac, 1), mac, senders), LinkError::kOk);
+  EXPECT_EQ(admit_and_accept(signed_command(5'000'000, mac, 2), mac, senders), LinkError::kOk);
+  EXPECT_EQ(admit_and_accept(signed_command(1001, mac, 1), mac, senders), LinkError::kOk);
+  EXPECT_EQ(admit_and_accept(signed_command(1001, mac, 1), mac, senders), LinkError::kReplayed);
+  EXPECT_EQ(admit_and_accept(signed_command(5'000'001, mac, 2), mac, senders), LinkError::kOk);
+  EXPECT_EQ(senders.evictions(), 0u);
+}
+
+TEST(SenderTable, ANewSendersFirstCounterMustBeFresh) {
+  SenderTable t;
+  const std::uint64_t now = 1'700'000'000'000'000ull * 1024ull;  // a host counter of 2023
+  t.accept(1, now);
+  EXPECT_EQ(t.check(2, now - SenderTable::kFreshnessSpan), LinkError::kOk);
+  EXPECT_EQ(t.check(2, now - SenderTable::kFreshnessSpan - 1), LinkError::kStale);
+  EXPECT_EQ(t.check(2, now + 5), LinkError::kOk);
+  EXPECT_EQ(t.check(2, 0), LinkError::kReplayed);
+}
+
+TEST(SenderTable, ANinthSenderEvictsTheLeastRecentlyHeardAndIsCounted) {
+  SenderTable t;
+  for (std::uint32_t s = 1; s <= SenderTable::kCapacity; ++s) t.accept(s, 100 + s);
+  t.accept(1, 200);  // sender 1 heard again: sender 2 is now the least recent
+  const SenderTable::Accepted a = t.accept(99, 300);
+  EXPECT_TRUE(a.is_new);
+  EXPECT_EQ(t.evictions(), 1u);
+  EXPECT_EQ(t.find(2), -1);
+  EXPECT_EQ(t.sender(a.slot), 99u);
+  EXPECT_GE(t.find(1), 0);
+  // Sender 2 comes back: a new window, but its old counter must still pass the freshness rule.
+  EXPECT_EQ(t.check(2, 102), LinkError::kOk);  // within a minute of the newest (300)
+  EXPECT_FALSE(t.accept(1, 0).is_new);  // unsigned (counter 0): keeps the slot, moves nothing
+  EXPECT_EQ(t.check(1, 200), LinkError::kReplayed);
 }
 
 TEST(Authentication, ReplayWindowAcceptsReorderingButNotRepeatsOrOldPackets) {

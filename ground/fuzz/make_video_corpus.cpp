@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       chunker.begin_frame(f.data(), f.size(), id, id * 40000);
       for (int j = 0; !chunker.done(); ++j) {
         const std::size_t n = chunker.next_chunk(payload, sizeof payload);
-        const std::size_t size = link::frame(link::MessageType::kVideoChunk, 0, 0, payload, n, false, packet, sizeof packet);
+        const std::size_t size = video::frame_chunk(0, 0, payload, n, packet, sizeof packet);
         if (id == 2 && j == 1) continue;  // one loss, so the seeds reach the resync path
         stream.push_back(static_cast<std::uint8_t>(size));
         stream.push_back(static_cast<std::uint8_t>(size >> 8));

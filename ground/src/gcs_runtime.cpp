@@ -17,6 +17,7 @@ GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settin
   if (!link_udp_.open(s_.link_bind)) throw std::runtime_error("link socket: " + link_udp_.error());
   if (!video_udp_.open(s_.video_bind)) throw std::runtime_error("video port: " + video_udp_.error());
   link_ = std::make_unique<GroundLink>(link_udp_, mac, s_.drone, s_.counter_start);
+  link_->set_wants_video(true);  // this process runs the video receiver
   try {
     server_ = std::make_unique<HttpServer>(io_, s_.http);
   } catch (const std::exception& e) {

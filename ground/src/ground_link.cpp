@@ -2,16 +2,23 @@
 
 #include <cstring>
 
+#include "key_file.h"
+
 namespace swiftlet::ground {
 
 using namespace swiftlet::link;
 
 GroundLink::GroundLink(hal::Udp& udp, const MessageAuthenticator& mac, const hal::Endpoint& drone,
-                       std::uint64_t counter_start)
-    : udp_(udp), mac_(mac), drone_(drone), sealer_(mac, counter_start) {}
+                       std::uint64_t counter_start, std::uint32_t sender_id)
+    : udp_(udp),
+      mac_(mac),
+      drone_(drone),
+      sender_id_(sender_id != 0 ? sender_id : ports::random_link_id()),
+      sealer_(mac, counter_start, sender_id_, false) {}
 
 bool GroundLink::send(MessageType type, const std::uint8_t* payload, std::size_t size,
                       std::uint64_t now_us) {
+  last_send_us_ = now_us;
   const std::size_t total =
       sealer_.seal(type, payload, size, static_cast<std::uint32_t>(now_us), tx_, sizeof tx_);
   if (total == 0) return false;
@@ -24,6 +31,7 @@ bool GroundLink::send(MessageType type, const std::uint8_t* payload, std::size_t
 }
 
 bool GroundLink::send_command(const CommandMessage& c, std::uint64_t now_us) {
+  if (!connected()) return false;
   std::uint8_t p[kCommandPayloadSize];
   return encode(c, p, sizeof p) > 0 && send(MessageType::kCommand, p, sizeof p, now_us);
 }
@@ -31,6 +39,7 @@ bool GroundLink::send_command(const CommandMessage& c, std::uint64_t now_us) {
 bool GroundLink::send_heartbeat(std::uint64_t now_us) {
   HeartbeatMessage h;
   h.role = 1;
+  h.state = wants_video_ ? kHeartbeatWantsVideo : 0;
   h.uptime_ms = static_cast<std::uint32_t>(now_us / 1000);
   std::uint8_t p[16];
   const std::size_t n = encode(h, p, sizeof p);
@@ -48,7 +57,14 @@ void keep(std::vector<T>& backlog, const T& item, std::uint32_t& dropped) {
 }
 }  // namespace
 
+bool GroundLink::connected() {
+  if (has_session()) return true;
+  ++stats_.not_connected;
+  return false;
+}
+
 bool GroundLink::get_param(const char* name, std::uint64_t now_us) {
+  if (!connected()) return false;
   ParamGetMessage g;
   if (!copy_name(g.name, name)) return false;
   std::uint8_t p[64];
@@ -57,6 +73,7 @@ bool GroundLink::get_param(const char* name, std::uint64_t now_us) {
 }
 
 bool GroundLink::set_param(const char* name, float value, std::uint64_t now_us) {
+  if (!connected()) return false;
   ParamSetMessage s;
   if (!copy_name(s.name, name)) return false;
   s.value = value;
@@ -65,7 +82,9 @@ bool GroundLink::set_param(const char* name, float value, std::uint64_t now_us) 
   return n > 0 && send(MessageType::kParamSet, p, n, now_us);
 }
 
-bool GroundLink::list_params(std::uint64_t now_us) { return send(MessageType::kParamList, nullptr, 0, now_us); }
+bool GroundLink::list_params(std::uint64_t now_us) {
+  return connected() && send(MessageType::kParamList, nullptr, 0, now_us);
+}
 
 void GroundLink::reject(LinkError e) {
   ++stats_.rejected;
@@ -83,7 +102,10 @@ int GroundLink::poll() {
       continue;
     }
     Header h;
-    LinkError e = admit(rx_, n, mac_, window_, true, h);  // drone packets are always signed
+    AdmissionPolicy policy;  // drone datagrams, always signed, any session (learnt from them)
+    policy.from_drone = true;
+    LinkError e = admit(rx_, n, mac_, senders_, policy, h);
+    if (e == LinkError::kOk && h.sender != kDroneSender) e = LinkError::kOutOfRange;
     if (e != LinkError::kOk) {
       reject(e);
       continue;
@@ -107,6 +129,7 @@ int GroundLink::poll() {
     } else if (h.type == MessageType::kHeartbeat) {
       HeartbeatMessage hb;
       e = decode(payload, h.payload_length, hb);
+      if (e == LinkError::kOk && hb.role != 0) e = LinkError::kWrongDirection;
       if (e == LinkError::kOk) ++heartbeats_;
     } else {
       e = LinkError::kUnknownType;
@@ -115,8 +138,14 @@ int GroundLink::poll() {
       reject(e);
       continue;
     }
+    senders_.accept(h.sender, h.counter);  // valid in every respect: now the window moves
     ++stats_.received;
     ++accepted;
+    if (h.session != sealer_.session()) {  // first contact, or the drone rebooted: say hello
+      sealer_.set_session(h.session);
+      ++stats_.sessions;
+      send_heartbeat(last_send_us_);
+    }
   }
   return accepted;
 }

@@ -42,6 +42,8 @@ void GroundStation::on_message(WebClientId client, std::string_view text) {
   } else if (std::holds_alternative<KillMessage>(r.message)) {
     gate_.on_kill(client, now);
     server_.broadcast(json_text(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(client)}}));
+  } else if (!link_.has_session()) {
+    refuse(client, "the drone has not answered yet: parameters once it is connected");
   } else if (std::holds_alternative<ParamListRequest>(r.message)) {
     link_.list_params(now);
   } else if (const auto* get = std::get_if<ParamGetRequest>(&r.message)) {
@@ -87,6 +89,9 @@ void GroundStation::publish_telemetry(std::uint64_t now, const VideoSummary* vid
   j["t"] = "telemetry";
   j["time_ms"] = static_cast<double>(now) / 1000.0;
   j["pilot"] = {{"client", gate_.pilot()}, {"live", gate_.live(now)}};
+  // Who the drone obeys: this station, another ground program (a CLI script), or nobody yet.
+  const link::LinkStats& dl = link_.telemetry().link;
+  j["drone_pilot"] = !dl.has_pilot ? "none" : (link_.is_pilot() ? "this station" : "another ground program");
   const GroundLinkStats& ls = link_.stats();
   j["gcs"] = {{"link_rx_hz", stats_.link_rx_hz},
               {"link_rejected", ls.rejected},

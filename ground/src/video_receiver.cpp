@@ -24,6 +24,7 @@ void VideoReceiver::on_datagram(const std::uint8_t* data, std::size_t size, std:
   link::Header h;
   link::LinkError e = link::parse_header(data, size, h);
   if (e == link::LinkError::kOk && h.type != link::MessageType::kVideoChunk) e = link::LinkError::kUnknownType;
+  if (e == link::LinkError::kOk && !h.from_drone()) e = link::LinkError::kWrongDirection;
   video::VideoChunkMessage chunk;
   if (e == link::LinkError::kOk) e = video::decode(data + link::kHeaderSize, h.payload_length, chunk);
   if (e != link::LinkError::kOk) {

@@ -52,15 +52,25 @@ class GcsRuntimeTest : public ::testing::Test {
     std::error_code ignored;
     std::filesystem::remove_all(web_, ignored);
   }
-  // The drone's side: every command datagram, counted.
+  // The drone's side: a hello is answered with a heartbeat naming the drone's session (so the
+  // station connects); every command datagram is counted.
   void count_commands() {
-    std::uint8_t buf[link::kMaxPacket + 1];
+    std::uint8_t buf[link::kMaxPacket + 1], out[link::kMaxPacket];
+    link::PacketSealer sealer(mac_, 0, link::kDroneSender, true);
+    sealer.set_session(0x5E55A001u);
     while (!done_) {
       drone_.wait_readable(5);
       hal::Endpoint from;
       for (std::size_t n; (n = drone_.receive(buf, sizeof buf - 1, from)) != hal::kNoDatagram;) {
         link::Header h;
-        if (link::parse_header(buf, n, h) == link::LinkError::kOk && h.type == link::MessageType::kCommand) ++commands_;
+        if (link::parse_header(buf, n, h) != link::LinkError::kOk) continue;
+        if (h.type == link::MessageType::kCommand) ++commands_;
+        if (h.type == link::MessageType::kHeartbeat && h.session == 0) {
+          std::uint8_t payload[8];
+          const std::size_t p = link::encode(link::HeartbeatMessage{}, payload, sizeof payload);
+          const std::size_t size = sealer.seal(link::MessageType::kHeartbeat, payload, p, 0, out, sizeof out);
+          drone_.send(from, out, size);
+        }
       }
     }
   }

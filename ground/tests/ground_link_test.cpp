@@ -17,7 +17,14 @@ const hal::Endpoint kDrone{0x7f000001, 14650};
 // The drone's signed packets, as DroneLink would send them.
 struct Drone {
   const MessageAuthenticator& mac;
-  PacketSealer sealer{mac, 0};
+  std::uint32_t session = 0x5E55A001u;
+  PacketSealer sealer = sealed(mac, session);
+
+  static PacketSealer sealed(const MessageAuthenticator& mac, std::uint32_t session) {
+    PacketSealer s(mac, 0, kDroneSender, true);
+    s.set_session(session);
+    return s;
+  }
 
   template <typename M>
   testing::Datagram message(MessageType type, const M& m) {
@@ -41,17 +48,31 @@ TEST(GroundLink, AcceptsTheDronesTelemetryAndCountsForgeries) {
   udp.inbox.push_back(impostor.message(MessageType::kTelemetry, t));
   udp.inbox.push_back(drone.message(MessageType::kTelemetry, t));
   EXPECT_EQ(g.poll(), 1);
+  EXPECT_EQ(g.session(), drone.session);
   ASSERT_TRUE(g.has_telemetry());
   EXPECT_NEAR(g.telemetry().port.battery_v, 3.9f, 0.01f);
   EXPECT_EQ(g.stats().rejected, 1u);
   EXPECT_EQ(g.stats().by_reason[static_cast<std::size_t>(LinkError::kBadSignature)], 1u);
 }
 
+// The drone's answer to a hello: from then on the link has a session.
+void connect(GroundLink& g, FakeUdp& udp, Drone& drone) {
+  udp.inbox.push_back(drone.message(MessageType::kHeartbeat, HeartbeatMessage{}));
+  g.poll();
+  udp.sent.clear();
+  ASSERT_TRUE(g.has_session());
+}
+
 // A truncated name would ask for a different parameter (or none): refuse it, send nothing.
 TEST(GroundLink, RefusesParameterNamesThatDoNotFit) {
   FakeUdp udp;
   const ToyMac mac(7);
-  GroundLink g(udp, mac, kDrone, 0);
+  GroundLink g(udp, mac, kDrone, 1);
+  const std::string name(kMaxNameLength, 'a');
+  EXPECT_FALSE(g.get_param(name.c_str(), 1));  // no session yet: nothing is sent
+  EXPECT_EQ(g.stats().not_connected, 1u);
+  Drone drone{mac};
+  connect(g, udp, drone);
   const std::string longest(kMaxNameLength, 'a');
   EXPECT_TRUE(g.get_param(longest.c_str(), 1));
   EXPECT_TRUE(g.set_param(longest.c_str(), 1.0f, 1));
@@ -81,6 +102,69 @@ TEST(GroundLink, UntakenBacklogIsBoundedAndCounted) {
   udp.inbox.push_back(drone.message(MessageType::kStatusText, text));
   g.poll();
   EXPECT_EQ(g.take_status_texts().size(), 1u);  // taking makes room again
+}
+
+// First contact: a hello (session 0), the drone's answer, then a hello for its session at once
+// -- and commands only from then on. A reboot (a new session) is met the same way.
+TEST(GroundLink, LearnsTheDronesSessionAndSaysHelloAgainWhenItChanges) {
+  FakeUdp udp;
+  const ToyMac mac(7);
+  GroundLink g(udp, mac, kDrone, 1000, 0x6A0D0001u);
+  EXPECT_FALSE(g.has_session());
+  EXPECT_FALSE(g.send_command(CommandMessage{}, 10));
+  EXPECT_EQ(g.stats().not_connected, 1u);
+  g.set_wants_video(true);
+  ASSERT_TRUE(g.send_heartbeat(20));
+  auto header_of = [](const testing::Datagram& d) {
+    Header h;
+    EXPECT_EQ(parse_header(d.bytes.data(), d.bytes.size(), h), LinkError::kOk);
+    return h;
+  };
+  EXPECT_EQ(header_of(udp.sent.back()).session, 0u);
+  EXPECT_EQ(header_of(udp.sent.back()).sender, 0x6A0D0001u);
+  EXPECT_FALSE(header_of(udp.sent.back()).from_drone());
+  HeartbeatMessage hb{testing::sent_payload<HeartbeatMessage>(udp.sent.back())};
+  EXPECT_EQ(hb.state, kHeartbeatWantsVideo);
+  Drone drone{mac};
+  HeartbeatMessage answer;
+  udp.inbox.push_back(drone.message(MessageType::kHeartbeat, answer));
+  g.poll();
+  EXPECT_EQ(g.session(), drone.session);
+  ASSERT_EQ(udp.sent.size(), 2u);  // the hello for the session went out at once
+  EXPECT_EQ(header_of(udp.sent.back()).session, drone.session);
+  EXPECT_TRUE(g.send_command(CommandMessage{}, 30));
+  EXPECT_EQ(header_of(udp.sent.back()).session, drone.session);
+
+  Drone rebooted{mac, drone.session + 1, Drone::sealed(mac, drone.session + 1)};
+  for (int i = 0; i < 10; ++i) rebooted.message(MessageType::kHeartbeat, answer);  // counters move on
+  udp.inbox.push_back(rebooted.message(MessageType::kHeartbeat, answer));
+  g.poll();
+  EXPECT_EQ(g.session(), rebooted.session);
+  EXPECT_EQ(g.stats().sessions, 2u);
+  EXPECT_EQ(header_of(udp.sent.back()).session, rebooted.session);
+}
+
+// Datagrams that are not the drone's: a reflected ground datagram, or one claiming another
+// sender, are refused and counted; the drone's telemetry still comes through.
+TEST(GroundLink, RefusesReflectionsAndOtherSenders) {
+  FakeUdp udp;
+  const ToyMac mac(7);
+  GroundLink g(udp, mac, kDrone, 1000);
+  ASSERT_TRUE(g.send_heartbeat(1));
+  udp.inbox.push_back({kDrone, udp.sent.back().bytes});  // our own hello, reflected
+  PacketSealer not_the_drone(mac, 5000, 0x1234u, true);
+  TelemetryMessage t;
+  std::uint8_t payload[kMaxPacket];
+  const std::size_t n = encode(t, payload, sizeof payload);
+  std::vector<std::uint8_t> p(kMaxPacket);
+  p.resize(not_the_drone.seal(MessageType::kTelemetry, payload, n, 0, p.data(), p.size()));
+  udp.inbox.push_back({kDrone, p});
+  Drone drone{mac};
+  udp.inbox.push_back(drone.message(MessageType::kTelemetry, t));
+  EXPECT_EQ(g.poll(), 1);
+  EXPECT_EQ(g.stats().by_reason[static_cast<std::size_t>(LinkError::kWrongDirection)], 1u);
+  EXPECT_EQ(g.stats().by_reason[static_cast<std::size_t>(LinkError::kOutOfRange)], 1u);
+  EXPECT_TRUE(g.has_telemetry());
 }
 
 }  // namespace

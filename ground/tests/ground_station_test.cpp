@@ -31,6 +31,8 @@ class GroundStationTest : public HttpServerTest {
   void SetUp() override {
     HttpServerTest::SetUp();
     on_io([this] { station_ = std::make_unique<GroundStation>(ground_link_, *server_, [this] { return now_; }); });
+    run_ms(5);  // hello, the drone's answer with its session, hello again: connected
+    ASSERT_TRUE(ground_link_.has_session());
   }
   void TearDown() override {
     on_io([this] { station_.reset(); });
@@ -184,7 +186,8 @@ TEST_F(GroundStationTest, AStatusTextThatIsNotUtf8ReachesThePageReplaced) {
   std::snprintf(m.text, sizeof m.text, "motor \xff\xfe hot");
   std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
   const std::size_t n = link::encode(m, payload, sizeof payload);
-  link::PacketSealer sealer(mac_, 1000);
+  link::PacketSealer sealer(mac_, 1000, link::kDroneSender, true);
+  sealer.set_session(link::DroneLinkSettings{}.session);  // the fixture drone's
   const std::size_t size = sealer.seal(link::MessageType::kStatusText, payload, n, 0, packet, sizeof packet);
   ASSERT_GT(size, 0u);
   on_io([&] { ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)}); });

@@ -36,8 +36,7 @@ inline std::vector<std::vector<std::uint8_t>> datagrams_for(const std::vector<st
   std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
   while (!chunker.done()) {
     const std::size_t n = chunker.next_chunk(payload, sizeof payload);
-    const std::size_t size = link::frame(link::MessageType::kVideoChunk, 0, 0, payload, n, false,
-                                         packet, sizeof packet);
+    const std::size_t size = video::frame_chunk(0, 0, payload, n, packet, sizeof packet);
     out.emplace_back(packet, packet + size);
   }
   return out;

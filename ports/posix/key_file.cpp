@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <random>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -48,6 +49,13 @@ std::uint64_t host_counter_start() {
   clock_gettime(CLOCK_REALTIME, &ts);
   const auto us = static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec) / 1000ull;
   return us * 1024ull;
+}
+
+std::uint32_t random_link_id() {
+  std::random_device rd;
+  std::uint32_t s = 0;
+  while (s == 0) s = static_cast<std::uint32_t>(rd());
+  return s;
 }
 
 std::string default_key_path() {

@@ -23,4 +23,8 @@ bool load_key(const std::string& path, bool create, LinkKey& key, std::string& e
 // later process with the same key continues above this one (room for 1024 packets per us).
 std::uint64_t host_counter_start();
 
+// A random non-zero 32-bit value from the OS (std::random_device): a simulated drone's boot
+// session (the S3 draws it with esp_random()), a ground program's sender id.
+std::uint32_t random_link_id();
+
 }  // namespace swiftlet::ports

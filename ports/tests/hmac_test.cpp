@@ -5,6 +5,7 @@
 
 #include "hmac_authenticator.h"
 #include "swiftlet/link/protocol.h"
+#include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::ports {
 namespace {
@@ -37,16 +38,21 @@ TEST(Hmac, SignedCommandVerifiesOnlyWithTheRightKey) {
   link::CommandMessage c;
   c.arm = true;
   link::encode(c, payload, sizeof payload);
+  link::Header framing;
+  framing.type = link::MessageType::kCommand;
+  framing.flags = link::kFlagSigned;
+  framing.sender = 5;
+  framing.session = 9;
   std::vector<std::uint8_t> p(link::kMaxPacket);
-  const std::size_t n = link::frame(link::MessageType::kCommand, 1, 1, payload, sizeof payload, true,
-                                    p.data(), p.size());
+  const std::size_t n = link::frame(framing, payload, sizeof payload, p.data(), p.size());
   p.resize(link::sign(p.data(), n, 42, mac));
   link::Header h;
-  ASSERT_EQ(link::parse_header(p.data(), p.size(), h), link::LinkError::kOk);
-  link::ReplayWindow w1, w2;
-  EXPECT_EQ(link::verify(p.data(), p.size(), h, other, w1), link::LinkError::kBadSignature);
-  EXPECT_EQ(link::verify(p.data(), p.size(), h, mac, w2), link::LinkError::kOk);
-  EXPECT_EQ(w2.highest(), 42u);
+  link::SenderTable senders;
+  link::AdmissionPolicy at_drone;
+  at_drone.session = 9;
+  EXPECT_EQ(link::admit(p.data(), p.size(), other, senders, at_drone, h), link::LinkError::kBadSignature);
+  EXPECT_EQ(link::admit(p.data(), p.size(), mac, senders, at_drone, h), link::LinkError::kOk);
+  EXPECT_EQ(h.counter, 42u);
 }
 
 }  // namespace

@@ -82,6 +82,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   ls.telemetry_hz = o.telemetry_hz;
   ls.ground = o.ground;
   ls.counter_start = ports::host_counter_start();
+  ls.session = ports::random_link_id();  // a new boot: replays of the last run's commands fail
+  ls.pilot_timeout_us = static_cast<std::uint64_t>(sim.controller().parameters().get(ParamId::kFsTimeout) * 1e6f);
   link::DroneLink drone_link(udp, mac, sim.command_input(), sim.telemetry_output(), requests, replies, ls);
 
   const std::uint64_t period_ns = static_cast<std::uint64_t>(1e9 / static_cast<double>(sim.control_rate_hz()));
@@ -120,15 +122,14 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     port_readings.read(port);
     drone_link.poll(now, port);
     if (o.camera) {
-      if (!o.video_to.valid() && drone_link.peer().valid()) {
-        streamer.set_destination({drone_link.peer().ipv4, video::kDefaultVideoPort});
-      }
+      const hal::Endpoint viewer = drone_link.video_destination();
+      if (!o.video_to.valid() && viewer.valid()) streamer.set_destination({viewer.ipv4, video::kDefaultVideoPort});
       streamer.poll(static_cast<std::uint32_t>(now));
     }
-    if (o.comms_load_bytes_per_s > 0.0 && drone_link.peer().valid()) {
+    if (o.comms_load_bytes_per_s > 0.0 && drone_link.video_destination().valid()) {
       load_credit += o.comms_load_bytes_per_s * 1e-3;  // called about every millisecond
       while (load_credit >= static_cast<double>(load.size())) {
-        udp.send(drone_link.peer(), load.data(), load.size());  // like video chunks
+        udp.send(drone_link.video_destination(), load.data(), load.size());  // like video chunks
         load_credit -= static_cast<double>(load.size());
       }
     }

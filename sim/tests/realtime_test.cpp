@@ -5,6 +5,9 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
 #include <thread>
 #include <unistd.h>
 
@@ -28,6 +31,16 @@ std::string fresh_key(const std::string& name, ports::LinkKey& key) {
   std::string error;
   EXPECT_TRUE(ports::load_key(path, true, key, error)) << error;
   return path;
+}
+
+// Hello, then the drone's answer naming its boot session: only then are commands accepted.
+bool connect(ground::GroundLink& client, ports::PosixUdp& udp) {
+  for (int i = 0; i < 300 && !client.has_session(); ++i) {
+    if (i % 25 == 0) client.send_heartbeat(monotonic_ns() / 1000);  // again every 250 ms
+    udp.wait_readable(10);
+    client.poll();
+  }
+  return client.has_session();
 }
 
 // A flood of garbage datagrams at the drone's port while a ground station keeps commanding:
@@ -65,6 +78,7 @@ TEST(Realtime, GarbageFloodDoesNotSlowTheControlLoop) {
   ASSERT_TRUE(udp.open({0x7f000001, 0}));
   const ports::HmacAuthenticator mac(key);
   ground::GroundLink client(udp, mac, o.bind, ports::host_counter_start());
+  ASSERT_TRUE(connect(client, udp));
   for (int i = 0; i < 150; ++i) {  // 3 s of commands at 50 Hz
     client.send_command(link::CommandMessage{}, monotonic_ns() / 1000);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -88,6 +102,8 @@ struct Relay {
   ports::PosixUdp socket;
   hal::Endpoint drone, client;
   std::atomic<bool> cut{false}, running{true};
+  std::mutex recorded_mutex;
+  std::vector<std::vector<std::uint8_t>> recorded;  // every datagram the client sent
   std::thread thread;
 
   explicit Relay(const hal::Endpoint& to_drone) : drone(to_drone) {
@@ -104,6 +120,10 @@ struct Relay {
             if (client.valid()) socket.send(client, buf, n);
           } else {
             client = from;
+            {
+              const std::lock_guard<std::mutex> lock(recorded_mutex);
+              recorded.emplace_back(buf, buf + n);
+            }
             socket.send(drone, buf, n);
           }
         }
@@ -152,6 +172,7 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
     ASSERT_TRUE(udp.open({0x7f000001, 0}));
     const ports::HmacAuthenticator mac(key);
     ground::GroundLink client(udp, mac, relay.socket.local(), ports::host_counter_start());
+    ASSERT_TRUE(connect(client, udp)) << "seed " << seed;
 
     Random rng(seed, 7);
     const double cut_after = 4.0 + 3.0 * static_cast<double>(rng.uniform());  // s of flight
@@ -189,6 +210,158 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
     EXPECT_TRUE(on_ground.load()) << "seed " << seed;
     EXPECT_LT(tilt.load(), 1.0f) << "seed " << seed;
   }
+  std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
+}
+
+// Issue 14: the page flying, `swiftlet link status` and `swiftlet link record` at once, and a
+// second script trying to fly. The pilot keeps flying with nothing of it rejected, the
+// onlookers get telemetry, and the would-be pilot is told why its commands are ignored.
+TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
+  ports::LinkKey key{};
+  const std::string key_path = fresh_key("swiftlet_multi", key);
+  RealtimeOptions o;
+  o.bind = {0x7f000001, static_cast<std::uint16_t>(45000 + getpid() % 10000)};
+  o.duration_s = 8.0;
+  o.key_path = key_path;
+  o.camera = false;
+  std::atomic<bool> ready{false}, stop{false};
+  std::atomic<int> state{0};
+  o.ready = &ready;
+  o.observe = [&](const Simulation& s) { state.store(static_cast<int>(s.controller().state())); };
+  RealtimeSummary summary;
+  std::thread drone([&] { summary = run_realtime(load_vehicle(preset_path("micro_s3_cam")), o, stop); });
+  while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const ports::HmacAuthenticator mac(key);
+
+  struct Program {
+    ports::PosixUdp udp;
+    std::unique_ptr<ground::GroundLink> link;
+  };
+  auto start_program = [&](Program& p) {
+    ASSERT_TRUE(p.udp.open({0x7f000001, 0}));
+    p.link = std::make_unique<ground::GroundLink>(p.udp, mac, o.bind, ports::host_counter_start());
+    ASSERT_TRUE(connect(*p.link, p.udp));
+  };
+  Program page, status, recorder, intruder;
+  start_program(page);
+  link::CommandMessage c;
+  const std::uint64_t t0 = monotonic_ns();
+  auto seconds = [&] { return static_cast<double>(monotonic_ns() - t0) * 1e-9; };
+  bool others_started = false;
+  std::uint32_t recorded_at_start = 0;
+  std::vector<std::string> intruder_heard;
+  while (seconds() < 6.0) {
+    const double t = seconds();
+    c.arm = t > 1.2;  // arm switch off first, then on with the throttle down: it arms
+    c.throttle = 0.0f;
+    page.link->send_command(c, monotonic_ns() / 1000);
+    if (t > 2.0 && !others_started) {  // armed: now the others join
+      others_started = true;
+      start_program(status);
+      start_program(recorder);
+      start_program(intruder);
+      recorded_at_start = recorder.link->stats().telemetry;
+    }
+    if (others_started) {
+      link::CommandMessage hijack;
+      hijack.kill = false;
+      hijack.arm = false;  // would disarm the drone if it were obeyed
+      intruder.link->send_command(hijack, monotonic_ns() / 1000);
+      if (static_cast<int>(t * 50) % 25 == 0) recorder.link->send_heartbeat(monotonic_ns() / 1000);
+      for (Program* p : {&status, &recorder, &intruder}) p->link->poll();
+      for (const auto& text : intruder.link->take_status_texts()) intruder_heard.emplace_back(text.text);
+      EXPECT_NE(state.load(), static_cast<int>(FlightState::kDisarmed)) << "at " << t << " s";
+    }
+    page.link->poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const bool page_is_pilot = page.link->is_pilot();
+  const link::TelemetryMessage page_view = page.link->telemetry();
+  stop.store(true);
+  drone.join();
+  ASSERT_TRUE(summary.error.empty()) << summary.error;
+  EXPECT_EQ(static_cast<FlightState>(page_view.flight.state), FlightState::kArmed);
+  EXPECT_TRUE(page_is_pilot);
+  EXPECT_EQ(summary.link.rejected, 0u);  // nobody's datagrams refused: one window each
+  EXPECT_GE(summary.link.hellos, 4u);
+  EXPECT_GT(summary.link.commands_not_pilot, 100u);
+  EXPECT_EQ(summary.link.pilot_changes, 1u);
+  EXPECT_TRUE(status.link->has_telemetry());
+  EXPECT_GT(recorder.link->stats().telemetry - recorded_at_start, 150u);  // ~4 s at 50 Hz
+  EXPECT_EQ(page.link->stats().rejected, 0u);
+  bool told = false;
+  for (const std::string& text : intruder_heard) told = told || text.rfind("not the pilot", 0) == 0;
+  EXPECT_TRUE(told) << "the intruder was not told why its commands are ignored";
+  std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
+}
+
+// Replay after a reboot: signed commands captured on the way to one run of the simulated drone
+// are replayed to the next run (a new boot session). Every one is refused and counted, and none
+// arms the drone.
+TEST(Realtime, CommandsCapturedBeforeARestartAreRefusedAfterIt) {
+  ports::LinkKey key{};
+  const std::string key_path = fresh_key("swiftlet_reboot", key);
+  const Vehicle v = load_vehicle(preset_path("micro_s3_cam"));
+  RealtimeOptions o;
+  o.bind = {0x7f000001, static_cast<std::uint16_t>(46000 + getpid() % 10000)};
+  o.duration_s = 10.0;
+  o.key_path = key_path;
+  o.camera = false;
+  const ports::HmacAuthenticator mac(key);
+  std::vector<std::vector<std::uint8_t>> captured;
+  {
+    std::atomic<bool> ready{false}, stop{false};
+    o.ready = &ready;
+    RealtimeSummary first;
+    std::thread drone([&] { first = run_realtime(v, o, stop); });
+    while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    Relay relay(o.bind);
+    ports::PosixUdp udp;
+    ASSERT_TRUE(udp.open({0x7f000001, 0}));
+    ground::GroundLink client(udp, mac, relay.socket.local(), ports::host_counter_start());
+    ASSERT_TRUE(connect(client, udp));
+    link::CommandMessage c;
+    for (int i = 0; i < 100; ++i) {  // arm switch off, then on: these commands armed it
+      c.arm = i >= 60;
+      client.send_command(c, monotonic_ns() / 1000);
+      client.poll();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    stop.store(true);
+    drone.join();
+    ASSERT_TRUE(first.error.empty()) << first.error;
+    EXPECT_GE(first.link.received, 90u);
+    const std::lock_guard<std::mutex> lock(relay.recorded_mutex);
+    for (const auto& d : relay.recorded) {
+      link::Header h;
+      if (link::parse_header(d.data(), d.size(), h) == link::LinkError::kOk && h.type == link::MessageType::kCommand) {
+        captured.push_back(d);
+      }
+    }
+  }
+  ASSERT_GE(captured.size(), 90u);
+
+  std::atomic<bool> ready{false}, stop{false};
+  std::atomic<int> state{0};
+  o.ready = &ready;
+  o.observe = [&](const Simulation& s) { state.store(std::max(state.load(), static_cast<int>(s.controller().state()))); };
+  RealtimeSummary second;
+  std::thread drone([&] { second = run_realtime(v, o, stop); });
+  while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ports::PosixUdp attacker;
+  ASSERT_TRUE(attacker.open({0x7f000001, 0}));
+  for (const auto& d : captured) {
+    attacker.send(o.bind, d.data(), d.size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // at the rate they were sent
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  stop.store(true);
+  drone.join();
+  ASSERT_TRUE(second.error.empty()) << second.error;
+  EXPECT_EQ(second.link.received, 0u);
+  EXPECT_EQ(second.link.by_reason[static_cast<std::size_t>(link::LinkError::kWrongSession)], captured.size());
+  EXPECT_EQ(second.link.rejected, captured.size());
+  EXPECT_EQ(state.load(), static_cast<int>(FlightState::kDisarmed));  // never armed, not for one tick
   std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
 }
 

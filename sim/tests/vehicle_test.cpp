@@ -39,6 +39,8 @@ TEST(VehicleFile, ErrorsNameTheFileAndField) {
     return testing::load_error("v.json", body, [](const std::string& path) { load_vehicle(path); });
   };
   EXPECT_NE(message("{").find("not valid JSON"), std::string::npos);
+  // A number too large for a double (found by fuzz.vehicle_json): an error, not a crash.
+  EXPECT_NE(message(R"({"mass": 1.6e0424})").find("not valid JSON"), std::string::npos);
   EXPECT_NE(message("{}").find("'mass': missing"), std::string::npos);
   EXPECT_NE(message(R"({"mass": -1})").find("'mass': out of range"), std::string::npos);
   EXPECT_NE(message(R"({"mass": 0.1, "inertia": [1, 2]})").find("'inertia'"), std::string::npos);

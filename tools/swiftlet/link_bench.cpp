@@ -81,18 +81,22 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
   udp.open({0x7f000001, 0});
   ports::HmacAuthenticator mac(key);
   ground::GroundLink client(udp, mac, r.bind, ports::host_counter_start());
+  client.set_wants_video(true);  // the synthetic comms load comes here, as video would
   const std::uint64_t start = sim::monotonic_ns();
+  client.send_heartbeat(start / 1000);  // hello: the drone answers with its session
   const auto period = static_cast<std::uint64_t>(1e9 / command_hz);
   std::uint64_t next = start;
-  std::uint32_t sequence = 0;
+  std::uint32_t sequence = 0;  // of the newest command sent
   std::uint64_t telemetry_from = 0;
   while (sim::monotonic_ns() < start + static_cast<std::uint64_t>(seconds * 1e9)) {
     const std::uint64_t now = sim::monotonic_ns();
     if (now >= next) {
       link::CommandMessage c;  // disarmed, centred: only the timing matters here
-      ++sequence;
-      sent_ns[sequence % kSlots] = sim::monotonic_ns();
-      client.send_command(c, now / 1000);
+      const std::uint64_t stamp = sim::monotonic_ns();
+      if (client.send_command(c, now / 1000)) {
+        sequence = client.last_sequence();
+        sent_ns[sequence % kSlots] = stamp;
+      }
       next += period;
     }
     udp.wait_readable(1);
@@ -103,7 +107,7 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
   drone.join();
   for (std::uint32_t s = 1; s <= sequence && s < kSlots; ++s) {
     const std::uint64_t used = first_used_ns[s].load();
-    if (used > sent_ns[s]) out.latency_us.push_back((used - sent_ns[s]) / 1000);
+    if (sent_ns[s] != 0 && used > sent_ns[s]) out.latency_us.push_back((used - sent_ns[s]) / 1000);
   }
   return out;
 }

@@ -151,6 +151,19 @@ struct Client {
     }
     return false;
   }
+  // Says hello and waits for the drone's answer, which names its boot session: commands and
+  // requests are only accepted for it (docs/protocol.md, "Sessions").
+  void connect(const LinkOptions& o) {
+    std::uint64_t next_hello = 0;
+    const bool ok = wait(o.timeout, [&] {
+      if (now_us() >= next_hello) {  // again every 250 ms: answers are rate-limited
+        link->send_heartbeat(now_us());
+        next_hello = now_us() + 250'000;
+      }
+      return link->has_session();
+    });
+    if (!ok) no_answer(o);
+  }
   void no_answer(const LinkOptions& o) {
     const auto& s = link->stats();
     fail_with("no answer from " + o.address + " within " + std::to_string(o.timeout) + " s" +
@@ -198,6 +211,7 @@ void print_params(const std::vector<link::ParamValueMessage>& values, bool json)
 
 void run_param(const LinkOptions& o, const std::string& action) {
   Client c(o);
+  c.connect(o);
   const std::uint64_t t = now_us();
   const bool sent = action == "get"   ? c.link->get_param(o.name.c_str(), t)
                     : action == "set" ? c.link->set_param(o.name.c_str(), o.value, t)
@@ -304,6 +318,7 @@ void run_record(const LinkOptions& o) {
 
 void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
   Client c(o);
+  c.connect(o);
   TelemetryRecorder rec(o.record);
   std::signal(SIGINT, on_signal);
   const std::uint64_t start = now_us();

@@ -169,8 +169,8 @@ Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOp
     const std::size_t n = std::size_t{chunker.data_chunks()} + options.parity_chunks;
     for (std::size_t j = 0; !chunker.done(); ++j) {
       const std::size_t p = chunker.next_chunk(payload, sizeof payload);
-      const std::size_t size = link::frame(link::MessageType::kVideoChunk, static_cast<std::uint32_t>(datagrams.size()),
-                                           0, payload, p, false, packet, sizeof packet);
+      const std::size_t size = video::frame_chunk(static_cast<std::uint32_t>(datagrams.size()), 0, payload, p, packet,
+                                                  sizeof packet);
       datagrams.emplace_back(packet, packet + size);
       send_us.push_back(f * kFramePeriodUs + j * kFramePeriodUs / n);
       sent_bytes += size;

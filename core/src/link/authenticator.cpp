@@ -1,5 +1,7 @@
 #include "swiftlet/link/authenticator.h"
 
+#include "swiftlet/link/sender_table.h"
+
 namespace swiftlet::link {
 
 LinkError ReplayWindow::check(std::uint64_t counter) const {
@@ -29,33 +31,26 @@ std::size_t sign(std::uint8_t* packet, std::size_t size, std::uint64_t counter,
   return size + kAuthSize;
 }
 
-LinkError verify(const std::uint8_t* packet, std::size_t size, const Header& header,
-                 const MessageAuthenticator& mac, ReplayWindow& window) {
-  if (!header.is_signed()) return LinkError::kUnsigned;
-  if (size < kHeaderSize + kAuthSize) return LinkError::kTooShort;
-  const std::size_t signed_part = size - kTagSize;
-  ByteReader r(packet + size - kAuthSize, 8);
-  const std::uint64_t counter = r.u64();
-  // Cheap first: a counter the window already refuses costs no HMAC (~18 000 instructions on
-  // x86, scripts/count-link-instructions.sh). check() changes nothing, so a forged counter
-  // gains an attacker nothing; only a packet whose tag is right moves the window.
-  const LinkError e = window.check(counter);
+LinkError admit(const std::uint8_t* packet, std::size_t size, const MessageAuthenticator& mac,
+                const SenderTable& senders, const AdmissionPolicy& policy, Header& header) {
+  LinkError e = parse_header(packet, size, header);
   if (e != LinkError::kOk) return e;
+  const bool allowed = policy.from_drone ? sent_by_drone(header.type) : sent_by_ground(header.type);
+  if (header.from_drone() != policy.from_drone) return LinkError::kWrongDirection;
+  if (!allowed) return LinkError::kUnknownType;  // e.g. a Command sent by "the drone"
+  if (!header.is_signed()) return policy.require_signing ? LinkError::kUnsigned : LinkError::kOk;
+  // Cheap first: a counter the window already refuses costs no HMAC (~18 000 instructions on
+  // x86, scripts/count-link-instructions.sh).
+  e = senders.check(header.sender, header.counter);
+  if (e != LinkError::kOk) return e;
+  const std::size_t signed_part = size - kTagSize;  // header | payload | counter
   std::uint8_t expected[kTagSize];
   mac.tag(packet, signed_part, expected);
   std::uint8_t diff = 0;  // constant time: no early exit on the first differing byte
   for (std::size_t i = 0; i < kTagSize; ++i) diff |= static_cast<std::uint8_t>(expected[i] ^ packet[signed_part + i]);
   if (diff != 0) return LinkError::kBadSignature;
-  window.accept(counter);
+  if (policy.session != 0 && header.session != policy.session) return LinkError::kWrongSession;
   return LinkError::kOk;
-}
-
-LinkError admit(const std::uint8_t* packet, std::size_t size, const MessageAuthenticator& mac,
-                ReplayWindow& window, bool require_signing, Header& header) {
-  const LinkError e = parse_header(packet, size, header);
-  if (e != LinkError::kOk) return e;
-  if (header.is_signed()) return verify(packet, size, header, mac, window);
-  return require_signing ? LinkError::kUnsigned : LinkError::kOk;
 }
 
 }  // namespace swiftlet::link

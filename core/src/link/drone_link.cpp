@@ -7,6 +7,33 @@ namespace swiftlet::link {
 
 namespace {
 constexpr int kMaxDatagramsPerPoll = 256;  // keeps telemetry on time under a flood
+// A kill is written into every command for this long, so a command from the pilot arriving
+// within one control period cannot overwrite it in the latest-wins buffer (>= 5 ticks at 100 Hz).
+constexpr std::uint64_t kKillHoldUs = 50'000;
+// Session answers: at most kSessionAnswerBurst per kSessionAnswerPeriodUs (40/s, ~2 KB/s), each
+// no larger than the datagram it answers -- no amplifier for a spoofed source.
+constexpr std::uint64_t kSessionAnswerPeriodUs = 100'000;
+constexpr int kSessionAnswerBurst = 4;
+constexpr std::uint64_t kRefusalTextPeriodUs = 1'000'000;  // "not the pilot", per sender
+
+// "ground 1a2b3c4d": how a text names a ground program (its sender id).
+void name_sender(char (&out)[16], std::uint32_t id) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  const char prefix[] = "ground ";
+  std::size_t n = 0;
+  for (const char* c = prefix; *c != '\0'; ++c) out[n++] = *c;
+  for (int shift = 28; shift >= 0; shift -= 4) out[n++] = kHex[(id >> shift) & 0xFu];
+  out[n] = '\0';
+}
+
+// Concatenates parts into a StatusText's text, cut at kMaxStatusText.
+void compose(char (&text)[kMaxStatusText + 1], std::initializer_list<const char*> parts) {
+  std::size_t n = 0;
+  for (const char* part : parts) {
+    for (; *part != '\0' && n < kMaxStatusText; ++part) text[n++] = *part;
+  }
+  text[n] = '\0';
+}
 }  // namespace
 
 DroneLink::DroneLink(hal::Udp& udp, const MessageAuthenticator& mac,
@@ -20,7 +47,9 @@ DroneLink::DroneLink(hal::Udp& udp, const MessageAuthenticator& mac,
       requests_(requests),
       replies_(replies),
       s_(settings),
-      sealer_(mac, settings.counter_start) {
+      sealer_(mac, settings.counter_start, kDroneSender, true) {
+  if (s_.session == 0) s_.session = 1;  // 0 means "not yet known" on the ground
+  sealer_.set_session(s_.session);
   const float hz = settings.telemetry_hz > 0.0f ? settings.telemetry_hz : 50.0f;
   telemetry_period_us_ = static_cast<std::uint64_t>(1.0e6f / hz);
 }
@@ -30,18 +59,54 @@ void DroneLink::reject(LinkError e) {
   ++stats_.by_reason[static_cast<std::size_t>(e)];
 }
 
-bool DroneLink::send(MessageType type, const std::uint8_t* payload, std::size_t size,
-                     std::uint64_t now_us) {
-  const hal::Endpoint to = s_.ground.valid() ? s_.ground : peer_;
-  if (!to.valid()) return false;
+bool DroneLink::is_live(int slot) const {
+  return senders_.used(slot) && peers_[slot].endpoint.valid() &&
+         now_us_ - peers_[slot].last_heard_us <= kPeerTimeoutUs;
+}
+
+int DroneLink::live_peers() const {
+  int n = 0;
+  for (int i = 0; i < SenderTable::kCapacity; ++i) n += is_live(i) ? 1 : 0;
+  return n;
+}
+
+bool DroneLink::has_recipients() const { return s_.ground.valid() || live_peers() > 0; }
+
+hal::Endpoint DroneLink::video_destination() const {
+  int best = -1;
+  for (int i = 0; i < SenderTable::kCapacity; ++i) {
+    if (is_live(i) && peers_[i].wants_video &&
+        (best < 0 || peers_[i].last_heard_us > peers_[best].last_heard_us)) {
+      best = i;
+    }
+  }
+  return best < 0 ? hal::Endpoint{} : peers_[best].endpoint;
+}
+
+void DroneLink::send_to(const hal::Endpoint& to, MessageType type, const std::uint8_t* payload,
+                        std::size_t size, std::uint64_t now_us) {
   const std::size_t total =
       sealer_.seal(type, payload, size, static_cast<std::uint32_t>(now_us), tx_, sizeof tx_);
-  if (total == 0) return false;
-  if (!udp_.send(to, tx_, total)) {
-    ++stats_.send_failures;
-    return false;
+  if (total == 0) return;
+  if (!udp_.send(to, tx_, total)) ++stats_.send_failures;
+}
+
+void DroneLink::broadcast(MessageType type, const std::uint8_t* payload, std::size_t size,
+                          std::uint64_t now_us) {
+  const std::size_t total =
+      sealer_.seal(type, payload, size, static_cast<std::uint32_t>(now_us), tx_, sizeof tx_);
+  if (total == 0) return;
+  auto one = [&](const hal::Endpoint& to) {
+    if (!udp_.send(to, tx_, total)) {
+      ++stats_.send_failures;
+    } else if (type == MessageType::kTelemetry) {
+      ++stats_.telemetry_sent;
+    }
+  };
+  if (s_.ground.valid()) return one(s_.ground);
+  for (int i = 0; i < SenderTable::kCapacity; ++i) {
+    if (is_live(i)) one(peers_[i].endpoint);
   }
-  return true;
 }
 
 void DroneLink::queue_request(ParamRequest::Kind kind, std::uint16_t index, const char* name,
@@ -54,35 +119,125 @@ void DroneLink::queue_request(ParamRequest::Kind kind, std::uint16_t index, cons
   if (!requests_.push(r)) ++stats_.param_requests_dropped;
 }
 
+void DroneLink::send_heartbeat(const hal::Endpoint* to, std::uint64_t now_us) {
+  HeartbeatMessage hb;
+  hb.role = 0;
+  hb.state = static_cast<std::uint8_t>(latest_.state);
+  hb.uptime_ms = static_cast<std::uint32_t>(now_us / 1000);
+  std::uint8_t buf[8];
+  const std::size_t n = encode(hb, buf, sizeof buf);
+  if (n == 0) return;
+  if (to != nullptr) {
+    send_to(*to, MessageType::kHeartbeat, buf, n, now_us);
+  } else {
+    broadcast(MessageType::kHeartbeat, buf, n, now_us);
+  }
+}
+
+// An authentic datagram for another session: a ground program that has not heard this boot yet
+// (or a replay). Tell whoever sent it which session is current.
+void DroneLink::answer_session(const hal::Endpoint& to, std::uint64_t now_us) {
+  if (answers_in_period_ == 0 || now_us - answer_period_start_us_ >= kSessionAnswerPeriodUs) {
+    answer_period_start_us_ = now_us;
+    answers_in_period_ = 0;
+  }
+  if (answers_in_period_ >= kSessionAnswerBurst) return;
+  ++answers_in_period_;
+  ++stats_.session_answers;
+  send_heartbeat(&to, now_us);
+}
+
+// Records a fully valid datagram's counter and its sender's address; returns the sender's slot,
+// -1 for an unsigned datagram (signing off): only a proven key holder is sent anything.
+int DroneLink::admit_sender(const Header& h, const hal::Endpoint& from, std::uint64_t now_us) {
+  if (!h.is_signed()) return -1;
+  const SenderTable::Accepted a = senders_.accept(h.sender, h.counter);
+  stats_.sender_evictions = senders_.evictions();
+  GroundPeer& p = peers_[a.slot];
+  if (a.is_new) p = GroundPeer{};
+  p.endpoint = from;  // the newest address a proven sender used (it may roam)
+  p.last_heard_us = now_us;
+  return a.slot;
+}
+
+void DroneLink::take_command(const Header& h, const CommandMessage& c, int slot, std::uint64_t now_us) {
+  const bool pilot_live = has_pilot_ && now_us - last_command_us_ <= s_.pilot_timeout_us;
+  if (c.kill) kill_until_us_ = now_us + kKillHoldUs;
+  if (pilot_live && h.sender != pilot_ && !c.kill) {
+    ++stats_.commands_not_pilot;
+    if (slot < 0) return;
+    GroundPeer& p = peers_[slot];
+    if (!p.told_refusal || now_us - p.last_refusal_text_us >= kRefusalTextPeriodUs) {
+      p.told_refusal = true;
+      p.last_refusal_text_us = now_us;
+      char who[16];
+      name_sender(who, pilot_);
+      char text[kMaxStatusText + 1];
+      compose(text, {"not the pilot: ", who, " is flying; you take over once its commands stop for fs.timeout"});
+      send_text(&p.endpoint, 4, text, now_us);
+    }
+    return;
+  }
+  PilotCommand p;
+  if (!pilot_live || h.sender == pilot_) {  // the pilot's own sticks
+    if (!has_pilot_ || h.sender != pilot_) {
+      has_pilot_ = true;
+      pilot_ = h.sender;
+      ++stats_.pilot_changes;
+      char who[16];
+      name_sender(who, pilot_);
+      char text[kMaxStatusText + 1];
+      compose(text, {"pilot: ", who, " has control"});
+      send_text(nullptr, 6, text, now_us);
+    }
+    p.throttle = c.throttle;
+    p.roll = c.roll;
+    p.pitch = c.pitch;
+    p.yaw = c.yaw;
+    p.mode = c.mode;
+    p.arm = c.arm;
+    p.sequence = h.sequence;
+    last_command_us_ = now_us;
+  } else {  // a kill from a bystander: sticks centred, throttle cut, the pilot's freshness kept
+    p.mode = c.mode;
+    p.sequence = h.sequence;
+  }
+  p.kill = now_us < kill_until_us_;
+  p.received_us = h.sender == pilot_ ? now_us : last_command_us_;
+  commands_.write(p);
+}
+
 void DroneLink::handle(const std::uint8_t* data, std::size_t size, const hal::Endpoint& from,
                        std::uint64_t now_us) {
   Header h;
-  LinkError e = admit(data, size, mac_, window_, s_.require_signing, h);
+  AdmissionPolicy policy;
+  policy.from_drone = false;
+  policy.require_signing = s_.require_signing;
+  policy.session = s_.session;
+  LinkError e = admit(data, size, mac_, senders_, policy, h);
+  if (e == LinkError::kWrongSession) {
+    answer_session(from, now_us);
+    if (h.session == 0 && h.type == MessageType::kHeartbeat) {  // a hello, not an error
+      ++stats_.hellos;
+      return;
+    }
+  }
   if (e != LinkError::kOk) return reject(e);
   const std::uint8_t* payload = data + kHeaderSize;
+  // Decode first: only a datagram valid in every respect moves its sender's window.
   switch (h.type) {
     case MessageType::kCommand: {
       CommandMessage c;
       e = decode(payload, h.payload_length, c);
       if (e != LinkError::kOk) return reject(e);
-      PilotCommand p;
-      p.throttle = c.throttle;
-      p.roll = c.roll;
-      p.pitch = c.pitch;
-      p.yaw = c.yaw;
-      p.mode = c.mode;
-      p.arm = c.arm;
-      p.kill = c.kill;
-      p.received_us = now_us;
-      p.sequence = h.sequence;
-      commands_.write(p);
-      last_command_us_ = now_us;
+      take_command(h, c, admit_sender(h, from, now_us), now_us);
       break;
     }
     case MessageType::kParamGet: {
       ParamGetMessage g;
       e = decode(payload, h.payload_length, g);
       if (e != LinkError::kOk) return reject(e);
+      admit_sender(h, from, now_us);
       queue_request(ParamRequest::Kind::kGet, g.index, g.name, 0.0f);
       break;
     }
@@ -90,60 +245,73 @@ void DroneLink::handle(const std::uint8_t* data, std::size_t size, const hal::En
       ParamSetMessage m;
       e = decode(payload, h.payload_length, m);
       if (e != LinkError::kOk) return reject(e);
+      admit_sender(h, from, now_us);
       queue_request(ParamRequest::Kind::kSet, 0xFFFF, m.name, m.value);
       break;
     }
     case MessageType::kParamList:
       if (h.payload_length != 0) return reject(LinkError::kBadLength);
+      admit_sender(h, from, now_us);
       listing_next_ = 0;
       break;
     case MessageType::kHeartbeat: {
       HeartbeatMessage m;
       e = decode(payload, h.payload_length, m);
       if (e != LinkError::kOk) return reject(e);
+      if (m.role != 1) return reject(LinkError::kWrongDirection);  // the drone's own heartbeat
+      const int slot = admit_sender(h, from, now_us);
+      if (slot >= 0) peers_[slot].wants_video = (m.state & kHeartbeatWantsVideo) != 0;
       break;
     }
     default:
-      return reject(LinkError::kUnknownType);  // drone -> ground messages are not accepted here
+      return reject(LinkError::kUnknownType);  // admit() lets only ground -> drone types through
   }
   ++stats_.received;
-  if (h.is_signed()) {  // answers go to whoever proved the key
-    if (!(from == peer_)) reported_ = false;  // a new ground station hears the state afresh
-    peer_ = from;
-  }
 }
 
-void DroneLink::send_text(std::uint8_t severity, const char* a, const char* b, std::uint64_t now_us) {
+void DroneLink::send_text(const hal::Endpoint* to, std::uint8_t severity, const char* text,
+                          std::uint64_t now_us) {
   StatusTextMessage t;
   t.severity = severity;
-  std::size_t n = 0;
-  for (const char* part : {a, b}) {
-    for (; *part != '\0' && n < kMaxStatusText; ++part) t.text[n++] = *part;
-  }
-  t.text[n] = '\0';
+  compose(t.text, {text});
   std::uint8_t payload[kMaxStatusText + 2];
   const std::size_t size = encode(t, payload, sizeof payload);
-  if (size > 0) send(MessageType::kStatusText, payload, size, now_us);
+  if (size == 0) return;
+  if (to != nullptr) {
+    send_to(*to, MessageType::kStatusText, payload, size, now_us);
+  } else {
+    broadcast(MessageType::kStatusText, payload, size, now_us);
+  }
 }
 
-// Tells the ground station, in words, what changed: every state change, and each new reason an
-// arming attempt is refused (syslog severities: 4 warning, 6 info).
+// Tells the ground programs, in words, what changed: every state change, and each new reason an
+// arming attempt is refused (syslog severities: 4 warning, 6 info). A ground program that joins
+// later hears the current state once.
 void DroneLink::report_state_changes(std::uint64_t now_us) {
   const FlightTelemetry& f = latest_;
-  if (!reported_ || f.state != reported_state_) {
-    if (f.state == FlightState::kDisarmed && f.last_disarm != DisarmReason::kNone) {
-      send_text(6, "DISARMED: ", to_string(f.last_disarm), now_us);
-    } else if (f.state == FlightState::kFailsafe) {
-      send_text(4, "FAILSAFE: ", "command link lost, levelling and descending", now_us);
-    } else {
-      send_text(6, to_string(f.state), "", now_us);
-    }
-    reported_state_ = f.state;
+  char text[kMaxStatusText + 1];
+  std::uint8_t severity = 6;
+  if (f.state == FlightState::kDisarmed && f.last_disarm != DisarmReason::kNone) {
+    compose(text, {"DISARMED: ", to_string(f.last_disarm)});
+  } else if (f.state == FlightState::kFailsafe) {
+    severity = 4;
+    compose(text, {"FAILSAFE: command link lost, levelling and descending"});
+  } else {
+    compose(text, {to_string(f.state)});
   }
+  const bool changed = !reported_ || f.state != reported_state_;
+  if (changed) send_text(nullptr, severity, text, now_us);
+  for (int i = 0; i < SenderTable::kCapacity; ++i) {
+    if (!is_live(i) || peers_[i].told_state) continue;
+    if (!changed && !s_.ground.valid()) send_text(&peers_[i].endpoint, severity, text, now_us);
+    peers_[i].told_state = true;
+  }
+  reported_state_ = f.state;
   const bool refused = f.state == FlightState::kDisarmed && f.arm_refusal != ArmRefusal::kNone &&
                        f.arm_refusal != ArmRefusal::kNoLink;
   if (refused && (!reported_ || f.arm_refusal != reported_refusal_)) {
-    send_text(4, "arming refused: ", to_string(f.arm_refusal), now_us);
+    compose(text, {"arming refused: ", to_string(f.arm_refusal)});
+    send_text(nullptr, 4, text, now_us);
   }
   reported_refusal_ = refused ? f.arm_refusal : ArmRefusal::kNone;
   reported_ = true;
@@ -161,6 +329,7 @@ void DroneLink::continue_listing() {
 }
 
 void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
+  now_us_ = now_us;
   hal::Endpoint from;
   for (int i = 0; i < kMaxDatagramsPerPoll; ++i) {
     const std::size_t n = udp_.receive(rx_, kMaxPacket, from);
@@ -174,35 +343,31 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
   continue_listing();
   ParamValueMessage v;
   std::uint8_t payload[64];
-  while (replies_.pop(v)) {
+  while (replies_.pop(v)) {  // to everyone: every ground program's table stays current
     const std::size_t n = encode(v, payload, sizeof payload);
-    if (n > 0) send(MessageType::kParamValue, payload, n, now_us);
+    if (n > 0) broadcast(MessageType::kParamValue, payload, n, now_us);
   }
   if (now_us >= next_telemetry_us_) {
     next_telemetry_us_ = now_us - next_telemetry_us_ > telemetry_period_us_ ? now_us + telemetry_period_us_
                                                                               : next_telemetry_us_ + telemetry_period_us_;
     telemetry_.read(latest_);
-    if (peer_.valid() || s_.ground.valid()) report_state_changes(now_us);
+    if (has_recipients()) report_state_changes(now_us);
     TelemetryMessage t;
     t.flight = latest_;
     t.port = port;
     t.link.received = stats_.received;
     t.link.rejected = stats_.rejected;
-    const std::uint64_t age_ms = last_command_us_ == 0 ? 0xFFFF : (now_us - last_command_us_) / 1000;
+    const std::uint64_t age_ms = !has_pilot_ ? 0xFFFF : (now_us - last_command_us_) / 1000;
     t.link.command_age_ms = static_cast<std::uint16_t>(age_ms > 0xFFFF ? 0xFFFF : age_ms);
+    t.link.has_pilot = has_pilot_;
+    t.link.pilot = has_pilot_ ? pilot_ : 0;
     std::uint8_t buf[kTelemetryPayloadSize];
     const std::size_t n = encode(t, buf, sizeof buf);
-    if (n > 0 && send(MessageType::kTelemetry, buf, n, now_us)) ++stats_.telemetry_sent;
+    if (n > 0) broadcast(MessageType::kTelemetry, buf, n, now_us);
   }
-  if (now_us >= next_heartbeat_us_ && (peer_.valid() || s_.ground.valid())) {
+  if (now_us >= next_heartbeat_us_ && has_recipients()) {
     next_heartbeat_us_ = now_us + 1'000'000;
-    HeartbeatMessage hb;
-    hb.role = 0;
-    hb.state = static_cast<std::uint8_t>(latest_.state);
-    hb.uptime_ms = static_cast<std::uint32_t>(now_us / 1000);
-    std::uint8_t buf[8];
-    const std::size_t n = encode(hb, buf, sizeof buf);
-    if (n > 0) send(MessageType::kHeartbeat, buf, n, now_us);
+    send_heartbeat(nullptr, now_us);
   }
 }
 

@@ -95,8 +95,32 @@ const char* to_string(LinkError e) {
     case LinkError::kReplayed: return "replayed packet";
     case LinkError::kStale: return "stale packet (older than the replay window)";
     case LinkError::kBufferTooSmall: return "output buffer too small";
+    case LinkError::kWrongDirection: return "wrong direction (a reflected datagram)";
+    case LinkError::kWrongSession: return "for another boot of the drone (replayed after a reboot?)";
   }
   return "?";
+}
+
+bool sent_by_drone(MessageType t) {
+  switch (t) {
+    case MessageType::kTelemetry:
+    case MessageType::kParamValue:
+    case MessageType::kHeartbeat:
+    case MessageType::kStatusText:
+    case MessageType::kVideoChunk: return true;
+    default: return false;
+  }
+}
+
+bool sent_by_ground(MessageType t) {
+  switch (t) {
+    case MessageType::kCommand:
+    case MessageType::kParamGet:
+    case MessageType::kParamSet:
+    case MessageType::kParamList:
+    case MessageType::kHeartbeat: return true;
+    default: return false;
+  }
 }
 
 LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out) {
@@ -109,34 +133,41 @@ LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out) 
   if (type < 1 || type > static_cast<std::uint8_t>(MessageType::kVideoChunk)) return LinkError::kUnknownType;
   const std::uint8_t flags = r.u8();
   const std::uint8_t reserved = r.u8();
-  if ((flags & ~kFlagSigned) != 0 || reserved != 0) return LinkError::kBadFlags;
+  if ((flags & ~(kFlagSigned | kFlagFromDrone)) != 0 || reserved != 0) return LinkError::kBadFlags;
   Header h;
   h.type = static_cast<MessageType>(type);
   h.flags = flags;
   h.payload_length = r.u16();
   h.sequence = r.u32();
   h.timestamp_us = r.u32();
+  h.sender = r.u32();
+  h.session = r.u32();
   const std::size_t expected = kHeaderSize + h.payload_length + (h.is_signed() ? kAuthSize : 0);
   if (size < expected) return LinkError::kTooShort;
   if (size > expected) return LinkError::kTooLong;
+  if (h.is_signed()) {
+    ByteReader auth(data + size - kAuthSize, 8);
+    h.counter = auth.u64();
+  }
   out = h;
   return LinkError::kOk;
 }
 
-std::size_t frame(MessageType type, std::uint32_t sequence, std::uint32_t timestamp_us,
-                  const std::uint8_t* payload, std::size_t payload_size, bool signed_packet,
+std::size_t frame(const Header& h, const std::uint8_t* payload, std::size_t payload_size,
                   std::uint8_t* out, std::size_t capacity) {
-  const std::size_t total = kHeaderSize + payload_size + (signed_packet ? kAuthSize : 0);
+  const std::size_t total = kHeaderSize + payload_size + (h.is_signed() ? kAuthSize : 0);
   if (payload_size > 0xFFFF || total > capacity || total > kMaxPacket) return 0;
   ByteWriter w(out, capacity);
   w.u16(kMagic);
   w.u8(kVersion);
-  w.u8(static_cast<std::uint8_t>(type));
-  w.u8(signed_packet ? kFlagSigned : 0);
+  w.u8(static_cast<std::uint8_t>(h.type));
+  w.u8(h.flags);
   w.u8(0);
   w.u16(static_cast<std::uint16_t>(payload_size));
-  w.u32(sequence);
-  w.u32(timestamp_us);
+  w.u32(h.sequence);
+  w.u32(h.timestamp_us);
+  w.u32(h.sender);
+  w.u32(h.session);
   w.bytes(payload, payload_size);
   return w.ok() ? w.size() : 0;
 }
@@ -194,7 +225,7 @@ LinkError decode(const std::uint8_t* p, std::size_t size, HeartbeatMessage& m) {
   h.role = r.u8();
   h.state = r.u8();
   h.uptime_ms = r.u32();
-  if (h.role > 1 || (h.role == 0 && h.state > 2) || (h.role == 1 && h.state != 0)) {
+  if (h.role > 1 || (h.role == 0 && h.state > 2) || (h.role == 1 && (h.state & ~kHeartbeatWantsVideo) != 0)) {
     return LinkError::kOutOfRange;
   }
   m = h;
@@ -357,6 +388,8 @@ std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t cap
   w.u32(m.link.received);
   w.u32(m.link.rejected);
   w.u16(m.link.command_age_ms);
+  w.u8(m.link.has_pilot ? 1 : 0);
+  w.u32(m.link.has_pilot ? m.link.pilot : 0);
   return w.ok() ? w.size() : 0;
 }
 
@@ -411,6 +444,10 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   t.link.received = r.u32();
   t.link.rejected = r.u32();
   t.link.command_age_ms = r.u16();
+  const std::uint8_t has_pilot = r.u8();
+  t.link.pilot = r.u32();
+  if (has_pilot > 1 || (has_pilot == 0 && t.link.pilot != 0)) return LinkError::kOutOfRange;
+  t.link.has_pilot = has_pilot == 1;
   const LinkError e = finish(r);
   if (e == LinkError::kOk) m = t;
   return e;

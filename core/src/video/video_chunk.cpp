@@ -99,4 +99,15 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, VideoChunkMessag
   return LinkError::kOk;
 }
 
+std::size_t frame_chunk(std::uint32_t sequence, std::uint32_t timestamp_us, const std::uint8_t* payload,
+                        std::size_t size, std::uint8_t* out, std::size_t capacity) {
+  link::Header h;
+  h.type = link::MessageType::kVideoChunk;
+  h.flags = link::kFlagFromDrone;
+  h.sequence = sequence;
+  h.timestamp_us = timestamp_us;
+  h.sender = link::kDroneSender;
+  return link::frame(h, payload, size, out, capacity);
+}
+
 }  // namespace swiftlet::video

@@ -43,8 +43,8 @@ void VideoStreamer::poll(std::uint32_t now_us) {
     }
     ++sent;
     if (!settings_.destination.valid()) continue;
-    const std::size_t size = link::frame(link::MessageType::kVideoChunk, ++sequence_, now_us,
-                                         payload_, n, false, packet_, sizeof packet_);
+    const std::size_t size = frame_chunk(++sequence_, now_us, payload_, n, packet_,
+                                           sizeof packet_);
     if (size != 0 && udp_.send(settings_.destination, packet_, size)) {
       ++stats_.chunks_sent;
     } else {

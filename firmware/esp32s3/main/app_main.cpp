@@ -89,6 +89,9 @@ void boot() {
   }
   link::DroneLinkSettings ls;
   ls.counter_start = static_cast<std::uint64_t>(nvs.next_boot_count()) << 40;  // drone_link.h
+  do {
+    ls.session = esp_random();  // this boot's session: commands recorded before it are refused
+  } while (ls.session == 0);
   Mpu6050Settings mpu;
   mpu.remap = board.imu_mount;
   Icm42688Settings icm;
@@ -102,6 +105,7 @@ void boot() {
   ParameterTable& p = d.controller.parameters();
   p.set(ParamId::kCtlRateHz, board.control_rate_hz);
   const int restored = d.nvs.load_parameters(p);
+  d.link.set_pilot_timeout_us(static_cast<std::uint64_t>(p.get(ParamId::kFsTimeout) * 1e6f));
   ESP_LOGI(kTag, "%d parameters restored from NVS", restored);
 
   d.led.open(board.led, board.led_active_low);

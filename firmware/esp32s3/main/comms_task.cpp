@@ -71,7 +71,8 @@ void comms_task(void* arg) {
     port.height_m = NAN;  // no height sensor on these builds
     d.link.poll(now, port);
     if (d.camera_ok) {
-      if (d.link.peer().valid()) d.streamer.set_destination({d.link.peer().ipv4, video::kDefaultVideoPort});
+      const hal::Endpoint viewer = d.link.video_destination();
+      if (viewer.valid()) d.streamer.set_destination({viewer.ipv4, video::kDefaultVideoPort});
       d.streamer.poll(static_cast<std::uint32_t>(now));
     }
     const FlightTelemetry& t = d.link.latest_telemetry();

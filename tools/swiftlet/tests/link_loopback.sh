@@ -1,7 +1,9 @@
 #!/bin/sh
 # End-to-end over loopback: `swiftlet sim` as the drone, `swiftlet link` as the ground client.
 # Checks status, a parameter write read back, a refused write, a wrong key, and a scripted
-# flight that arms, then the drone's own failsafe once the script (and the commands) stop.
+# flight that arms, then the drone's own failsafe once the script (and the commands) stop; then
+# several ground programs at once: a script flying, status and record beside it, and a second
+# script that is told it is not the pilot.
 # usage: link_loopback.sh SWIFTLET
 set -u
 bin=$1
@@ -11,7 +13,7 @@ addr="127.0.0.1:$port"
 trap 'kill $sim 2>/dev/null; rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$bin" sim --address "$addr" --key "$dir/key" --duration 14 --json > "$dir/sim.json" 2> "$dir/sim.err" &
+"$bin" sim --address "$addr" --key "$dir/key" --duration 20 --json > "$dir/sim.json" 2> "$dir/sim.err" &
 sim=$!
 for i in 1 2 3 4 5 6 7 8 9 10; do [ -f "$dir/key" ] && break; sleep 0.2; done
 sleep 0.5
@@ -32,6 +34,18 @@ sleep 1.2  # commands stopped: the drone must be in failsafe now
 "$bin" link status $A | grep -q "FAILSAFE" || fail "no failsafe after the link went quiet"
 "$bin" link record --out "$dir/rec2.csv" --seconds 1 $A 2> /dev/null || fail "record"
 [ "$(wc -l < "$dir/rec2.csv")" -gt 30 ] || fail "record wrote too few rows"
+printf 't,throttle,roll,pitch,yaw,arm,mode\n0,0,0,0,0,0,angle\n4,0,0,0,0,0,angle\n' > "$dir/hold.csv"
+printf 't,throttle,roll,pitch,yaw,arm,mode\n0,0,0,0,0,1,angle\n1.5,0,0,0,0,1,angle\n' > "$dir/hijack.csv"
+"$bin" link fly --script "$dir/hold.csv" --record "$dir/rec3.csv" $A > /dev/null 2> "$dir/pilot.err" &
+pilot=$!
+sleep 0.8
+"$bin" link status $A > "$dir/beside" || fail "status beside a flying script"
+"$bin" link record --out "$dir/rec4.csv" --seconds 1 $A 2> /dev/null || fail "record beside a flying script"
+[ "$(wc -l < "$dir/rec4.csv")" -gt 30 ] || fail "record beside a flying script wrote too few rows"
+"$bin" link fly --script "$dir/hijack.csv" $A > /dev/null 2> "$dir/hijack.err" || fail "second script"
+grep -q "not the pilot" "$dir/hijack.err" || fail "the second script was not told it is not the pilot"
+wait $pilot || fail "the flying script failed beside the others"
+grep -q "not the pilot" "$dir/pilot.err" && fail "the pilot was told it is not the pilot"
 wait $sim
 grep -q '"rejected":' "$dir/sim.json" || fail "sim summary"
 echo "link loopback: ok ($(cat "$dir/sim.json"))"

@@ -1,6 +1,10 @@
-// The Swiftlet wire protocol, version 1 (spec: docs/protocol.md). Little-endian datagrams:
+// The Swiftlet wire protocol, version 3 (spec: docs/protocol.md). Little-endian datagrams:
 //
-//   header (16 B) | payload (payload_length B) | [auth: counter u64, tag 8 B] if flags.signed
+//   header (24 B) | payload (payload_length B) | [auth: counter u64, tag 8 B] if flags.signed
+//
+// The header names the sender (a random id per ground program; 0 for the drone), the direction
+// and the drone's boot session, all inside the signed part, so a reflected or replayed datagram
+// fails a check instead of moving anyone's anti-replay window.
 //
 // Every decoder checks every length and range and returns a typed LinkError; none reads outside
 // the datagram. Encoders write into caller buffers and fail (returning 0) rather than overflow.
@@ -18,8 +22,8 @@
 namespace swiftlet::link {
 
 inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
-inline constexpr std::uint8_t kVersion = 2;  // 2: telemetry carries height
-inline constexpr std::size_t kHeaderSize = 16;
+inline constexpr std::uint8_t kVersion = 3;  // 3: sender, session, direction; 2: height
+inline constexpr std::size_t kHeaderSize = 24;
 inline constexpr std::size_t kAuthSize = 16;    // 64-bit counter + 8-byte truncated HMAC
 inline constexpr std::size_t kTagSize = 8;
 inline constexpr std::size_t kMaxPacket = 1200;  // a 1000-byte video chunk plus framing fits
@@ -40,6 +44,13 @@ enum class MessageType : std::uint8_t {
 };
 
 inline constexpr std::uint8_t kFlagSigned = 0x01;
+inline constexpr std::uint8_t kFlagFromDrone = 0x02;  // direction: set on every drone datagram
+
+inline constexpr std::uint32_t kDroneSender = 0;  // the drone's sender id; ground ids are random
+
+// Which way each message type may travel (docs/protocol.md, Messages).
+bool sent_by_drone(MessageType t);
+bool sent_by_ground(MessageType t);
 
 enum class LinkError : std::uint8_t {
   kOk = 0,
@@ -54,10 +65,12 @@ enum class LinkError : std::uint8_t {
   kUnsigned,      // signing required, packet not signed
   kBadSignature,
   kReplayed,      // counter already seen
-  kStale,         // counter older than the replay window
+  kStale,         // counter older than the replay window, or a new sender's older than a minute
   kBufferTooSmall,
+  kWrongDirection,  // a drone datagram sent to the drone (or the reverse): a reflection
+  kWrongSession,    // authentic, but for another boot of the drone (a replay after a reboot)
 };
-inline constexpr int kLinkErrorCount = static_cast<int>(LinkError::kBufferTooSmall) + 1;
+inline constexpr int kLinkErrorCount = static_cast<int>(LinkError::kWrongSession) + 1;
 
 const char* to_string(LinkError e);
 
@@ -67,10 +80,17 @@ struct Header {
   std::uint16_t payload_length = 0;
   std::uint32_t sequence = 0;      // per sender, wraps
   std::uint32_t timestamp_us = 0;  // sender's monotonic clock, wraps every 71.6 min
+  std::uint32_t sender = 0;        // kDroneSender, or the ground program's random id
+  // The drone's boot session: its own on drone datagrams; on ground datagrams the session they
+  // are meant for (0 until the ground has heard the drone). The drone draws it at boot.
+  std::uint32_t session = 0;
+  std::uint64_t counter = 0;  // signed datagrams: the anti-replay counter (auth block); else 0
   bool is_signed() const { return (flags & kFlagSigned) != 0; }
+  bool from_drone() const { return (flags & kFlagFromDrone) != 0; }
 };
 
-// Checks magic, version, type, flags and that the datagram is exactly header + payload (+ auth).
+// Checks magic, version, type, flags and that the datagram is exactly header + payload (+ auth);
+// reads the counter of a signed datagram.
 LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out);
 
 // --- messages ------------------------------------------------------------------------------
@@ -84,9 +104,11 @@ struct CommandMessage {
   bool kill = false;                     //            bit 1
 };
 
+inline constexpr std::uint8_t kHeartbeatWantsVideo = 0x01;  // ground: send the video here
+
 struct HeartbeatMessage {
   std::uint8_t role = 0;  // 0 drone, 1 ground station
-  std::uint8_t state = 0; // drone: FlightState; ground: 0
+  std::uint8_t state = 0; // drone: FlightState; ground: flags (kHeartbeatWantsVideo)
   std::uint32_t uptime_ms = 0;
 };
 
@@ -120,7 +142,9 @@ struct ParamValueMessage {
 struct LinkStats {
   std::uint32_t received = 0;
   std::uint32_t rejected = 0;
-  std::uint16_t command_age_ms = 0xFFFF;  // 0xFFFF: no command yet
+  std::uint16_t command_age_ms = 0xFFFF;  // the pilot's newest command; 0xFFFF: no command yet
+  bool has_pilot = false;                 // some ground program has sent a command
+  std::uint32_t pilot = 0;                // the sender id of the ground program flying it
 };
 
 // What the drone's port measures beside the flight core (battery ADC; a height sensor if fitted).
@@ -131,7 +155,7 @@ struct PortReadings {
   float height_m = std::numeric_limits<float>::quiet_NaN();
 };
 
-// Drone -> ground: one complete snapshot (186 bytes on the wire with header and auth).
+// Drone -> ground: one complete snapshot (199 bytes on the wire with header and auth).
 struct TelemetryMessage {
   FlightTelemetry flight;
   PortReadings port;
@@ -161,12 +185,12 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, ParamValueMessag
 LinkError decode(const std::uint8_t* payload, std::size_t size, TelemetryMessage& m);
 
 inline constexpr std::size_t kCommandPayloadSize = 10;
-inline constexpr std::size_t kTelemetryPayloadSize = 154;
+inline constexpr std::size_t kTelemetryPayloadSize = 159;
 
-// Frames a payload: header (+ space for auth when `signed_packet`). Returns the datagram size so
-// far (header + payload), 0 when it does not fit.
-std::size_t frame(MessageType type, std::uint32_t sequence, std::uint32_t timestamp_us,
-                  const std::uint8_t* payload, std::size_t payload_size, bool signed_packet,
+// Frames a payload under `h` (type, flags, sequence, timestamp, sender, session; the length is
+// payload_size), leaving room for the auth block when h is signed (sign() fills it). Returns
+// the datagram size so far (header + payload), 0 when it does not fit.
+std::size_t frame(const Header& h, const std::uint8_t* payload, std::size_t payload_size,
                   std::uint8_t* out, std::size_t capacity);
 
 }  // namespace swiftlet::link

@@ -63,4 +63,9 @@ std::size_t encode(const VideoChunkMessage& m, std::uint8_t* out, std::size_t ca
 // offset; the message points into `payload`.
 link::LinkError decode(const std::uint8_t* payload, std::size_t size, VideoChunkMessage& m);
 
+// One chunk payload framed as the drone sends it to the video port: unsigned, marked as from the
+// drone (docs/protocol.md, VideoChunk). Returns the datagram size, 0 when it does not fit.
+std::size_t frame_chunk(std::uint32_t sequence, std::uint32_t timestamp_us, const std::uint8_t* payload,
+                        std::size_t size, std::uint8_t* out, std::size_t capacity);
+
 }  // namespace swiftlet::video

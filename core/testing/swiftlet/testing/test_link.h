@@ -22,10 +22,41 @@ struct ToyMac final : link::MessageAuthenticator {
   }
 };
 
+// A ground program's datagram header (type, sender id, the drone session it is for).
+inline link::Header ground_header(link::MessageType type, std::uint32_t sender, std::uint32_t session,
+                                  bool signed_packet = true) {
+  link::Header h;
+  h.type = type;
+  h.flags = signed_packet ? link::kFlagSigned : 0;
+  h.sender = sender;
+  h.session = session;
+  return h;
+}
+
+// One datagram framed under `h`, signed with `counter` when h says signed.
+inline std::vector<std::uint8_t> datagram(const link::Header& h, const std::uint8_t* payload, std::size_t n,
+                                          std::uint64_t counter, const link::MessageAuthenticator& mac) {
+  std::vector<std::uint8_t> p(link::kMaxPacket);
+  const std::size_t size = link::frame(h, payload, n, p.data(), p.size());
+  p.resize(size == 0 ? 0 : (h.is_signed() ? link::sign(p.data(), size, counter, mac) : size));
+  return p;
+}
+
 struct Datagram {
   hal::Endpoint peer;
   std::vector<std::uint8_t> bytes;
 };
+
+// The decoded payload of a datagram a test captured (default-constructed if it does not parse).
+template <typename M>
+M sent_payload(const Datagram& d) {
+  link::Header h;
+  M m{};
+  if (link::parse_header(d.bytes.data(), d.bytes.size(), h) == link::LinkError::kOk) {
+    link::decode(d.bytes.data() + link::kHeaderSize, h.payload_length, m);
+  }
+  return m;
+}
 
 // Inbound datagrams are queued by the test; outbound ones are recorded.
 struct FakeUdp final : hal::Udp {

@@ -1,6 +1,9 @@
-// GroundLink: the ground station's side of the link (the `swiftlet link` client; the browser
-// ground station will build on it). Sends signed commands, heartbeats and parameter requests to
-// one drone; takes in telemetry and parameter values, verifying each and counting rejections.
+// GroundLink: a ground program's side of the link (`swiftlet gcs`, the `swiftlet link` client).
+// Sends signed commands, heartbeats and parameter requests to one drone under its own random
+// sender id; takes in telemetry, parameter values and texts, verifying each and counting
+// rejections. It learns the drone's boot session from the drone's authentic datagrams (the
+// first heartbeat answers a "hello" in about one round trip) and says hello again, at once,
+// whenever the session changes (the drone rebooted). Commands wait until a session is known.
 #pragma once
 
 #include <array>
@@ -10,6 +13,7 @@
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/protocol.h"
+#include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::ground {
 
@@ -19,18 +23,33 @@ struct GroundLinkStats {
   std::array<std::uint32_t, link::kLinkErrorCount> by_reason{};
   std::uint32_t telemetry = 0;
   std::uint32_t dropped = 0;  // accepted but discarded: the caller had not taken the backlog
+  std::uint32_t not_connected = 0;  // commands and requests not sent: no drone session known yet
+  std::uint32_t sessions = 0;       // drone sessions learnt (1 + reboots seen)
 };
 
 class GroundLink {
  public:
   // counter_start: as DroneLinkSettings::counter_start (the host uses unix microseconds x 1024,
   // so each new client continues above every earlier one with the same key).
+  // sender_id: 0 draws a random non-zero id (std::random_device).
   GroundLink(hal::Udp& udp, const link::MessageAuthenticator& mac, const hal::Endpoint& drone,
-             std::uint64_t counter_start);
+             std::uint64_t counter_start, std::uint32_t sender_id = 0);
 
+  // False (nothing sent, counted in not_connected) until the drone's session is known.
   bool send_command(const link::CommandMessage& c, std::uint64_t now_us);
   bool send_heartbeat(std::uint64_t now_us);
-  // False (and nothing sent) for a name longer than link::kMaxNameLength.
+  // Heartbeats ask the drone for its video (the ground station's receiver; not a CLI).
+  void set_wants_video(bool wants) { wants_video_ = wants; }
+  std::uint32_t sender_id() const { return sender_id_; }
+  bool has_session() const { return sealer_.session() != 0; }
+  std::uint32_t session() const { return sealer_.session(); }
+  // The header sequence of the newest datagram sent (the drone reports the pilot's as
+  // command_sequence, which is how `swiftlet bench link` times a command).
+  std::uint32_t last_sequence() const { return sealer_.last_sequence(); }
+  // The drone's newest telemetry names this program as the pilot.
+  bool is_pilot() const { return has_telemetry() && telemetry_.link.has_pilot && telemetry_.link.pilot == sender_id_; }
+  // False (and nothing sent) for a name longer than link::kMaxNameLength, or before the drone's
+  // session is known (has_session()).
   bool get_param(const char* name, std::uint64_t now_us);
   bool set_param(const char* name, float value, std::uint64_t now_us);
   bool list_params(std::uint64_t now_us);
@@ -51,13 +70,17 @@ class GroundLink {
 
  private:
   bool send(link::MessageType type, const std::uint8_t* payload, std::size_t size, std::uint64_t now_us);
+  bool connected();  // has a session; counts not_connected otherwise
   void reject(link::LinkError e);
 
   hal::Udp& udp_;
   const link::MessageAuthenticator& mac_;
   hal::Endpoint drone_;
-  link::ReplayWindow window_;
+  std::uint32_t sender_id_;
+  link::SenderTable senders_;  // the drone is its one sender
   link::PacketSealer sealer_;
+  bool wants_video_ = false;
+  std::uint64_t last_send_us_ = 0;
   GroundLinkStats stats_;
   link::TelemetryMessage telemetry_;
   std::vector<link::ParamValueMessage> params_;
