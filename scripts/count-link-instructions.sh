@@ -12,6 +12,6 @@ trap 'rm -rf "$out"' EXIT
 # shellcheck source=callgrind-count.sh
 . "$(dirname "$0")/callgrind-count.sh"
 echo "instructions per datagram admitted or refused (callgrind, x86-64 host, $n each):"
-for mode in accept bad-tag replayed garbage; do
-  printf '  %-10s %8s\n' "$mode" "$(callgrind_per_call "$probe" 'swiftlet::bench::measure_*' "$mode" "$n" "$out")"
+for mode in accept bad-tag replayed garbage reflected old-session; do
+  printf "  %-12s %8s\n" "$mode" "$(callgrind_per_call "$probe" 'swiftlet::bench::measure_*' "$mode" "$n" "$out")"
 done
