@@ -65,7 +65,8 @@ if(SWIFTLET_BUILD_TESTS)
   add_test(NAME web.page_e2e
            COMMAND sh ${CMAKE_SOURCE_DIR}/web/tests/page_e2e.sh $<TARGET_FILE:swiftlet>
                    ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web-artifacts)
-  set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 240 RUN_SERIAL ON)
+  set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 300 RUN_SERIAL ON)
+  add_test(NAME web.units COMMAND node ${CMAKE_SOURCE_DIR}/web/tests/units.test.mjs)
   add_test(NAME gcs.token_beyond_localhost
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/gcs_token.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(gcs.token_beyond_localhost PROPERTIES TIMEOUT 60)

@@ -63,5 +63,12 @@ export function drawHorizon(canvas, rollDeg, pitchDeg, yawDeg) {
     if (label % 30 === 0) g.fillText(names[label] || String(label), x, 11);
   }
   g.fillStyle = '#ffd400';
-  g.fillText(heading.toFixed(0) + '°', w / 2, h - 6);
+  g.fillText(headingLabel(yawDeg), w / 2, h - 6);
+}
+
+// A compass heading as pilots read it: three digits, 000 to 359 (yaw 359.7° rounds to 000, not
+// to 360; -0.2° is 000, not -00).
+export function headingLabel(yawDeg) {
+  const whole = ((Math.round(yawDeg) % 360) + 360) % 360;
+  return String(whole).padStart(3, '0') + '°';
 }

@@ -18,6 +18,8 @@ const connection = new Connection((open) => {
 });
 const controls = new Controls();
 const plots = new Plots($('plots'));
+window.swiftlet = { plots };  // read by the browser tests (web/tests/flight.e2e.mjs)
+const STALE_MS = 500;  // no telemetry (or no new video frame) for this long: say so
 const recorder = new Recorder();
 new ParamPanel($('params'), connection);
 
@@ -26,6 +28,8 @@ let arm = false;
 let mode = 'angle';
 let latest = null;
 let armedSeen = false;
+let latestAt = 0;  // performance.now() of the newest telemetry message
+let framesShown = -1, framesAt = 0;  // the video's frame counter and when it last moved
 
 // Arm and disarm need a second click within 3 s (an inline confirmation: a modal dialog would
 // block this page's 50 Hz input and so trip the failsafe in flight).
@@ -80,6 +84,11 @@ setInterval(() => {
 
 connection.on('telemetry', (t) => {
   latest = t;
+  latestAt = performance.now();
+  if (t.video && t.video.frames_shown !== framesShown) {
+    framesShown = t.video.frames_shown;
+    framesAt = latestAt;
+  }
   plots.add(t);
   recorder.add(t);
   // The drone disarmed by itself (failsafe, landing, kill): put the page's switch down too, so
@@ -95,9 +104,25 @@ connection.on('status', (m) => {
 });
 connection.on('error', (m) => { $('page-error').textContent = 'refused: ' + m.why; });
 
+// Telemetry and video age, distinct from "connected" (which is only the page's socket to the
+// ground station): the drone may be gone while the ground station is fine.
+function showFreshness(now) {
+  const age = latest ? now - latestAt : Infinity;
+  const stale = age > STALE_MS;
+  $('telemetry-age').textContent = !latest ? 'no telemetry yet' :
+    stale ? `no telemetry for ${(age / 1000).toFixed(1)} s` : `telemetry ${age.toFixed(0)} ms old`;
+  $('telemetry-age').className = stale ? 'badge stale' : 'small ok';
+  document.body.classList.toggle('telemetry-stale', stale);
+  const videoAge = framesShown < 0 ? Infinity : now - framesAt;
+  $('video-age').textContent = framesShown < 0 ? 'no video yet' :
+    videoAge > STALE_MS ? `no video frame for ${(videoAge / 1000).toFixed(1)} s` : '';
+  $('video-age').className = videoAge > STALE_MS ? 'bad' : 'ok';
+}
+
 let lastFrames = 0, lastFramesAt = performance.now(), fps = 0;
 function render() {
   const t = latest;
+  showFreshness(performance.now());
   if (t) {
     $('state').textContent = t.state + (t.failsafe !== 'none' ? ' · ' + t.failsafe : '');
     $('state').className = 'badge ' + t.state;
@@ -120,9 +145,11 @@ function render() {
     $('link').textContent = `${fixed(t.gcs.link_rx_hz, 0, ' Hz')} telemetry, command age ` +
       (t.command_age_ms === 65535 ? '–' : t.command_age_ms + ' ms') + `, ${t.link_rejected} rejected`;
     const you = t.pilot.client !== 0 && t.pilot.client === connection.clientId;
-    $('pilot').textContent = t.pilot.client === 0 ? 'nobody is flying' :
-      you ? (t.pilot.live ? 'you are flying' : 'you hold the controls (deadman released)') :
-        'another page is flying';
+    $('pilot').textContent = t.drone_pilot === 'another ground program' ?
+      'another ground program (a script?) is flying the drone: this page is ignored until it stops' :
+      t.pilot.client === 0 ? 'nobody is flying' :
+        you ? (t.pilot.live ? 'you are flying' : 'you hold the controls (deadman released)') :
+          'another page is flying';
     if (t.video) {
       const now = performance.now();
       if (now - lastFramesAt >= 1000) {

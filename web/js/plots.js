@@ -76,9 +76,22 @@ export class Plots {
         const v = pick(t);
         d[i + 1].push(typeof v === 'number' ? v : null);
       });
-      if (d[0].length > MAX_POINTS) for (const column of d) column.splice(0, d[0].length - MAX_POINTS);
+    }
+    // One excess for every column, computed before any is trimmed (trimming x first used to
+    // leave the y columns growing forever and the plots frozen after 21 s).
+    const excess = this.data.attitude[0].length - MAX_POINTS;
+    if (excess > 0) {
+      for (const d of Object.values(this.data)) for (const column of d) column.splice(0, excess);
     }
     this.dirty = true;
+  }
+
+  // For the browser test: points kept, whether every column has as many, the newest x (s).
+  summary() {
+    const lengths = Object.values(this.data).flatMap((d) => d.map((c) => c.length));
+    const x = this.data.attitude ? this.data.attitude[0] : [];
+    return { points: x.length, max: MAX_POINTS, aligned: lengths.every((n) => n === x.length),
+             newest_s: x.length ? x[x.length - 1] : null };
   }
 
   redraw() {

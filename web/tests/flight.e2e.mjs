@@ -74,6 +74,7 @@ async function climb(page, metres) {
 
 const context = await launch();
 try {
+  const openedAt = Date.now();
   const page = await openPage(context);
 
   // 1. Parameters.
@@ -114,6 +115,16 @@ try {
     return t.state === 'DISARMED' && t.last_disarm === 'command';
   }, 3000);
   log('landed and disarmed');
+  // The plots after more than 30 s of telemetry: still moving (the newest point is recent) and
+  // bounded (the rolling window trims every column alike).
+  const sinceOpen = Date.now() - openedAt;
+  if (sinceOpen < 32000) await page.waitForTimeout(32000 - sinceOpen);
+  const plotted = await page.evaluate(() => window.swiftlet.plots.summary());
+  const pageSeconds = (Date.now() - openedAt) / 1000;
+  if (!plotted.aligned) fail('plot columns differ in length: ' + JSON.stringify(plotted));
+  if (plotted.points > plotted.max) fail(`plots keep ${plotted.points} points, more than ${plotted.max}`);
+  if (!(plotted.newest_s > pageSeconds - 3)) fail(`plots frozen: newest point at ${plotted.newest_s} s, page open ${pageSeconds.toFixed(1)} s`);
+  log(`plots after ${pageSeconds.toFixed(0)} s: ${plotted.points} points (max ${plotted.max}), newest at ${plotted.newest_s.toFixed(1)} s`);
   await page.click('#record');
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download')]);
   const csvPath = join(artifacts, 'flight.csv');

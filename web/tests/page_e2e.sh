@@ -1,6 +1,6 @@
 #!/bin/sh
-# Runs the browser tests (page.e2e.mjs, then flight.e2e.mjs) against one `swiftlet sim` +
-# `swiftlet gcs` on loopback.
+# Runs the browser tests (page.e2e.mjs, flight.e2e.mjs, then stale.e2e.mjs, which kills the
+# sim) against one `swiftlet sim` + `swiftlet gcs` on loopback.
 # usage: page_e2e.sh SWIFTLET WEB_DIR ARTIFACT_DIR
 set -u
 bin=$1; web=$2; artifacts=$3; tests=$web/tests
@@ -13,3 +13,4 @@ start_sim_and_gcs "$bin" "$dir" 150
 sleep 1
 node "$tests/page.e2e.mjs" "$url/" "$artifacts" || exit 1
 node "$tests/flight.e2e.mjs" "$url/" "$artifacts" || { tail -n 5 "$dir/gcs.err" "$dir/sim.err"; exit 1; }
+node "$tests/stale.e2e.mjs" "$url/" "$sim" || exit 1
