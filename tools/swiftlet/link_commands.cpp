@@ -166,7 +166,9 @@ struct Client {
   }
   void no_answer(const LinkOptions& o) {
     const auto& s = link->stats();
-    fail_with("no answer from " + o.address + " within " + std::to_string(o.timeout) + " s" +
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g s", o.timeout);
+    fail_with("no answer from " + o.address + " within " + seconds +
          (s.by_reason[static_cast<std::size_t>(link::LinkError::kBadSignature)] > 0
               ? " (its packets fail the signature check: wrong key?)"
               : " (is it running, and paired with this key?)"));
@@ -340,6 +342,10 @@ void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
   }
   if (!c.link->has_telemetry()) c.no_answer(o);
   print_status(c.link->telemetry(), o.json);
+  if (g_stop.load()) {  // Ctrl-C: the script did not run to its end
+    std::cerr << "swiftlet link fly: interrupted; commands stopped, the drone's failsafe takes over\n";
+    throw CLI::RuntimeError(130);
+  }
 }
 
 }  // namespace

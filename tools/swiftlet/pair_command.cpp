@@ -50,7 +50,10 @@ void run_pair(const PairOptions& o) {
   const ports::HmacAuthenticator mac(key);
   char password[17];
   link::wifi_password(mac, password);
-  if (o.print || o.port.empty()) {
+  if (!o.print && o.port.empty()) {
+    fail_with("pair needs --port (the drone's USB serial port, e.g. /dev/ttyACM0); --print shows the line instead");
+  }
+  if (o.print) {
     std::cout << line;
   } else {
     const int fd = ::open(o.port.c_str(), O_WRONLY | O_NOCTTY);

@@ -13,7 +13,7 @@ addr="127.0.0.1:$port"
 trap 'kill $sim 2>/dev/null; rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$bin" sim --address "$addr" --key "$dir/key" --duration 20 --json > "$dir/sim.json" 2> "$dir/sim.err" &
+"$bin" sim --address "$addr" --key "$dir/key" --duration 24 --json > "$dir/sim.json" 2> "$dir/sim.err" &
 sim=$!
 for i in 1 2 3 4 5 6 7 8 9 10; do [ -f "$dir/key" ] && break; sleep 0.2; done
 sleep 0.5
@@ -46,6 +46,12 @@ sleep 0.8
 grep -q "not the pilot" "$dir/hijack.err" || fail "the second script was not told it is not the pilot"
 wait $pilot || fail "the flying script failed beside the others"
 grep -q "not the pilot" "$dir/pilot.err" && fail "the pilot was told it is not the pilot"
+"$bin" link fly --script "$dir/hold.csv" $A > /dev/null 2> "$dir/int.err" &
+flying=$!
+sleep 1
+kill -INT $flying
+if wait $flying; then fail "an interrupted link fly exited 0"; fi
+grep -q "interrupted" "$dir/int.err" || fail "an interrupted link fly did not say so"
 wait $sim
 grep -q '"rejected":' "$dir/sim.json" || fail "sim summary"
 echo "link loopback: ok ($(cat "$dir/sim.json"))"
