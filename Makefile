@@ -7,6 +7,9 @@ PRESET ?= dev
 CMAKE_FLAGS := $(if $(SWIFTLET_WERROR),-DSWIFTLET_WERROR=ON,)
 
 SECONDS ?= 60
+PORT ?= 8080
+DRONE_PORT ?= 14650
+VIDEO_PORT ?= 14651
 
 .PHONY: all build test bench demo deps clean fuzz
 
@@ -35,8 +38,11 @@ bench: deps
 fuzz: build
 	@scripts/fuzz.sh $(SECONDS) build/fuzz-campaign --all build/fuzz-targets.txt
 
-demo: build
-	@scripts/demo.sh build/bin/swiftlet
+# The CLI only (not the cross builds); PORT, DRONE_PORT and VIDEO_PORT choose the ports.
+demo: deps
+	@cmake --preset $(PRESET) $(CMAKE_FLAGS) >/dev/null
+	@cmake --build --preset $(PRESET) --target swiftlet
+	@PORT=$(PORT) DRONE_PORT=$(DRONE_PORT) VIDEO_PORT=$(VIDEO_PORT) scripts/demo.sh build/bin/swiftlet
 
 clean:
 	rm -rf build build-release build-asan build-tsan

@@ -67,6 +67,9 @@ if(SWIFTLET_BUILD_TESTS)
                    ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web-artifacts)
   set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 300 RUN_SERIAL ON)
   add_test(NAME web.units COMMAND node ${CMAKE_SOURCE_DIR}/web/tests/units.test.mjs)
+  add_test(NAME demo.script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/demo_script.sh $<TARGET_FILE:swiftlet>
+                                         ${CMAKE_SOURCE_DIR}/scripts/demo.sh)
+  set_tests_properties(demo.script PROPERTIES TIMEOUT 90 RUN_SERIAL ON)
   add_test(NAME cli.messages COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_messages.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(cli.messages PROPERTIES TIMEOUT 60)
   add_test(NAME gcs.token_beyond_localhost
