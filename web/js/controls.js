@@ -2,12 +2,13 @@
 //
 // Keyboard (the deadman is Space, held): W/S raise/lower the throttle (it stays where it is left,
 // like a throttle stick), A/D yaw, arrow keys roll and pitch; X cuts the throttle to zero.
-// Gamepad (standard mapping; connected and reporting = deadman): right trigger throttle, left
-// stick X yaw, right stick roll/pitch.
+// Gamepad (standard mapping): the deadman is the left bumper, held (a connected pad alone is not
+// a hand on the sticks); right trigger throttle, left stick X yaw, right stick roll/pitch.
 // Leaving the window (blur) or hiding the tab releases every key and so the deadman.
 const THROTTLE_PER_S = 0.5;  // W/S: full range in 2 s
 const STICK = 0.4;           // keyboard roll/pitch/yaw deflection
 const DEAD_ZONE = 0.06;      // gamepad sticks
+const DEADMAN_BUTTON = 4;    // standard mapping: left bumper
 
 const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 const deadZone = (v) => (Math.abs(v) < DEAD_ZONE ? 0 : v);
@@ -36,7 +37,12 @@ export class Controls {
     return null;
   }
 
-  deadmanHeld() { return this.readGamepad() !== null || this.keys.has('Space'); }
+  static padDeadman(pad) { return !!(pad && pad.buttons[DEADMAN_BUTTON] && pad.buttons[DEADMAN_BUTTON].pressed); }
+
+  deadmanHeld() { return Controls.padDeadman(this.readGamepad()) || this.keys.has('Space'); }
+
+  // Throttle to zero (the keyboard's; a gamepad's trigger is where the pilot's finger is).
+  cutThrottle() { this.throttle = 0; }
 
   // The inputs now: { throttle, roll, pitch, yaw, deadman, source }.
   sample() {
@@ -51,7 +57,7 @@ export class Controls {
         yaw: clamp(deadZone(pad.axes[0]), -1, 1),
         roll: clamp(deadZone(pad.axes[2]), -1, 1),
         pitch: clamp(deadZone(pad.axes[3]), -1, 1),  // stick forward (-1): nose down
-        deadman: true,
+        deadman: Controls.padDeadman(pad),
         source: 'gamepad ' + pad.id.slice(0, 24),
       };
     }

@@ -3,6 +3,7 @@
 // the ground station passes it on only with the deadman held (docs/ground-station.md).
 import { Connection } from './connection.js';
 import { Controls } from './controls.js';
+import { armingStatus, refusalAdvice } from './arming.js';
 import { drawHorizon } from './horizon.js';
 import { ParamPanel } from './params.js';
 import { Plots } from './plots.js';
@@ -28,6 +29,8 @@ let arm = false;
 let mode = 'angle';
 let latest = null;
 let armedSeen = false;
+let armAskedAt = 0;  // when the page's arm switch went on: a refusal puts it back off
+const ARM_ANSWER_MS = 1000;
 let latestAt = 0;  // performance.now() of the newest telemetry message
 let framesShown = -1, framesAt = 0;  // the video's frame counter and when it last moved
 
@@ -63,6 +66,7 @@ confirmable($('arm'), 'Arm', 'Confirm arm', () => {
   $('page-error').textContent = '';
   arm = true;
   armedSeen = false;
+  armAskedAt = performance.now();
 });
 confirmable($('disarm'), 'Disarm', 'Confirm disarm', () => { arm = false; });
 $('kill').addEventListener('click', kill);
@@ -94,7 +98,20 @@ connection.on('telemetry', (t) => {
   // The drone disarmed by itself (failsafe, landing, kill): put the page's switch down too, so
   // that arming again is a deliberate act.
   if (t.state !== 'DISARMED') armedSeen = true;
-  if (arm && armedSeen && t.state === 'DISARMED') arm = false;
+  if (arm && armedSeen && t.state === 'DISARMED') {
+    // Disarmed by the drone (failsafe landing, kill, timeout): switch off and throttle to zero,
+    // so that flying again starts from the ground state, deliberately.
+    arm = false;
+    controls.cutThrottle();
+    $('page-error').textContent = `the drone disarmed (${t.last_disarm}): throttle set to zero, arm again to fly`;
+  }
+  if (t.state === 'FAILSAFE') controls.cutThrottle();  // a recovery starts from zero, not hover
+  if (arm && !armedSeen && performance.now() - armAskedAt > ARM_ANSWER_MS && t.state === 'DISARMED') {
+    // Refused: the switch does not stay latched on (the drone would then say "release arm first").
+    arm = false;
+    $('page-error').textContent = `arming refused: ${t.arm_refusal}` +
+      (refusalAdvice(t.arm_refusal) ? ` — ${refusalAdvice(t.arm_refusal)}` : '');
+  }
 });
 connection.on('status', (m) => {
   const li = document.createElement('li');
@@ -126,7 +143,8 @@ function render() {
   if (t) {
     $('state').textContent = t.state + (t.failsafe !== 'none' ? ' · ' + t.failsafe : '');
     $('state').className = 'badge ' + t.state;
-    $('refusal').textContent = t.state === 'DISARMED' ? 'arming: ' + t.arm_refusal : '';
+    $('refusal').textContent = armingStatus(t);
+    $('refusal').className = t.state === 'DISARMED' && t.arm_refusal === 'none' ? 'ok' : 'bad';
     $('last-disarm').textContent = t.last_disarm;
     $('arm-switch').textContent = arm ? 'on' : 'off';
     $('flight-mode').textContent = t.mode;

@@ -99,6 +99,22 @@ try {
   if (Math.abs(Number(await row.locator('input').inputValue()) - wanted) > 1e-6) fail('value did not read back');
   log(`parameter rate.roll.kp ${before} -> ${wanted}, read back; 1e5 refused`);
 
+  // Arming refused (throttle up): the page says why and what to do, and its switch goes back
+  // off instead of staying latched; throttle to zero and it says "ready to arm".
+  if (!/^not ready: no command link — hold the deadman/.test(await page.textContent('#refusal'))) {
+    fail('without the deadman the page should say to hold it: ' + (await page.textContent('#refusal')));
+  }
+  await page.keyboard.down('Space');
+  await setThrottle(page, 30);
+  await page.click('#arm');
+  await page.click('#arm');
+  await until('refusal with advice', async () =>
+    /^arming refused: throttle not low — lower the throttle to zero/.test(await page.textContent('#page-error')) &&
+    (await page.textContent('#arm-switch')) === 'off', 4000);
+  await page.keyboard.press('KeyX');
+  await until('"ready to arm"', async () => (await page.textContent('#refusal')) === 'ready to arm', 3000);
+  log('refused with throttle up (switch back off, advice shown); ready to arm at zero');
+
   // 2. Arm, climb, land, disarm; 3. record it.
   await page.click('#record');
   await arm(page);
@@ -134,7 +150,18 @@ try {
   const heights = lines.slice(1).map((l) => Number(l.split(',')[18]));
   if (lines.length < 100 || Math.max(...heights) < 1.0) fail(`CSV: ${lines.length} lines, max height ${Math.max(...heights)}`);
   log(`CSV: ${lines.length - 1} rows, max height ${Math.max(...heights).toFixed(2)} m`);
+  // Failsafe from the page itself: the deadman released in flight. The page cuts its throttle at
+  // once, and when the drone has landed and disarmed, its arm switch is off too.
+  await arm(page);
+  await climb(page, 1.0);
+  await setThrottle(page, 72);
   await page.keyboard.up('Space');
+  await until('FAILSAFE after the deadman was released', async () => (await telemetry(url)).state === 'FAILSAFE', 2000);
+  await until('the page throttle cut in failsafe', async () => (await pageThrottle(page)) === 0, 1000);
+  await until('landed and disarmed by the failsafe', async () => (await telemetry(url)).state === 'DISARMED', 40000);
+  await until('the arm switch off after the drone disarmed', async () =>
+    (await page.textContent('#arm-switch')) === 'off' && /disarmed/.test(await page.textContent('#page-error')), 2000);
+  log('deadman released in flight: failsafe, page throttle 0, landed, switch off');
 
   // 4. Failsafe when the page goes away mid-flight.
   await page.waitForTimeout(500);

@@ -1,6 +1,7 @@
 // Unit tests of the page's pure functions, in node (no browser): node web/tests/units.test.mjs
 import assert from 'node:assert/strict';
 import { headingLabel } from '../js/horizon.js';
+import { armingStatus } from '../js/arming.js';
 
 assert.equal(headingLabel(0), '000°');
 assert.equal(headingLabel(359.7), '000°');  // rounds to 360, shown as 000
@@ -8,4 +9,11 @@ assert.equal(headingLabel(-0.2), '000°');
 assert.equal(headingLabel(-90), '270°');
 assert.equal(headingLabel(5.4), '005°');
 assert.equal(headingLabel(725), '005°');
+assert.equal(armingStatus({ state: 'DISARMED', arm_refusal: 'none' }), 'ready to arm');
+assert.equal(armingStatus({ state: 'ARMED', arm_refusal: 'none' }), '');
+assert.match(armingStatus({ state: 'DISARMED', arm_refusal: 'throttle not low' }), /not ready: throttle not low — lower the throttle to zero/);
+for (const r of ['no command link', 'release arm first', 'throttle not low', 'IMU unhealthy',
+                 'attitude estimate not ready', 'tilted too far', 'control loop below rate']) {
+  assert.match(armingStatus({ state: 'DISARMED', arm_refusal: r }), / — /, 'no advice for ' + r);
+}
 console.log('web units: ok');
