@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swiftlet/ground/flight_log.h"
 #include "swiftlet/ground/json_text.h"
 #include "swiftlet/ground/page_messages.h"
 #include "swiftlet/ground/telemetry_json.h"
@@ -14,7 +15,9 @@ using nlohmann::json;
 GroundStation::GroundStation(GroundLink& link, HttpServer& server, Clock clock, GroundStationSettings s)
     : link_(link), server_(server), clock_(std::move(clock)), s_(s), gate_(s.gate) {
   WebSocketHandlers h;
-  h.on_open = [this](WebClientId id) { server_.send(id, json_text(json{{"t", "hello"}, {"client", id}})); };
+  h.on_open = [this](WebClientId id) {
+    server_.send(id, json_text(json{{"t", "hello"}, {"client", id}, {"log_header", flight_log_header()}}));
+  };
   h.on_message = [this](WebClientId id, std::string_view text) { on_message(id, text); };
   h.on_close = [this](WebClientId id) { gate_.on_disconnect(id); };
   server_.set_websocket_handlers(std::move(h));
@@ -82,11 +85,15 @@ void GroundStation::publish_telemetry(std::uint64_t now, const VideoSummary* vid
     rate_window_start_us_ = now;
     rate_window_packets_ = packets;
   }
-  if (packets == telemetry_seen_ || now - last_telemetry_us_ < s_.telemetry_period_us) return;
+  // Every new snapshot, up to about one per period: a sample arriving a few ms early (jitter)
+  // is not skipped -- skipping it cost a quarter of the samples (37 of 50 a second).
+  const std::uint64_t min_gap_us = s_.telemetry_period_us * 3 / 4;
+  if (packets == telemetry_seen_ || now - last_telemetry_us_ < min_gap_us) return;
   telemetry_seen_ = packets;
   last_telemetry_us_ = now;
   json j = telemetry_to_json(link_.telemetry());
   j["t"] = "telemetry";
+  j["log"] = flight_log_fields(link_.telemetry());  // the page's recorder writes it as it is
   j["time_ms"] = static_cast<double>(now) / 1000.0;
   j["pilot"] = {{"client", gate_.pilot()}, {"live", gate_.live(now)}};
   // Who the drone obeys: this station, another ground program (a CLI script), or nobody yet.

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "swiftlet/ground/flight_log.h"
 #include "swiftlet/ground/json_text.h"
 #include "swiftlet/ground/telemetry_json.h"
 #include "hmac_authenticator.h"
@@ -275,27 +276,25 @@ std::vector<ScriptRow> load_script(const std::string& path) {
   return rows;
 }
 
-// Telemetry to CSV, one row per new snapshot.
+// Telemetry to CSV in the flight-log format (docs/flight-log.md, the page's too), one row per
+// new snapshot, time from 0 at the start of the recording.
 struct TelemetryRecorder {
   std::ofstream file;
   std::uint32_t last_tick = 0;
+  bool any = false;
   explicit TelemetryRecorder(const std::string& path) {
     if (path.empty()) return;
     file.open(path);
     if (!file) fail_with(path + ": cannot write");
-    file << "t,state,refusal,roll_deg,pitch_deg,yaw_deg,p,q,r,throttle,m1,m2,m3,m4,loop_hz,jitter_p99_us,rejected\n";
+    file << ground::flight_log_header() << '\n';
   }
   void add(double t, const ground::GroundLink& link) {
-    if (!file || !link.has_telemetry() || link.telemetry().flight.tick == last_tick) return;
+    if (!file || !link.has_telemetry()) return;
     const link::TelemetryMessage& m = link.telemetry();
-    const FlightTelemetry& f = m.flight;
-    last_tick = f.tick;
-    const EulerZyx e = euler_from_quaternion(f.attitude);
-    file << t << ',' << to_string(f.state) << ',' << to_string(f.arm_refusal) << ',' << rad_to_deg(e.roll)
-         << ',' << rad_to_deg(e.pitch) << ',' << rad_to_deg(e.yaw) << ',' << f.rate_dps[0] << ','
-         << f.rate_dps[1] << ',' << f.rate_dps[2] << ',' << f.throttle << ',' << f.motors.command[0] << ','
-         << f.motors.command[1] << ',' << f.motors.command[2] << ',' << f.motors.command[3] << ','
-         << f.loop.rate_hz << ',' << f.loop.jitter_p99_us << ',' << m.link.rejected << '\n';
+    if (any && m.flight.tick == last_tick) return;
+    any = true;
+    last_tick = m.flight.tick;
+    file << ground::flight_log_row(t, m) << '\n';
   }
 };
 

@@ -113,6 +113,7 @@ connection.on('telemetry', (t) => {
       (refusalAdvice(t.arm_refusal) ? ` — ${refusalAdvice(t.arm_refusal)}` : '');
   }
 });
+connection.on('hello', (m) => { if (m.log_header) recorder.setHeader(m.log_header); });
 connection.on('status', (m) => {
   const li = document.createElement('li');
   li.textContent = `${new Date().toLocaleTimeString()}  ${m.text}`;

@@ -133,8 +133,10 @@ try {
   log('landed and disarmed');
   // The plots after more than 30 s of telemetry: still moving (the newest point is recent) and
   // bounded (the rolling window trims every column alike).
-  const sinceOpen = Date.now() - openedAt;
-  if (sinceOpen < 32000) await page.waitForTimeout(32000 - sinceOpen);
+  // Until the 20 s window is full, then 3 s more, so the trimming is exercised.
+  await until('the plot window full', async () =>
+    page.evaluate(() => { const p = window.swiftlet.plots.summary(); return p.points >= p.max; }), 40000);
+  await page.waitForTimeout(3000);
   const plotted = await page.evaluate(() => window.swiftlet.plots.summary());
   const pageSeconds = (Date.now() - openedAt) / 1000;
   if (!plotted.aligned) fail('plot columns differ in length: ' + JSON.stringify(plotted));
@@ -146,10 +148,21 @@ try {
   const csvPath = join(artifacts, 'flight.csv');
   await download.saveAs(csvPath);
   const lines = readFileSync(csvPath, 'utf8').trim().split('\n');
-  if (!lines[0].startsWith('time_ms,state,failsafe,mode,roll_deg')) fail('CSV header: ' + lines[0]);
-  const heights = lines.slice(1).map((l) => Number(l.split(',')[18]));
+  const header = lines[0].split(',');
+  if (header[0] !== 'time_s' || header[1] !== 'tick') fail('CSV header: ' + lines[0]);
+  const column = (name) => lines.slice(1).map((l) => l.split(',')[header.indexOf(name)]);
+  if (lines.slice(1).some((l) => l.split(',').length !== header.length)) fail('a CSV row with a wrong column count');
+  const heights = column('height_m').map(Number);
+  const times = column('time_s').map(Number);
+  const ticks = column('tick').map(Number);
   if (lines.length < 100 || Math.max(...heights) < 1.0) fail(`CSV: ${lines.length} lines, max height ${Math.max(...heights)}`);
-  log(`CSV: ${lines.length - 1} rows, max height ${Math.max(...heights).toFixed(2)} m`);
+  if (times[0] !== 0) fail('CSV time does not start at 0: ' + times[0]);
+  if (column('command_age_ms').includes('65535')) fail('placeholder 65535 in command_age_ms');
+  const rowsPerS = (lines.length - 2) / (times[times.length - 1] - times[0]);
+  // Every snapshot: the drone's tick advances by 8 per row at 400 Hz / 50 Hz when none is lost.
+  const gaps = ticks.slice(1).filter((t, i) => t - ticks[i] > 12).length;
+  if (rowsPerS < 45) fail(`CSV: ${rowsPerS.toFixed(1)} rows/s, not every snapshot of 50 Hz telemetry (${gaps} gaps)`);
+  log(`CSV: ${lines.length - 1} rows, ${rowsPerS.toFixed(1)} rows/s, ${gaps} gaps, max height ${Math.max(...heights).toFixed(2)} m`);
   // Failsafe from the page itself: the deadman released in flight. The page cuts its throttle at
   // once, and when the drone has landed and disarmed, its arm switch is off too.
   await arm(page);

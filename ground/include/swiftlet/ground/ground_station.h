@@ -26,7 +26,7 @@ namespace swiftlet::ground {
 struct GroundStationSettings {
   std::uint64_t command_period_us = 20'000;    // 50 Hz to the drone
   std::uint64_t heartbeat_period_us = 200'000; // so the drone sends its telemetry here
-  std::uint64_t telemetry_period_us = 20'000;  // at most 50 Hz to the pages
+  std::uint64_t telemetry_period_us = 20'000;  // every snapshot, at most ~67/s (3/4 period gap)
   PilotGateSettings gate;
 };
 
