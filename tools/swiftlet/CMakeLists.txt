@@ -44,7 +44,7 @@ if(SWIFTLET_BUILD_TESTS)
   add_test(NAME cli.sim_replay_bad_vehicle COMMAND swiftlet sim replay --vehicle nope --motors x.csv)
   set_tests_properties(cli.sim_replay_bad_vehicle PROPERTIES WILL_FAIL ON)
   add_test(NAME cli.experiment_step_report
-           COMMAND sh -c "rm -rf exp_out && $<TARGET_FILE:swiftlet> experiment step --mount rig --seeds 1 --tune-budget 3 --out exp_out --json >/dev/null && test -s exp_out/report.md && test -s exp_out/summary.json && test -s exp_out/step_default_hybrid.csv")
+           COMMAND sh -c "rm -rf exp_out && $<TARGET_FILE:swiftlet> experiment step --seeds 1 --tune-budget 3 --out exp_out --json >/dev/null && test -s exp_out/report.md && test -s exp_out/summary.json && test -s exp_out/step_default_hybrid.csv && grep -q 'Mount: rig' exp_out/report.md && grep -Eq 'mount.{1,4}rig' exp_out/summary.json")
   add_test(NAME link.loopback_end_to_end
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/link_loopback.sh $<TARGET_FILE:swiftlet>)
   set_tests_properties(link.loopback_end_to_end PROPERTIES TIMEOUT 60 RUN_SERIAL ON)

@@ -13,7 +13,7 @@ addr="127.0.0.1:$port"
 trap 'kill $sim 2>/dev/null; rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$bin" sim --address "$addr" --key "$dir/key" --duration 24 --json > "$dir/sim.json" 2> "$dir/sim.err" &
+"$bin" sim --address "$addr" --key "$dir/key" --duration 38 --json > "$dir/sim.json" 2> "$dir/sim.err" &
 sim=$!
 for i in 1 2 3 4 5 6 7 8 9 10; do [ -f "$dir/key" ] && break; sleep 0.2; done
 sleep 0.5
@@ -52,6 +52,12 @@ sleep 1
 kill -INT $flying
 if wait $flying; then fail "an interrupted link fly exited 0"; fi
 grep -q "interrupted" "$dir/int.err" || fail "an interrupted link fly did not say so"
+# The shipped example script: a hop that arms, climbs, hovers, lands and disarms.
+example="$(dirname "$0")/../examples/hop.csv"
+"$bin" link fly --script "$example" --record "$dir/hop.csv" $A > /dev/null 2>&1 || fail "the example script"
+grep -q ",ARMED," "$dir/hop.csv" || fail "the example script never armed"
+tail -n 1 "$dir/hop.csv" | grep -q ",DISARMED," || fail "the example script did not end disarmed"
+awk -F, 'NR > 1 && $21 > 0.3 { up = 1 } END { exit !up }' "$dir/hop.csv" || fail "the example hop never left the ground"
 wait $sim
 grep -q '"rejected":' "$dir/sim.json" || fail "sim summary"
 echo "link loopback: ok ($(cat "$dir/sim.json"))"
