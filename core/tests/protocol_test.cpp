@@ -257,6 +257,45 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   EXPECT_EQ(decode(buf, n - 1, d), LinkError::kBadLength);
 }
 
+TEST(Protocol, ParamValueCarriesTheDronesDescriptionOfTheParameter) {
+  ParamValueMessage v;
+  v.index = 3;
+  v.count = 70;
+  copy_name(v.name, "rate.roll.kp");
+  v.value = 0.003f;
+  v.default_value = 0.0025f;
+  v.min = 0.0f;
+  v.max = 0.05f;
+  std::strcpy(v.unit, "torque/(deg/s)");
+  std::strcpy(v.description, "proportional gain");
+  std::uint8_t buf[kMaxPacket];
+  const std::size_t n = encode(v, buf, sizeof buf);
+  ASSERT_GT(n, 0u);
+  ParamValueMessage d;
+  ASSERT_EQ(decode(buf, n, d), LinkError::kOk);
+  EXPECT_FLOAT_EQ(d.default_value, 0.0025f);
+  EXPECT_FLOAT_EQ(d.max, 0.05f);
+  EXPECT_STREQ(d.unit, "torque/(deg/s)");
+  EXPECT_STREQ(d.description, "proportional gain");
+  EXPECT_EQ(decode(buf, n - 1, d), LinkError::kBadLength);
+  ParamValueMessage inverted = v;
+  inverted.min = 1.0f;  // min > max
+  EXPECT_EQ(decode(buf, encode(inverted, buf, sizeof buf), d), LinkError::kOutOfRange);
+  std::strcpy(v.description, "bad \x01 byte");
+  EXPECT_EQ(decode(buf, encode(v, buf, sizeof buf), d), LinkError::kOutOfRange);
+}
+
+// Every parameter's unit and description fit the message, in printable ASCII.
+TEST(Protocol, EveryParametersTextsFitAParamValue) {
+  for (int i = 0; i < kParamCount; ++i) {
+    const ParamDef& d = param_def(i);
+    EXPECT_LE(std::strlen(d.unit), kMaxParamUnit) << d.name;
+    EXPECT_LE(std::strlen(d.description), kMaxParamDescription) << d.name;
+    for (const char* c = d.description; *c != '\0'; ++c) EXPECT_TRUE(*c >= 0x20 && *c <= 0x7e) << d.name;
+    for (const char* c = d.unit; *c != '\0'; ++c) EXPECT_TRUE(*c >= 0x20 && *c <= 0x7e) << d.name;
+  }
+}
+
 using XorMac = testing::ToyMac;
 
 constexpr std::uint32_t kSender = 0x11111111u;

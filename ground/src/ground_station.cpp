@@ -61,14 +61,13 @@ void GroundStation::forward_replies() {
     json j = {{"t", "param"},          {"index", v.index}, {"count", v.count},
               {"name", v.name},        {"value", v.value}, {"type", to_string(v.type)},
               {"result", to_string(v.result)}};
-    // Limits and descriptions from this build's table, when the drone's name is known to it.
-    const int known = find_param(v.name);
-    if (known >= 0) {
-      const ParamDef& d = param_def(known);
-      j["min"] = d.min;
-      j["max"] = d.max;
-      j["unit"] = d.unit;
-      j["description"] = d.description;
+    // What the drone's own table says (not this build's: the two may differ).
+    if (v.index != 0xFFFF) {
+      j["default"] = v.default_value;
+      j["min"] = v.min;
+      j["max"] = v.max;
+      j["unit"] = v.unit;
+      j["description"] = v.description;
     }
     server_.broadcast(json_text(j));
   }

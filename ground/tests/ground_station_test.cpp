@@ -196,18 +196,50 @@ TEST_F(GroundStationTest, AStatusTextThatIsNotUtf8ReachesThePageReplaced) {
   EXPECT_EQ(st["text"].get<std::string>(), "motor \xef\xbf\xbd\xef\xbf\xbd hot");
 }
 
+// The page shows what the drone says about a parameter, not this build's table: a parameter
+// only the drone's firmware has arrives with its own range, default, unit and description.
+TEST_F(GroundStationTest, ParameterDescriptionsComeFromTheDrone) {
+  auto page = open_page();
+  await(*page, "hello");
+  link::ParamValueMessage v;
+  v.index = 100;
+  v.count = 101;
+  link::copy_name(v.name, "new.firmware_only");
+  v.value = 2.5f;
+  v.default_value = 2.0f;
+  v.min = 1.0f;
+  v.max = 4.0f;
+  std::snprintf(v.unit, sizeof v.unit, "furlong");
+  std::snprintf(v.description, sizeof v.description, "a parameter only the drone's firmware knows");
+  std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
+  const std::size_t n = link::encode(v, payload, sizeof payload);
+  link::PacketSealer sealer(mac_, 2000, link::kDroneSender, true);
+  sealer.set_session(link::DroneLinkSettings{}.session);  // the fixture drone's
+  const std::size_t size = sealer.seal(link::MessageType::kParamValue, payload, n, 0, packet, sizeof packet);
+  ASSERT_GT(size, 0u);
+  on_io([&] { ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)}); });
+  run_ms(5);
+  const json p = await(*page, "param");
+  EXPECT_EQ(p["name"], "new.firmware_only");
+  EXPECT_EQ(p["description"], "a parameter only the drone's firmware knows");
+  EXPECT_EQ(p["unit"], "furlong");
+  EXPECT_NEAR(p["default"].get<double>(), 2.0, 1e-6);
+  EXPECT_NEAR(p["min"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(p["max"].get<double>(), 4.0, 1e-6);
+}
+
 TEST_F(GroundStationTest, ParameterSetFromThePageReadsBack) {
   auto page = open_page();
   await(*page, "hello");
-  say(*page, {{"t", "param_set"}, {"name", "rate.roll.kp"}, {"value", 0.0625}});
+  say(*page, {{"t", "param_set"}, {"name", "rate.roll.kp"}, {"value", 0.004}});
   settle();
   run_ms(50);
   const json v = await(*page, "param");
   EXPECT_EQ(v["name"], "rate.roll.kp");
   EXPECT_EQ(v["result"], to_string(ParamError::kOk));
-  EXPECT_NEAR(v["value"].get<double>(), 0.0625, 1e-6);
+  EXPECT_NEAR(v["value"].get<double>(), 0.004, 1e-6);
   EXPECT_TRUE(v.contains("description"));
-  EXPECT_NEAR(params_.get(static_cast<ParamId>(find_param("rate.roll.kp"))), 0.0625f, 1e-6f);
+  EXPECT_NEAR(params_.get(static_cast<ParamId>(find_param("rate.roll.kp"))), 0.004f, 1e-6f);
   say(*page, {{"t", "param_set"}, {"name", "rate.roll.kp"}, {"value", 1e6}});
   settle();
   run_ms(50);

@@ -26,6 +26,14 @@ void name_sender(char (&out)[16], std::uint32_t id) {
   out[n] = '\0';
 }
 
+// A table string into a message field, cut to fit (the table's texts fit: a test checks).
+template <std::size_t N>
+void copy_text(char (&dst)[N], const char* src) {
+  std::size_t n = 0;
+  for (; src[n] != '\0' && n + 1 < N; ++n) dst[n] = src[n];
+  dst[n] = '\0';
+}
+
 // Concatenates parts into a StatusText's text, cut at kMaxStatusText.
 void compose(char (&text)[kMaxStatusText + 1], std::initializer_list<const char*> parts) {
   std::size_t n = 0;
@@ -342,7 +350,9 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
   }
   continue_listing();
   ParamValueMessage v;
-  std::uint8_t payload[64];
+  // The largest ParamValue: 2 + 2 + 25 + 4 + 2 + 12 + 21 + 161 = 229 bytes (the comms task's
+  // stack is 8 KB on the S3: no kMaxPacket buffer here).
+  std::uint8_t payload[256];
   while (replies_.pop(v)) {  // to everyone: every ground program's table stays current
     const std::size_t n = encode(v, payload, sizeof payload);
     if (n > 0) broadcast(MessageType::kParamValue, payload, n, now_us);
@@ -393,6 +403,11 @@ void serve_parameters(ParamRequestQueue& requests, ParamReplyQueue& replies, Par
     copy_name(v.name, d.name);
     v.value = table.get(id);
     v.type = d.type;
+    v.default_value = d.default_value;
+    v.min = d.min;
+    v.max = d.max;
+    copy_text(v.unit, d.unit);
+    copy_text(v.description, d.description);
     replies.push(v);
   }
 }

@@ -64,6 +64,29 @@ LinkError get_name(ByteReader& r, char* out, bool allow_empty) {
   return LinkError::kOk;
 }
 
+// A length-prefixed text of 0..max printable ASCII bytes, spaces allowed (units, descriptions).
+void put_text(ByteWriter& w, const char* text, std::size_t max) {
+  const std::size_t n = bounded_length(text, max + 1);
+  if (n > max) {
+    w.fail();
+    return;
+  }
+  w.u8(static_cast<std::uint8_t>(n));
+  w.bytes(text, n);
+}
+LinkError get_text(ByteReader& r, char* out, std::size_t max) {
+  const std::uint8_t n = r.u8();
+  if (!r.ok()) return LinkError::kBadLength;
+  if (n > max) return LinkError::kOutOfRange;
+  if (n > r.remaining()) return LinkError::kBadLength;
+  r.bytes(out, n);
+  out[n] = '\0';
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out[i] < 0x20 || out[i] > 0x7e) return LinkError::kOutOfRange;
+  }
+  return LinkError::kOk;
+}
+
 LinkError finish(const ByteReader& r) {
   if (!r.ok()) return LinkError::kBadLength;
   return r.remaining() == 0 ? LinkError::kOk : LinkError::kBadLength;
@@ -306,6 +329,11 @@ std::size_t encode(const ParamValueMessage& m, std::uint8_t* out, std::size_t ca
   w.u32(float_bits(m.value));
   w.u8(static_cast<std::uint8_t>(m.type));
   w.u8(static_cast<std::uint8_t>(m.result));
+  w.u32(float_bits(m.default_value));
+  w.u32(float_bits(m.min));
+  w.u32(float_bits(m.max));
+  put_text(w, m.unit, kMaxParamUnit);
+  put_text(w, m.description, kMaxParamDescription);
   return w.ok() ? w.size() : 0;
 }
 
@@ -319,11 +347,17 @@ LinkError decode(const std::uint8_t* p, std::size_t size, ParamValueMessage& m) 
   v.value = bits_float(r.u32());
   const std::uint8_t type = r.u8();
   const std::uint8_t result = r.u8();
-  e = finish(r);
+  v.default_value = bits_float(r.u32());
+  v.min = bits_float(r.u32());
+  v.max = bits_float(r.u32());
+  e = get_text(r, v.unit, kMaxParamUnit);
+  if (e == LinkError::kOk) e = get_text(r, v.description, kMaxParamDescription);
+  if (e == LinkError::kOk) e = finish(r);
   if (e != LinkError::kOk) return e;
   // index 0xFFFF answers a request for an unknown name (result says why).
   const bool unknown = v.index == 0xFFFF && result != 0;
-  if ((!unknown && v.index >= v.count) || type > 3 || result > 4 || !std::isfinite(v.value)) {
+  if ((!unknown && v.index >= v.count) || type > 3 || result > 4 || !std::isfinite(v.value) ||
+      !std::isfinite(v.default_value) || !std::isfinite(v.min) || !std::isfinite(v.max) || v.min > v.max) {
     return LinkError::kOutOfRange;
   }
   v.type = static_cast<ParamType>(type);

@@ -30,6 +30,8 @@ inline constexpr std::size_t kMaxPacket = 1200;  // a 1000-byte video chunk plus
 inline constexpr std::size_t kMaxTelemetryPacket = 256;
 inline constexpr std::size_t kMaxNameLength = 24;  // parameter names
 inline constexpr std::size_t kMaxStatusText = 96;
+inline constexpr std::size_t kMaxParamUnit = 20;          // ParamValue: the unit's text
+inline constexpr std::size_t kMaxParamDescription = 160;  // ParamValue: what it does
 
 enum class MessageType : std::uint8_t {
   kCommand = 1,
@@ -128,7 +130,9 @@ struct ParamSetMessage {
   float value = 0.0f;
 };
 
-// Drone -> ground: a parameter's value (the answer to get, set and list).
+// Drone -> ground: a parameter's value (the answer to get, set and list), with what the drone's
+// own table says about it -- default, range, unit, description -- so a ground program of
+// another build never describes a parameter from its own, possibly different, table.
 struct ParamValueMessage {
   std::uint16_t index = 0;
   std::uint16_t count = 0;  // parameters in the table
@@ -136,6 +140,10 @@ struct ParamValueMessage {
   float value = 0.0f;
   ParamType type = ParamType::kFloat;
   ParamError result = ParamError::kOk;  // of the set/get that caused it
+  float default_value = 0.0f;
+  float min = 0.0f, max = 0.0f;
+  char unit[kMaxParamUnit + 1] = {};
+  char description[kMaxParamDescription + 1] = {};
 };
 
 // Link statistics the drone reports about what it received.

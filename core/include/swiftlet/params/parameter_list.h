@@ -10,11 +10,13 @@
 #pragma once
 
 // clang-format off
-#define SWIFTLET_PID_AXIS_PARAMETERS(X, ID, PREFIX, KP, KI, KD, ILIM, UNIT_OUT, UNIT_ERR) \
-  X(ID##Kp, PREFIX ".kp", kFloat, KP, 0.0f, 1000.0f, UNIT_OUT "/" UNIT_ERR, "proportional gain") \
-  X(ID##Ki, PREFIX ".ki", kFloat, KI, 0.0f, 1000.0f, UNIT_OUT "/(" UNIT_ERR " s)", "integral gain") \
-  X(ID##Kd, PREFIX ".kd", kFloat, KD, 0.0f, 100.0f, UNIT_OUT " s/" UNIT_ERR, "derivative gain (on measurement)") \
-  X(ID##ILimit, PREFIX ".ilim", kFloat, ILIM, 0.0f, 1000.0f, UNIT_OUT, "integral term limit (anti-windup clamp)")
+// Each gain's range is what a tuner could want for this class of quad, about 10-25x its default
+// (the tuner's largest multiplier in docs/experiments was 5.7x): a slider over it is usable.
+#define SWIFTLET_PID_AXIS_PARAMETERS(X, ID, PREFIX, KP, KI, KD, ILIM, KP_MAX, KI_MAX, KD_MAX, ILIM_MAX, UNIT_OUT, UNIT_ERR) \
+  X(ID##Kp, PREFIX ".kp", kFloat, KP, 0.0f, KP_MAX, UNIT_OUT "/" UNIT_ERR, "proportional gain") \
+  X(ID##Ki, PREFIX ".ki", kFloat, KI, 0.0f, KI_MAX, UNIT_OUT "/(" UNIT_ERR " s)", "integral gain") \
+  X(ID##Kd, PREFIX ".kd", kFloat, KD, 0.0f, KD_MAX, UNIT_OUT " s/" UNIT_ERR, "derivative gain (on measurement)") \
+  X(ID##ILimit, PREFIX ".ilim", kFloat, ILIM, 0.0f, ILIM_MAX, UNIT_OUT, "integral term limit (anti-windup clamp)")
 
 #define SWIFTLET_PARAMETERS(X) \
   X(kCtlLaw, "ctl.law", kEnum, 1, 0, 2, "", "control law: 0 classical PID, 1 hybrid PID (paper: selective D + feedforward braking), 2 Betaflight-style rate loop") \
@@ -37,14 +39,14 @@
   X(kBrakeMinRate, "brake.min_rate", kFloat, 0, 0, 1000, "deg/s", "|de/dt| at or below which braking neither fires nor re-arms (0 = paper)") \
   X(kBrakeRollGain, "brake.roll.kb", kFloat, 0.02f, 0, 100, "out/(deg/s)", "feedforward braking gain k_b, roll (output units of the loop it runs in)") \
   X(kBrakePitchGain, "brake.pitch.kb", kFloat, 0.02f, 0, 100, "out/(deg/s)", "feedforward braking gain k_b, pitch") \
-  SWIFTLET_PID_AXIS_PARAMETERS(X, kAngRoll, "ang.roll", 6.0f, 0.5f, 0.02f, 60.0f, "deg/s", "deg") \
-  SWIFTLET_PID_AXIS_PARAMETERS(X, kAngPitch, "ang.pitch", 6.0f, 0.5f, 0.02f, 60.0f, "deg/s", "deg") \
-  SWIFTLET_PID_AXIS_PARAMETERS(X, kRateRoll, "rate.roll", 0.0025f, 0.02f, 0.00004f, 0.25f, "torque", "(deg/s)") \
-  SWIFTLET_PID_AXIS_PARAMETERS(X, kRatePitch, "rate.pitch", 0.0025f, 0.02f, 0.00004f, 0.25f, "torque", "(deg/s)") \
-  SWIFTLET_PID_AXIS_PARAMETERS(X, kRateYaw, "rate.yaw", 0.004f, 0.02f, 0.0f, 0.25f, "torque", "(deg/s)") \
+  SWIFTLET_PID_AXIS_PARAMETERS(X, kAngRoll, "ang.roll", 6.0f, 0.5f, 0.02f, 60.0f, 50.0f, 20.0f, 1.0f, 500.0f, "deg/s", "deg") \
+  SWIFTLET_PID_AXIS_PARAMETERS(X, kAngPitch, "ang.pitch", 6.0f, 0.5f, 0.02f, 60.0f, 50.0f, 20.0f, 1.0f, 500.0f, "deg/s", "deg") \
+  SWIFTLET_PID_AXIS_PARAMETERS(X, kRateRoll, "rate.roll", 0.0025f, 0.02f, 0.00004f, 0.25f, 0.05f, 0.5f, 0.002f, 1.0f, "torque", "(deg/s)") \
+  SWIFTLET_PID_AXIS_PARAMETERS(X, kRatePitch, "rate.pitch", 0.0025f, 0.02f, 0.00004f, 0.25f, 0.05f, 0.5f, 0.002f, 1.0f, "torque", "(deg/s)") \
+  SWIFTLET_PID_AXIS_PARAMETERS(X, kRateYaw, "rate.yaw", 0.004f, 0.02f, 0.0f, 0.25f, 0.05f, 0.5f, 0.002f, 1.0f, "torque", "(deg/s)") \
   X(kRateFeedforward, "rate.kff", kFloat, 0, 0, 1, "torque/(deg/s)", "rate loop set-point feedforward (all axes)") \
-  SWIFTLET_PID_AXIS_PARAMETERS(X, kSingleRoll, "single.roll", 0.012f, 0.004f, 0.0015f, 0.25f, "torque", "deg") \
-  SWIFTLET_PID_AXIS_PARAMETERS(X, kSinglePitch, "single.pitch", 0.012f, 0.004f, 0.0015f, 0.25f, "torque", "deg") \
+  SWIFTLET_PID_AXIS_PARAMETERS(X, kSingleRoll, "single.roll", 0.012f, 0.004f, 0.0015f, 0.25f, 0.2f, 0.1f, 0.05f, 1.0f, "torque", "deg") \
+  SWIFTLET_PID_AXIS_PARAMETERS(X, kSinglePitch, "single.pitch", 0.012f, 0.004f, 0.0015f, 0.25f, 0.2f, 0.1f, 0.05f, 1.0f, "torque", "deg") \
   X(kBfRollKp, "bf.roll.kp", kFloat, 0.0025f, 0, 1, "torque/(deg/s)", "Betaflight-style P, roll") \
   X(kBfRollKi, "bf.roll.ki", kFloat, 0.02f, 0, 10, "torque/deg", "Betaflight-style I, roll") \
   X(kBfRollKd, "bf.roll.kd", kFloat, 0.00004f, 0, 0.1f, "torque/(deg/s^2)", "Betaflight-style D, roll") \
