@@ -60,7 +60,7 @@ function confirmable(button, label, confirmLabel, action) {
 // saw would have arm already on, which it refuses ("release arm first").
 confirmable($('arm'), 'Arm', 'Confirm arm', () => {
   if (!controls.deadmanHeld()) {
-    $('page-error').textContent = 'hold the deadman (Space, or connect a gamepad) and then arm';
+    $('page-error').textContent = 'hold the deadman (Space, or the gamepad\'s left bumper) and then arm';
     return;
   }
   $('page-error').textContent = '';
@@ -81,7 +81,7 @@ setInterval(() => {
   const s = controls.sample();
   $('input').textContent = `${s.source}: throttle ${(100 * s.throttle).toFixed(0)} %, roll ${s.roll.toFixed(2)}, ` +
     `pitch ${s.pitch.toFixed(2)}, yaw ${s.yaw.toFixed(2)}`;
-  $('deadman').textContent = s.deadman ? 'deadman held' : 'deadman released (hold Space, or connect a gamepad)';
+  $('deadman').textContent = s.deadman ? 'deadman held' : 'deadman released (hold Space, or the gamepad\'s left bumper)';
   $('deadman').className = s.deadman ? 'ok' : 'bad';
   connection.send({ t: 'pilot', throttle: s.throttle, roll: s.roll, pitch: s.pitch, yaw: s.yaw, arm, deadman: s.deadman, mode });
 }, 20);

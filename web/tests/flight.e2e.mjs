@@ -81,23 +81,41 @@ try {
   await page.click('#param-read');
   await page.waitForFunction(() => document.querySelectorAll('#params tbody tr').length >= 60, null,
                              { timeout: 10000 }).catch(() => fail('parameter list never arrived'));
+  // Grouped and closed: the whole table does not make the page kilometres long.
+  const panelHeight = await page.evaluate(() => document.getElementById('params').getBoundingClientRect().height);
+  if (panelHeight > 900) fail(`the parameter panel is ${panelHeight} px tall with its groups closed`);
+  await page.fill('#param-filter', 'rate.roll');  // opens the group with the matches
   const row = page.locator('#params tr[data-name="rate.roll.kp"]');
-  const before = Number(await row.locator('input').inputValue());
+  const value = row.locator('input.value');
+  if (!(await row.isVisible())) fail('filtering for rate.roll did not show rate.roll.kp');
+  const cells = await row.textContent();
+  if (!/proportional gain/.test(cells) || !/default 0\.0025/.test(cells) || !/0 … 0\.05 torque/.test(cells)) {
+    fail('rate.roll.kp row lacks its description, default or range: ' + cells);
+  }
+  if ((await row.locator('input.slider').count()) !== 1) fail('no slider for a gain');
+  const before = Number(await value.inputValue());
   const wanted = +(before * 1.25).toPrecision(4);
-  await row.locator('input').fill(String(wanted));
-  await row.locator('input').press('Enter');
+  await value.fill(String(wanted));
+  await value.press('Enter');
   await until('rate.roll.kp set', async () => (await row.locator('td.result').textContent()) === 'ok' &&
-              Math.abs(Number(await row.locator('input').inputValue()) - wanted) < 1e-6, 5000);
-  await row.locator('input').fill('100000');
-  await row.locator('input').press('Enter');
+              Math.abs(Number(await value.inputValue()) - wanted) < 1e-6, 5000);
+  if ((await row.locator('.marker').textContent()) !== 'changed') fail('no "changed" marker after a set');
+  await value.fill('100000');
+  await value.press('Enter');
   await until('out-of-range value refused by the drone', async () =>
     /range/.test(await row.locator('td.result').textContent()), 5000);
-  if (Math.abs(Number(await row.locator('input').inputValue()) - wanted) > 1e-6) fail('refused value was kept');
+  if (Math.abs(Number(await value.inputValue()) - wanted) > 1e-6) fail('refused value was kept');
   // Read the whole table again: the drone still holds the accepted value.
   await page.click('#param-read');
   await page.waitForTimeout(1500);
-  if (Math.abs(Number(await row.locator('input').inputValue()) - wanted) > 1e-6) fail('value did not read back');
-  log(`parameter rate.roll.kp ${before} -> ${wanted}, read back; 1e5 refused`);
+  if (Math.abs(Number(await value.inputValue()) - wanted) > 1e-6) fail('value did not read back');
+  // Reset to the drone's default.
+  await row.locator('button.reset').click();
+  await until('reset to default', async () => Math.abs(Number(await value.inputValue()) - 0.0025) < 1e-9 &&
+              (await row.locator('.marker').textContent()) === '', 5000);
+  await page.fill('#param-filter', '');
+  await page.locator('#param-filter').blur();  // keys typed into a field are not the pilot's
+  log(`parameters: panel ${panelHeight.toFixed(0)} px closed; rate.roll.kp ${before} -> ${wanted}, read back; 1e5 refused; reset to 0.0025`);
 
   // Arming refused (throttle up): the page says why and what to do, and its switch goes back
   // off instead of staying latched; throttle to zero and it says "ready to arm".
@@ -108,9 +126,12 @@ try {
   await setThrottle(page, 30);
   await page.click('#arm');
   await page.click('#arm');
-  await until('refusal with advice', async () =>
+  if (!(await poll(async () =>
     /^arming refused: throttle not low — lower the throttle to zero/.test(await page.textContent('#page-error')) &&
-    (await page.textContent('#arm-switch')) === 'off', 4000);
+    (await page.textContent('#arm-switch')) === 'off', 4000))) {
+    fail(`no refusal with advice: page says "${await page.textContent('#page-error')}", switch ` +
+         `${await page.textContent('#arm-switch')}, status "${await page.textContent('#refusal')}", throttle ${await pageThrottle(page)} %`);
+  }
   await page.keyboard.press('KeyX');
   await until('"ready to arm"', async () => (await page.textContent('#refusal')) === 'ready to arm', 3000);
   log('refused with throttle up (switch back off, advice shown); ready to arm at zero');
