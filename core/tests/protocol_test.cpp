@@ -309,6 +309,16 @@ std::vector<std::uint8_t> signed_command(std::uint64_t counter, const MessageAut
                            sizeof payload, counter, mac);
 }
 
+// The toy MAC, counting how often a tag is computed (what a datagram costs the receiver).
+struct CountingMac final : MessageAuthenticator {
+  XorMac inner{7};
+  mutable int calls = 0;
+  void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[kTagSize]) const override {
+    ++calls;
+    inner.tag(data, size, out);
+  }
+};
+
 // What the drone admits: ground datagrams, signed, for its session.
 AdmissionPolicy at_drone() {
   AdmissionPolicy p;
@@ -357,14 +367,7 @@ TEST(Authentication, SignedPacketsVerifyOnceAndTamperingIsCaught) {
 // A counter the window already refuses is turned away before the MAC is computed (a flood of
 // replays costs no HMAC each), and a forged packet, fresh counter or not, never moves the window.
 TEST(Authentication, RefusedCountersCostNoMacAndForgeriesNeverMoveTheWindow) {
-  struct CountingMac final : MessageAuthenticator {
-    XorMac inner{7};
-    mutable int calls = 0;
-    void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[kTagSize]) const override {
-      ++calls;
-      inner.tag(data, size, out);
-    }
-  } mac;
+  CountingMac mac;
   SenderTable senders;
   const auto p = signed_command(1, mac.inner);
   ASSERT_EQ(admit_and_accept(p, mac, senders), LinkError::kOk);
@@ -380,14 +383,7 @@ TEST(Authentication, RefusedCountersCostNoMacAndForgeriesNeverMoveTheWindow) {
 // A drone datagram sent back to the drone, or a ground datagram to the ground, is refused from
 // the header alone -- before the counter or the MAC -- and moves nothing.
 TEST(Authentication, ReflectionsAreRefusedBeforeAnyWindowOrMac) {
-  struct CountingMac final : MessageAuthenticator {
-    XorMac inner{7};
-    mutable int calls = 0;
-    void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[kTagSize]) const override {
-      ++calls;
-      inner.tag(data, size, out);
-    }
-  } mac;
+  CountingMac mac;
   std::uint8_t hb[8];
   HeartbeatMessage drone_hb;
   const std::size_t n = encode(drone_hb, hb, sizeof hb);

@@ -94,6 +94,22 @@ class GroundStationTest : public HttpServerTest {
     return {{"t", "pilot"}, {"throttle", throttle}, {"roll", 0.0}, {"pitch", 0.0}, {"yaw", 0.0},
             {"arm", arm},   {"deadman", deadman},   {"mode", "angle"}};
   }
+  // A datagram as the fixture's drone would sign it (its session; counters far above its own),
+  // handed to the station, which then runs 5 ms.
+  template <typename M>
+  void from_drone(link::MessageType type, const M& m) {
+    std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
+    const std::size_t n = link::encode(m, payload, sizeof payload);
+    const std::size_t size = drone_sealer_.seal(type, payload, n, 0, packet, sizeof packet);
+    ASSERT_GT(size, 0u);
+    on_io([&] { ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)}); });
+    run_ms(5);
+  }
+  static link::PacketSealer fixture_drone_sealer(const link::MessageAuthenticator& mac) {
+    link::PacketSealer s(mac, 1'000'000, link::kDroneSender, true);
+    s.set_session(link::DroneLinkSettings{}.session);  // the fixture drone's
+    return s;
+  }
   // Lets the page's message reach the server's thread.
   void settle() {
     const std::uint64_t seen = stats().ws_messages;
@@ -110,6 +126,7 @@ class GroundStationTest : public HttpServerTest {
   link::ParamReplyQueue replies_;
   ParameterTable params_;
   link::DroneLink drone_link_{drone_udp_, mac_, commands_, telemetry_, requests_, replies_, {}};
+  link::PacketSealer drone_sealer_ = fixture_drone_sealer(mac_);
   std::unique_ptr<GroundStation> station_;
   asio::io_context client_io_;
   std::uint32_t last_sequence_ = 0;
@@ -184,14 +201,7 @@ TEST_F(GroundStationTest, AStatusTextThatIsNotUtf8ReachesThePageReplaced) {
   link::StatusTextMessage m;
   m.severity = 4;
   std::snprintf(m.text, sizeof m.text, "motor \xff\xfe hot");
-  std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
-  const std::size_t n = link::encode(m, payload, sizeof payload);
-  link::PacketSealer sealer(mac_, 1000, link::kDroneSender, true);
-  sealer.set_session(link::DroneLinkSettings{}.session);  // the fixture drone's
-  const std::size_t size = sealer.seal(link::MessageType::kStatusText, payload, n, 0, packet, sizeof packet);
-  ASSERT_GT(size, 0u);
-  on_io([&] { ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)}); });
-  run_ms(5);
+  from_drone(link::MessageType::kStatusText, m);
   const json st = await(*page, "status");
   EXPECT_EQ(st["text"].get<std::string>(), "motor \xef\xbf\xbd\xef\xbf\xbd hot");
 }
@@ -211,14 +221,7 @@ TEST_F(GroundStationTest, ParameterDescriptionsComeFromTheDrone) {
   v.max = 4.0f;
   std::snprintf(v.unit, sizeof v.unit, "furlong");
   std::snprintf(v.description, sizeof v.description, "a parameter only the drone's firmware knows");
-  std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
-  const std::size_t n = link::encode(v, payload, sizeof payload);
-  link::PacketSealer sealer(mac_, 2000, link::kDroneSender, true);
-  sealer.set_session(link::DroneLinkSettings{}.session);  // the fixture drone's
-  const std::size_t size = sealer.seal(link::MessageType::kParamValue, payload, n, 0, packet, sizeof packet);
-  ASSERT_GT(size, 0u);
-  on_io([&] { ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)}); });
-  run_ms(5);
+  from_drone(link::MessageType::kParamValue, v);
   const json p = await(*page, "param");
   EXPECT_EQ(p["name"], "new.firmware_only");
   EXPECT_EQ(p["description"], "a parameter only the drone's firmware knows");
