@@ -91,26 +91,19 @@ hal::Endpoint DroneLink::video_destination() const {
   return best < 0 ? hal::Endpoint{} : peers_[best].endpoint;
 }
 
-void DroneLink::send_to(const hal::Endpoint& to, MessageType type, const std::uint8_t* payload,
-                        std::size_t size, std::uint64_t now_us) {
+void DroneLink::send(const hal::Endpoint* to, MessageType type, const std::uint8_t* payload,
+                     std::size_t size, std::uint64_t now_us) {
   const std::size_t total =
       sealer_.seal(type, payload, size, static_cast<std::uint32_t>(now_us), tx_, sizeof tx_);
   if (total == 0) return;
-  if (!udp_.send(to, tx_, total)) ++stats_.send_failures;
-}
-
-void DroneLink::broadcast(MessageType type, const std::uint8_t* payload, std::size_t size,
-                          std::uint64_t now_us) {
-  const std::size_t total =
-      sealer_.seal(type, payload, size, static_cast<std::uint32_t>(now_us), tx_, sizeof tx_);
-  if (total == 0) return;
-  auto one = [&](const hal::Endpoint& to) {
-    if (!udp_.send(to, tx_, total)) {
+  auto one = [&](const hal::Endpoint& at) {
+    if (!udp_.send(at, tx_, total)) {
       ++stats_.send_failures;
     } else if (type == MessageType::kTelemetry) {
       ++stats_.telemetry_sent;
     }
   };
+  if (to != nullptr) return one(*to);
   if (s_.ground.valid()) return one(s_.ground);
   for (int i = 0; i < SenderTable::kCapacity; ++i) {
     if (is_live(i)) one(peers_[i].endpoint);
@@ -134,12 +127,7 @@ void DroneLink::send_heartbeat(const hal::Endpoint* to, std::uint64_t now_us) {
   hb.uptime_ms = static_cast<std::uint32_t>(now_us / 1000);
   std::uint8_t buf[8];
   const std::size_t n = encode(hb, buf, sizeof buf);
-  if (n == 0) return;
-  if (to != nullptr) {
-    send_to(*to, MessageType::kHeartbeat, buf, n, now_us);
-  } else {
-    broadcast(MessageType::kHeartbeat, buf, n, now_us);
-  }
+  if (n > 0) send(to, MessageType::kHeartbeat, buf, n, now_us);
 }
 
 // An authentic datagram for another session: a ground program that has not heard this boot yet
@@ -284,12 +272,7 @@ void DroneLink::send_text(const hal::Endpoint* to, std::uint8_t severity, const 
   compose(t.text, {text});
   std::uint8_t payload[kMaxStatusText + 2];
   const std::size_t size = encode(t, payload, sizeof payload);
-  if (size == 0) return;
-  if (to != nullptr) {
-    send_to(*to, MessageType::kStatusText, payload, size, now_us);
-  } else {
-    broadcast(MessageType::kStatusText, payload, size, now_us);
-  }
+  if (size > 0) send(to, MessageType::kStatusText, payload, size, now_us);
 }
 
 // Tells the ground programs, in words, what changed: every state change, and each new reason an
@@ -355,7 +338,7 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
   std::uint8_t payload[256];
   while (replies_.pop(v)) {  // to everyone: every ground program's table stays current
     const std::size_t n = encode(v, payload, sizeof payload);
-    if (n > 0) broadcast(MessageType::kParamValue, payload, n, now_us);
+    if (n > 0) send(nullptr, MessageType::kParamValue, payload, n, now_us);
   }
   if (now_us >= next_telemetry_us_) {
     next_telemetry_us_ = now_us - next_telemetry_us_ > telemetry_period_us_ ? now_us + telemetry_period_us_
@@ -373,7 +356,7 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
     t.link.pilot = has_pilot_ ? pilot_ : 0;
     std::uint8_t buf[kTelemetryPayloadSize];
     const std::size_t n = encode(t, buf, sizeof buf);
-    if (n > 0) broadcast(MessageType::kTelemetry, buf, n, now_us);
+    if (n > 0) send(nullptr, MessageType::kTelemetry, buf, n, now_us);
   }
   if (now_us >= next_heartbeat_us_ && has_recipients()) {
     next_heartbeat_us_ = now_us + 1'000'000;

@@ -113,10 +113,10 @@ class DroneLink {
   int admit_sender(const Header& h, const hal::Endpoint& from, std::uint64_t now_us);
   void take_command(const Header& h, const CommandMessage& c, int slot, std::uint64_t now_us);
   bool is_live(int slot) const;
-  // Seals once and sends to every recipient (the fixed ground, or every live peer).
-  void broadcast(MessageType type, const std::uint8_t* payload, std::size_t size, std::uint64_t now_us);
-  void send_to(const hal::Endpoint& to, MessageType type, const std::uint8_t* payload, std::size_t size,
-               std::uint64_t now_us);
+  // Seals once and sends to `to`, or (nullptr) to every recipient: the fixed ground, or every
+  // live peer.
+  void send(const hal::Endpoint* to, MessageType type, const std::uint8_t* payload, std::size_t size,
+            std::uint64_t now_us);
   void answer_session(const hal::Endpoint& to, std::uint64_t now_us);
   void send_heartbeat(const hal::Endpoint* to, std::uint64_t now_us);
   void continue_listing();
