@@ -34,6 +34,7 @@ add_library(swiftlet_core STATIC
   src/params/parameter_blob.cpp
   src/params/parameters.cpp
   src/timing/loop_stats.cpp
+  src/video/camera_rate.cpp
   src/video/chunker.cpp
   src/video/erasure_code.cpp
   src/video/jpeg_header.cpp

@@ -3,6 +3,7 @@
 add_library(swiftlet_ground STATIC
   src/access_token.cpp
   src/concealment.cpp
+  src/drone_clock.cpp
   src/flight_log.cpp
   src/frame_decoder.cpp
   src/frame_reassembler.cpp
@@ -30,6 +31,7 @@ if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(ground_tests
     tests/access_token_test.cpp
+    tests/drone_clock_test.cpp
     tests/flight_log_test.cpp
     tests/gcs_runtime_test.cpp
     tests/ground_link_test.cpp

@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)
 
 add_executable(core_tests
   attitude_controller_test.cpp
+  camera_rate_test.cpp
   drone_link_test.cpp
   estimation_test.cpp
   betaflight_style_pid_test.cpp

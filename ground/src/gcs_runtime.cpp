@@ -27,8 +27,8 @@ GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settin
   station_ = std::make_unique<GroundStation>(*link_, *server_, steady_now_us, s_.station);
   HttpServer* server = server_.get();
   video_ = std::make_unique<VideoService>(
-      video_udp_, s_.video, s_.video_service, [this, server](std::shared_ptr<const std::vector<std::uint8_t>> jpeg) {
-        asio::post(io_, [server, jpeg = std::move(jpeg)]() mutable { server->publish_frame(std::move(jpeg)); });
+      video_udp_, s_.video, s_.video_service, [this, server](std::shared_ptr<const MjpegFrame> frame) {
+        asio::post(io_, [server, frame = std::move(frame)]() mutable { server->publish_frame(std::move(frame)); });
       });
   timer_ = std::make_unique<asio::steady_timer>(io_);
   if (s_.stop_on_signals) {
@@ -54,6 +54,7 @@ void GcsRuntime::tick() {
     const VideoSummary video = video_->summary();
     station_->tick(&video);
     video_->set_viewers(server_->stats().mjpeg_clients);
+    if (++ticks_ % 50 == 0) video_->set_drone_clock(link_->drone_clock());  // ~10 times a second
   } catch (const std::exception&) {
     ++tick_errors_;
   }

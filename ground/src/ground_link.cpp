@@ -91,7 +91,7 @@ void GroundLink::reject(LinkError e) {
   ++stats_.by_reason[static_cast<std::size_t>(e)];
 }
 
-int GroundLink::poll() {
+int GroundLink::poll(std::uint64_t now_us) {
   int accepted = 0;
   hal::Endpoint from;
   for (;;) {
@@ -117,6 +117,12 @@ int GroundLink::poll() {
       if (e == LinkError::kOk) {
         telemetry_ = t;
         ++stats_.telemetry;
+        if (backlog_size_ == kTelemetryBacklog) {
+          backlog_start_ = (backlog_start_ + 1) % kTelemetryBacklog;
+          --backlog_size_;
+          ++stats_.telemetry_overwritten;
+        }
+        backlog_[(backlog_start_ + backlog_size_++) % kTelemetryBacklog] = {t, now_us, h.timestamp_us};
       }
     } else if (h.type == MessageType::kParamValue) {
       ParamValueMessage v;
@@ -142,12 +148,22 @@ int GroundLink::poll() {
     ++stats_.received;
     ++accepted;
     if (h.session != sealer_.session()) {  // first contact, or the drone rebooted: say hello
+      drone_clock_.reset();  // a new boot's clock starts again
       sealer_.set_session(h.session);
       ++stats_.sessions;
       send_heartbeat(last_send_us_);
     }
+    drone_clock_.observe(h.timestamp_us, now_us);
   }
   return accepted;
+}
+
+std::vector<ReceivedTelemetry> GroundLink::take_telemetry() {
+  std::vector<ReceivedTelemetry> out;
+  out.reserve(backlog_size_);
+  for (std::size_t i = 0; i < backlog_size_; ++i) out.push_back(backlog_[(backlog_start_ + i) % kTelemetryBacklog]);
+  backlog_start_ = backlog_size_ = 0;
+  return out;
 }
 
 std::vector<StatusTextMessage> GroundLink::take_status_texts() {

@@ -42,6 +42,8 @@ void GroundStation::on_message(WebClientId client, std::string_view text) {
     if (gate_.on_input(client, pilot->input, now) == InputResult::kBadValue) {
       refuse(client, "pilot input out of range (throttle 0..1, sticks -1..1)");
     }
+  } else if (const auto* clock = std::get_if<ClockRequest>(&r.message)) {
+    server_.send(client, json_text(json{{"t", "clock"}, {"page_ms", clock->page_ms}, {"gcs_us", now}}));
   } else if (std::holds_alternative<KillMessage>(r.message)) {
     gate_.on_kill(client, now);
     server_.broadcast(json_text(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(client)}}));
@@ -84,20 +86,24 @@ void GroundStation::publish_telemetry(std::uint64_t now, const VideoSummary* vid
     rate_window_start_us_ = now;
     rate_window_packets_ = packets;
   }
-  // Every new snapshot, up to about one per period: a sample arriving a few ms early (jitter)
-  // is not skipped -- skipping it cost a quarter of the samples (37 of 50 a second).
-  const std::uint64_t min_gap_us = s_.telemetry_period_us * 3 / 4;
-  if (packets == telemetry_seen_ || now - last_telemetry_us_ < min_gap_us) return;
-  telemetry_seen_ = packets;
-  last_telemetry_us_ = now;
-  json j = telemetry_to_json(link_.telemetry());
+  // Every snapshot, each in its own message, even when two arrived in one tick: the page's
+  // recorder writes them all (the server batches what a page has not read yet).
+  for (const ReceivedTelemetry& r : link_.take_telemetry()) {
+    server_.publish_telemetry(std::make_shared<const std::string>(json_text(snapshot_json(r, now, video))));
+    ++stats_.telemetry_published;
+  }
+}
+
+nlohmann::json GroundStation::snapshot_json(const ReceivedTelemetry& r, std::uint64_t now, const VideoSummary* video) const {
+  json j = telemetry_to_json(r.message);
   j["t"] = "telemetry";
-  j["log"] = flight_log_fields(link_.telemetry());  // the page's recorder writes it as it is
-  j["time_ms"] = static_cast<double>(now) / 1000.0;
+  j["log"] = flight_log_fields(r.message);  // the page's recorder writes it as it is
+  j["time_ms"] = static_cast<double>(r.received_us) / 1000.0;
   j["pilot"] = {{"client", gate_.pilot()}, {"live", gate_.live(now)}};
   // Who the drone obeys: this station, another ground program (a CLI script), or nobody yet.
-  const link::LinkStats& dl = link_.telemetry().link;
-  j["drone_pilot"] = !dl.has_pilot ? "none" : (link_.is_pilot() ? "this station" : "another ground program");
+  const link::LinkStats& dl = r.message.link;
+  const bool this_station = dl.has_pilot && dl.pilot == link_.sender_id();
+  j["drone_pilot"] = !dl.has_pilot ? "none" : (this_station ? "this station" : "another ground program");
   const GroundLinkStats& ls = link_.stats();
   j["gcs"] = {{"link_rx_hz", stats_.link_rx_hz},
               {"link_rejected", ls.rejected},
@@ -113,9 +119,13 @@ void GroundStation::publish_telemetry(std::uint64_t now, const VideoSummary* vid
                   {"frames_wrong_size", video->decoder.wrong_size},
                   {"frames_over_rate", v.frames_over_rate},
                   {"latency_p50_ms", static_cast<double>(video->latency_p50_us) / 1000.0}};
+    // Camera to shown here, on the drone's clock mapped to this one (drone_clock.h); null until
+    // the clock is known.
+    j["video"]["capture_latency_p50_ms"] =
+        video->capture_latency_p50_us > 0 ? json(static_cast<double>(video->capture_latency_p50_us) / 1000.0) : json();
+    j["video"]["sent_fps"] = video->sent_fps;
   }
-  server_.publish_telemetry(std::make_shared<const std::string>(json_text(j)));
-  ++stats_.telemetry_published;
+  return j;
 }
 
 void GroundStation::tick(const VideoSummary* video) {
@@ -124,7 +134,7 @@ void GroundStation::tick(const VideoSummary* video) {
     link_.send_heartbeat(now);
     next_heartbeat_us_ = now + s_.heartbeat_period_us;
   }
-  link_.poll();
+  link_.poll(now);
   forward_replies();
   if (now >= next_command_us_) {
     // On the 20 ms grid, not 20 ms after a late tick (that ran at 48 Hz); after a long stall,

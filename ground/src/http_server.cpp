@@ -73,9 +73,9 @@ std::uint16_t HttpServer::port() const { return state_->acceptor.local_endpoint(
 
 void HttpServer::set_websocket_handlers(WebSocketHandlers handlers) { state_->handlers = std::move(handlers); }
 
-void HttpServer::publish_frame(std::shared_ptr<const std::vector<std::uint8_t>> jpeg) {
+void HttpServer::publish_frame(std::shared_ptr<const MjpegFrame> frame) {
   const auto clients = state_->mjpeg;  // a failed write may erase from the set
-  for (const auto& c : clients) c->offer(jpeg);
+  for (const auto& c : clients) c->offer(frame);
 }
 
 void HttpServer::publish_telemetry(std::shared_ptr<const std::string> json) {

@@ -42,7 +42,7 @@ void HttpSession::close() {
   server().stats.mjpeg_clients = server().mjpeg.size();
 }
 
-void HttpSession::offer(const std::shared_ptr<const std::vector<std::uint8_t>>& jpeg) {
+void HttpSession::offer(const std::shared_ptr<const MjpegFrame>& frame) {
   if (writing_) {
     if (std::chrono::steady_clock::now() - write_start_ > ms(server().settings.write_timeout_ms)) {
       ++server().stats.timed_out;  // a viewer that stopped reading
@@ -54,10 +54,12 @@ void HttpSession::offer(const std::shared_ptr<const std::vector<std::uint8_t>>& 
   }
   writing_ = true;
   write_start_ = std::chrono::steady_clock::now();
-  frame_ = jpeg;
+  frame_ = frame;
   part_header_ = std::string("--") + kBoundary + "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
-                 std::to_string(jpeg->size()) + "\r\n\r\n";
-  const std::array<asio::const_buffer, 3> buffers{asio::buffer(part_header_), asio::buffer(*frame_),
+                 std::to_string(frame->jpeg.size()) + "\r\nX-Frame-Id: " + std::to_string(frame->frame_id) + "\r\n";
+  if (frame->capture_us != 0) part_header_ += "X-Capture-Us: " + std::to_string(frame->capture_us) + "\r\n";
+  part_header_ += "\r\n";
+  const std::array<asio::const_buffer, 3> buffers{asio::buffer(part_header_), asio::buffer(frame_->jpeg),
                                                  asio::buffer("\r\n", 2)};
   asio::async_write(stream_.socket(), buffers, [self = shared_from_this()](beast::error_code ec, std::size_t) {
     self->writing_ = false;

@@ -24,7 +24,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void start() { read(); }
   void close();
   // MJPEG: one part per frame, only when the last one has gone out.
-  void offer(const std::shared_ptr<const std::vector<std::uint8_t>>& jpeg);
+  void offer(const std::shared_ptr<const MjpegFrame>& frame);
 
  private:
   using Request = boost::beast::http::request<boost::beast::http::empty_body>;
@@ -49,7 +49,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   boost::beast::flat_buffer buffer_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::empty_body>> parser_;
   std::string mjpeg_header_, part_header_;
-  std::shared_ptr<const std::vector<std::uint8_t>> frame_;
+  std::shared_ptr<const MjpegFrame> frame_;
   std::array<char, 64> sink_{};
   std::chrono::steady_clock::time_point write_start_{};
   bool writing_ = false;

@@ -14,18 +14,26 @@ using nlohmann::json;
 
 PageMessageResult refuse(std::string why) { return {false, {}, std::move(why)}; }
 
-// Number fields: present, a number and finite; the gate checks the ranges.
-bool read_number(const json& o, const char* key, float& out, std::string& error) {
+// Number fields: present, a number and finite (as a float, for those read into one); the gate
+// checks the ranges.
+bool read_number(const json& o, const char* key, double& out, std::string& error, double limit = 1.7e308) {
   const auto it = o.find(key);
   if (it == o.end() || !it->is_number()) {
     error = std::string("'") + key + "' must be a number";
     return false;
   }
   const double v = it->get<double>();
-  if (!std::isfinite(v) || std::fabs(v) > 3.4e38) {
+  if (!std::isfinite(v) || std::fabs(v) > limit) {
     error = std::string("'") + key + "' is not finite";
     return false;
   }
+  out = v;
+  return true;
+}
+
+bool read_number(const json& o, const char* key, float& out, std::string& error) {
+  double v = 0.0;
+  if (!read_number(o, key, v, error, 3.4e38)) return false;
   out = static_cast<float>(v);
   return true;
 }
@@ -85,6 +93,11 @@ PageMessageResult parse_page_message(std::string_view text) {
   if (type == "pilot") return parse_pilot(o);
   if (type == "kill") return {true, KillMessage{}, {}};
   if (type == "param_list") return {true, ParamListRequest{}, {}};
+  if (type == "clock") {
+    ClockRequest r;
+    if (!read_number(o, "page_ms", r.page_ms, e)) return refuse(e);
+    return {true, r, {}};
+  }
   if (type == "param_get") {
     ParamGetRequest r;
     if (!read_name(o, r.name, e)) return refuse(e);

@@ -83,21 +83,7 @@ void VideoReceiver::show(const AssembledFrame& frame, std::uint64_t now_us) {
   }
   stats_.mcus_shown += shown_.mcus;
   stats_.mcus_concealed += concealed;
-  const std::uint64_t latency = now_us - frame.first_arrival_us;
-  if (latencies_.size() < kLatencyWindow) {
-    latencies_.push_back(latency);
-  } else {
-    latencies_[latency_next_] = latency;
-    latency_next_ = (latency_next_ + 1) % kLatencyWindow;
-  }
-}
-
-std::uint64_t VideoReceiver::latency_percentile_us(double p) const {
-  if (latencies_.empty()) return 0;
-  std::vector<std::uint64_t> v = latencies_;
-  const auto i = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
-  return v[i];
+  latencies_.add(now_us - frame.first_arrival_us);
 }
 
 }  // namespace swiftlet::ground

@@ -19,6 +19,40 @@ VideoSummary VideoService::summary() const {
   return summary_;
 }
 
+void VideoService::set_drone_clock(const DroneClock& clock) {
+  std::lock_guard lock(summary_mutex_);
+  clock_ = clock;
+}
+
+// The figures of one shown frame that need the drone's clock: camera to shown, and the rate at
+// which the drone sent frames (frame ids count every frame it sent, lost ones too; capture
+// times are its camera's clock), measured over about 1 s.
+void VideoService::on_shown(const ShownFrame& f) {
+  DroneClock clock;
+  {
+    std::lock_guard lock(summary_mutex_);
+    clock = clock_;
+  }
+  if (clock.valid()) {
+    const std::uint64_t captured = clock.to_ground_us(f.capture_us);
+    capture_latencies_.add(f.shown_us > captured ? f.shown_us - captured : 0);
+  }
+  const std::uint32_t span_us = f.capture_us - rate_first_capture_us_;
+  const auto ids = static_cast<std::int32_t>(f.frame_id - rate_first_id_);
+  if (!rate_started_ || ids <= 0 || span_us > 10'000'000) {  // first, reordered, or a stream restart
+    rate_started_ = true;
+    rate_first_id_ = f.frame_id;
+    rate_first_capture_us_ = f.capture_us;
+    return;
+  }
+  if (span_us < 1'000'000) return;
+  const double fps = static_cast<double>(ids) * 1e6 / static_cast<double>(span_us);
+  rate_first_id_ = f.frame_id;
+  rate_first_capture_us_ = f.capture_us;
+  std::lock_guard lock(summary_mutex_);
+  summary_.sent_fps = fps;
+}
+
 void VideoService::run() {
   std::uint8_t buffer[link::kMaxPacket + 1];
   std::uint32_t encoded = 0;
@@ -33,16 +67,28 @@ void VideoService::run() {
       receiver_.on_datagram(buffer, n, steady_now_us());  // oversized ones arrive as capacity + 1: rejected
     }
     const bool shown = receiver_.poll(steady_now_us());
+    if (shown) on_shown(receiver_.shown());
     if (shown && viewers_.load(std::memory_order_relaxed) > 0 && sink_) {
-      sink_(std::make_shared<const std::vector<std::uint8_t>>(jpeg::encode(receiver_.shown().image, {settings_.quality, true})));
+      auto frame = std::make_shared<MjpegFrame>();
+      frame->jpeg = jpeg::encode(receiver_.shown().image, {settings_.quality, true});
+      frame->frame_id = receiver_.shown().frame_id;
+      std::uint64_t captured = 0;
+      {
+        std::lock_guard lock(summary_mutex_);
+        if (clock_.valid()) captured = clock_.to_ground_us(receiver_.shown().capture_us);
+      }
+      frame->capture_us = captured;
+      sink_(std::move(frame));
       ++encoded;
     }
     if (!shown && received == 0) continue;
     const std::uint64_t latency = shown ? receiver_.latency_percentile_us(0.5) : 0;
+    const std::uint64_t capture_latency = capture_latencies_.percentile(0.5);
     std::lock_guard lock(summary_mutex_);
     summary_.stats = receiver_.stats();
     summary_.decoder = receiver_.decoder_stats();
     if (shown) summary_.latency_p50_us = latency;
+    summary_.capture_latency_p50_us = capture_latency;
     summary_.frames_encoded = encoded;
   }
 }

@@ -106,8 +106,12 @@ void WebSocketSession::offer_telemetry(const std::shared_ptr<const std::string>&
     close();
     return;
   }
-  if (telemetry_ && telemetry_ != sent_telemetry_) ++server().stats.ws_telemetry_skipped;
-  telemetry_ = json;
+  if (!json) return;
+  if (telemetry_.size() >= server().settings.ws_telemetry_backlog) {
+    telemetry_.pop_front();
+    ++server().stats.ws_telemetry_skipped;
+  }
+  telemetry_.push_back(json);
   write_next();
 }
 
@@ -127,9 +131,21 @@ void WebSocketSession::write_next() {
   if (!queue_.empty()) {
     writing_ = std::move(queue_.front());
     queue_.pop_front();
-  } else if (telemetry_ && telemetry_ != sent_telemetry_) {
-    writing_ = sent_telemetry_ = telemetry_;
+  } else if (telemetry_.size() == 1) {
+    writing_ = std::move(telemetry_.front());
+    telemetry_.clear();
     ++server().stats.ws_telemetry_sent;
+  } else if (!telemetry_.empty()) {
+    std::string batch = "[";
+    for (const auto& t : telemetry_) {
+      if (batch.size() > 1) batch += ',';
+      batch += *t;
+    }
+    batch += ']';
+    server().stats.ws_telemetry_sent += telemetry_.size();
+    ++server().stats.ws_telemetry_batches;
+    telemetry_.clear();
+    writing_ = std::make_shared<const std::string>(std::move(batch));
   } else {
     return;
   }
@@ -153,6 +169,7 @@ void WebSocketSession::close() {
   socket.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
   socket.close(ignored);
   queue_.clear();
+  telemetry_.clear();
   if (!open_) return;
   HttpServer::State& s = server();
   s.sockets.erase(id_);

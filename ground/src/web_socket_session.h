@@ -38,7 +38,8 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
   ConnectionSlot slot_;
   boost::beast::flat_buffer in_;
   std::deque<std::shared_ptr<const std::string>> queue_;
-  std::shared_ptr<const std::string> telemetry_, sent_telemetry_, writing_;
+  std::deque<std::shared_ptr<const std::string>> telemetry_;  // snapshots not yet written
+  std::shared_ptr<const std::string> writing_;
   Clock::time_point write_start_{}, last_refill_{};
   double tokens_ = 0.0;
   WebClientId id_ = 0;

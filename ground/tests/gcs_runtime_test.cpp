@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <boost/beast/websocket.hpp>
 
 #include "swiftlet/ground/gcs_runtime.h"
+#include "swiftlet/ground/steady_clock.h"
 #include "swiftlet/testing/test_link.h"
 #include "video_test_support.h"
 
@@ -52,25 +54,34 @@ class GcsRuntimeTest : public ::testing::Test {
     std::error_code ignored;
     std::filesystem::remove_all(web_, ignored);
   }
+  // The drone's own clock: far from the station's (another machine, booted at another time).
+  static std::uint32_t drone_clock_us() { return static_cast<std::uint32_t>(steady_now_us() - 7'000'000'123ull); }
   // The drone's side: a hello is answered with a heartbeat naming the drone's session (so the
-  // station connects); every command datagram is counted.
+  // station connects), and a heartbeat stamped with its clock goes out every 20 ms (as its
+  // telemetry would); every command datagram is counted.
   void count_commands() {
     std::uint8_t buf[link::kMaxPacket + 1], out[link::kMaxPacket];
     link::PacketSealer sealer(mac_, 0, link::kDroneSender, true);
     sealer.set_session(0x5E55A001u);
+    hal::Endpoint ground;
+    auto next_beat = Clock::now();
     while (!done_) {
       drone_.wait_readable(5);
       hal::Endpoint from;
+      bool hello = false;
       for (std::size_t n; (n = drone_.receive(buf, sizeof buf - 1, from)) != hal::kNoDatagram;) {
         link::Header h;
         if (link::parse_header(buf, n, h) != link::LinkError::kOk) continue;
         if (h.type == link::MessageType::kCommand) ++commands_;
-        if (h.type == link::MessageType::kHeartbeat && h.session == 0) {
-          std::uint8_t payload[8];
-          const std::size_t p = link::encode(link::HeartbeatMessage{}, payload, sizeof payload);
-          const std::size_t size = sealer.seal(link::MessageType::kHeartbeat, payload, p, 0, out, sizeof out);
-          drone_.send(from, out, size);
-        }
+        if (h.type == link::MessageType::kHeartbeat && h.session == 0) hello = true;
+        ground = from;
+      }
+      if (ground.valid() && (hello || Clock::now() >= next_beat)) {
+        std::uint8_t payload[8];
+        const std::size_t p = link::encode(link::HeartbeatMessage{}, payload, sizeof payload);
+        const std::size_t size = sealer.seal(link::MessageType::kHeartbeat, payload, p, drone_clock_us(), out, sizeof out);
+        drone_.send(ground, out, size);
+        next_beat = Clock::now() + 20ms;
       }
     }
   }
@@ -156,6 +167,32 @@ TEST_F(GcsRuntimeTest, AForgedVideoFloodDoesNotMoveTheCommandRate) {
 }
 
 // Nothing is re-encoded for MJPEG while no one watches.
+// Camera-to-shown latency on the drone's clock: frames captured 30 ms before they are sent
+// (the drone's clock, 7 000 s from the station's) are shown 30 ms plus the station's own time
+// after capture; and the drone's send rate comes from frame ids and capture times.
+TEST_F(GcsRuntimeTest, CaptureLatencyIsMeasuredOnTheDronesClock) {
+  ports::PosixUdp out;
+  ASSERT_TRUE(out.open({0x7f000001, 0}));
+  std::this_thread::sleep_for(400ms);  // connected; the drone's clock learnt and handed over
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (int id = 1; id <= 40; ++id) frames.push_back(testing::panning_jpeg(id));
+  auto next = Clock::now();
+  for (std::uint32_t id = 1; id <= 40; ++id) {  // 25 FPS
+    const std::uint32_t captured = drone_clock_us() - 30'000;
+    for (const auto& d : testing::datagrams_for(frames[id - 1], id, {}, captured)) out.send(gcs_->video_endpoint(), d.data(), d.size());
+    next += 40ms;
+    std::this_thread::sleep_until(next);
+  }
+  const GcsStats s = gcs_->stats();
+  std::printf("camera to shown p50 %.1f ms, sent %.1f FPS, %u frames shown\n",
+              static_cast<double>(s.video.capture_latency_p50_us) / 1000.0, s.video.sent_fps, s.video.stats.frames_shown);
+  EXPECT_GE(s.video.stats.frames_shown, 30u);
+  EXPECT_GE(s.video.capture_latency_p50_us, 29'000u);   // short by the minimum delay only (< 1 ms)
+  EXPECT_LE(s.video.capture_latency_p50_us, 130'000u);  // 30 ms + reassembly and decode, loaded
+  EXPECT_GT(s.video.sent_fps, 22.0);
+  EXPECT_LT(s.video.sent_fps, 26.0);
+}
+
 TEST_F(GcsRuntimeTest, FramesAreReencodedOnlyWhileAViewerWatches) {
   ports::PosixUdp out;
   ASSERT_TRUE(out.open({0x7f000001, 0}));

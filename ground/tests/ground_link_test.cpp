@@ -47,7 +47,7 @@ TEST(GroundLink, AcceptsTheDronesTelemetryAndCountsForgeries) {
   // replayed before its tag is checked.
   udp.inbox.push_back(impostor.message(MessageType::kTelemetry, t));
   udp.inbox.push_back(drone.message(MessageType::kTelemetry, t));
-  EXPECT_EQ(g.poll(), 1);
+  EXPECT_EQ(g.poll(0), 1);
   EXPECT_EQ(g.session(), drone.session);
   ASSERT_TRUE(g.has_telemetry());
   EXPECT_NEAR(g.telemetry().port.battery_v, 3.9f, 0.01f);
@@ -58,7 +58,7 @@ TEST(GroundLink, AcceptsTheDronesTelemetryAndCountsForgeries) {
 // The drone's answer to a hello: from then on the link has a session.
 void connect(GroundLink& g, FakeUdp& udp, Drone& drone) {
   udp.inbox.push_back(drone.message(MessageType::kHeartbeat, HeartbeatMessage{}));
-  g.poll();
+  g.poll(0);
   udp.sent.clear();
   ASSERT_TRUE(g.has_session());
 }
@@ -95,12 +95,12 @@ TEST(GroundLink, UntakenBacklogIsBoundedAndCounted) {
   const std::size_t extra = 10;
   for (std::size_t i = 0; i < GroundLink::kMaxBacklog + extra; ++i) {
     udp.inbox.push_back(drone.message(MessageType::kStatusText, text));
-    g.poll();
+    g.poll(0);
   }
   EXPECT_EQ(g.stats().dropped, extra);
   EXPECT_EQ(g.take_status_texts().size(), GroundLink::kMaxBacklog);
   udp.inbox.push_back(drone.message(MessageType::kStatusText, text));
-  g.poll();
+  g.poll(0);
   EXPECT_EQ(g.take_status_texts().size(), 1u);  // taking makes room again
 }
 
@@ -128,7 +128,7 @@ TEST(GroundLink, LearnsTheDronesSessionAndSaysHelloAgainWhenItChanges) {
   Drone drone{mac};
   HeartbeatMessage answer;
   udp.inbox.push_back(drone.message(MessageType::kHeartbeat, answer));
-  g.poll();
+  g.poll(0);
   EXPECT_EQ(g.session(), drone.session);
   ASSERT_EQ(udp.sent.size(), 2u);  // the hello for the session went out at once
   EXPECT_EQ(header_of(udp.sent.back()).session, drone.session);
@@ -138,7 +138,7 @@ TEST(GroundLink, LearnsTheDronesSessionAndSaysHelloAgainWhenItChanges) {
   Drone rebooted{mac, drone.session + 1, Drone::sealed(mac, drone.session + 1)};
   for (int i = 0; i < 10; ++i) rebooted.message(MessageType::kHeartbeat, answer);  // counters move on
   udp.inbox.push_back(rebooted.message(MessageType::kHeartbeat, answer));
-  g.poll();
+  g.poll(0);
   EXPECT_EQ(g.session(), rebooted.session);
   EXPECT_EQ(g.stats().sessions, 2u);
   EXPECT_EQ(header_of(udp.sent.back()).session, rebooted.session);
@@ -161,7 +161,7 @@ TEST(GroundLink, RefusesReflectionsAndOtherSenders) {
   udp.inbox.push_back({kDrone, p});
   Drone drone{mac};
   udp.inbox.push_back(drone.message(MessageType::kTelemetry, t));
-  EXPECT_EQ(g.poll(), 1);
+  EXPECT_EQ(g.poll(0), 1);
   EXPECT_EQ(g.stats().by_reason[static_cast<std::size_t>(LinkError::kWrongDirection)], 1u);
   EXPECT_EQ(g.stats().by_reason[static_cast<std::size_t>(LinkError::kOutOfRange)], 1u);
   EXPECT_TRUE(g.has_telemetry());

@@ -80,15 +80,25 @@ class GroundStationTest : public HttpServerTest {
     c.text(true);
     c.write(asio::buffer(j.dump()));
   }
-  // Reads messages until one of type `t` (others, e.g. telemetry, are skipped).
+  // Reads messages until one of type `t` (others, e.g. telemetry, are skipped); of a batch
+  // (a JSON array of snapshots), the newest.
   static json await(websocket::stream<tcp::socket>& c, const std::string& t, int max_messages = 500) {
     for (int i = 0; i < max_messages; ++i) {
-      beast::flat_buffer b;
-      c.read(b);
-      json j = json::parse(beast::buffers_to_string(b.data()));
-      if (j["t"] == t) return j;
+      json found;
+      for (const json& j : read_messages(c)) {
+        if (j["t"] == t) found = j;
+      }
+      if (!found.is_null()) return found;
     }
     return {};
+  }
+  // One WebSocket message: a message, or each of a batch.
+  static std::vector<json> read_messages(websocket::stream<tcp::socket>& c) {
+    beast::flat_buffer b;
+    c.read(b);
+    json j = json::parse(beast::buffers_to_string(b.data()));
+    if (!j.is_array()) return {j};
+    return std::vector<json>(j.begin(), j.end());
   }
   static json pilot(float throttle, bool arm, bool deadman) {
     return {{"t", "pilot"}, {"throttle", throttle}, {"roll", 0.0}, {"pitch", 0.0}, {"yaw", 0.0},
@@ -149,8 +159,7 @@ TEST_F(GroundStationTest, PageFliesOnlyWithDeadmanAndClosingItStopsTheCommands) 
   EXPECT_GE(commands_seen_, 4);  // 50 Hz
   EXPECT_NEAR(last_command_.throttle, 0.6f, 1e-3f);
   EXPECT_TRUE(last_command_.arm);
-  // The page has not read for a while: a few older snapshots (two per run_ms at most, as newer
-  // ones replace a waiting one) come before the live one.
+  // The page has not read for a while: older snapshots (in batches) come before the live one.
   bool live = false;
   for (int i = 0; i < 12 && !live; ++i) live = await(*page, "telemetry")["pilot"]["live"].get<bool>();
   EXPECT_TRUE(live);
@@ -160,6 +169,34 @@ TEST_F(GroundStationTest, PageFliesOnlyWithDeadmanAndClosingItStopsTheCommands) 
   run_ms(500);
   EXPECT_EQ(commands_seen_, before);  // page gone: the drone's failsafe takes over
   EXPECT_EQ(station_->gate().pilot(), kNoClient);
+}
+
+// Two or more snapshots in one tick (a delayed tick, a burst off the radio) all reach the page,
+// each once, in order: its recorder writes every one (before, the station published only the
+// newest and a flight log at 50 Hz had ~47 rows a second).
+TEST_F(GroundStationTest, EverySnapshotReachesThePageEvenSeveralInOneTick) {
+  auto page = open_page();
+  await(*page, "hello");
+  link::TelemetryMessage t;
+  std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
+  on_io([&] {
+    for (std::uint32_t tick = 7001; tick <= 7003; ++tick) {
+      t.flight.tick = tick;
+      const std::size_t n = link::encode(t, payload, sizeof payload);
+      const std::size_t size = drone_sealer_.seal(link::MessageType::kTelemetry, payload, n, tick, packet, sizeof packet);
+      ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)});
+    }
+  });
+  run_ms(1);  // one tick takes all three
+  std::vector<std::uint32_t> ticks;
+  for (int i = 0; i < 100 && ticks.size() < 3; ++i) {
+    for (const json& j : read_messages(*page)) {
+      if (j["t"] != "telemetry") continue;
+      const auto tick = static_cast<std::uint32_t>(std::stoul(j["log"].get<std::string>()));  // "tick,..."
+      if (tick >= 7001) ticks.push_back(tick);
+    }
+  }
+  EXPECT_EQ(ticks, (std::vector<std::uint32_t>{7001, 7002, 7003}));
 }
 
 TEST_F(GroundStationTest, MalformedMessagesAreAnsweredAndCounted) {

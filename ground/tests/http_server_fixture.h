@@ -68,10 +68,13 @@ class HttpServerTest : public ::testing::Test {
     return request("GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n");
   }
   void publish(std::size_t bytes, std::uint8_t fill) {
-    auto jpeg = std::make_shared<const std::vector<std::uint8_t>>(bytes, fill);
+    auto frame = std::make_shared<MjpegFrame>();
+    frame->jpeg.assign(bytes, fill);
+    frame->frame_id = ++published_;
+    frame->capture_us = 1000u * published_;
     std::promise<void> done;
     asio::post(io_, [&] {
-      server_->publish_frame(jpeg);
+      server_->publish_frame(frame);
       done.set_value();
     });
     done.get_future().wait();
@@ -86,6 +89,7 @@ class HttpServerTest : public ::testing::Test {
   asio::io_context io_;
   std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work_{asio::make_work_guard(io_)};
   std::unique_ptr<HttpServer> server_;
+  std::uint32_t published_ = 0;  // frames published (their ids: 1, 2, ...)
   std::thread thread_;
 };
 

@@ -55,7 +55,9 @@ TEST_F(HttpServerTest, TelemetryIsTheLatestJson) {
 }
 
 // Reads one whole MJPEG part (boundary, headers, `size` bytes of JPEG) within the budget.
-bool read_part(tcp::socket& s, std::string& pending, std::size_t size, std::chrono::milliseconds budget) {
+// Reads one MJPEG part of `size` bytes; its headers (when wanted) into *headers.
+bool read_part(tcp::socket& s, std::string& pending, std::size_t size, std::chrono::milliseconds budget,
+               std::string* headers = nullptr) {
   char buf[65536];
   const auto end = std::chrono::steady_clock::now() + budget;
   s.non_blocking(true);
@@ -64,6 +66,7 @@ bool read_part(tcp::socket& s, std::string& pending, std::size_t size, std::chro
     if (at != std::string::npos) {
       const auto body = pending.find("\r\n\r\n", at);
       if (body != std::string::npos && pending.size() >= body + 4 + size + 2) {
+        if (headers != nullptr) *headers = pending.substr(at, body - at);
         pending.erase(0, body + 4 + size + 2);
         return true;
       }
@@ -93,7 +96,11 @@ TEST_F(HttpServerTest, MjpegStreamCarriesEachPublishedFrame) {
   std::string pending = head.substr(head.find("\r\n\r\n") + 4);
   for (int i = 0; i < 5; ++i) {
     publish(1000, static_cast<std::uint8_t>(i));
-    got += read_part(s, pending, 1000, std::chrono::milliseconds(2000)) ? 1u : 0u;
+    std::string headers;
+    got += read_part(s, pending, 1000, std::chrono::milliseconds(2000), &headers) ? 1u : 0u;
+    // The frame's id and capture time, for the page's own frame rate and latency.
+    EXPECT_NE(headers.find("\r\nX-Frame-Id: " + std::to_string(i + 1) + "\r\n"), std::string::npos) << headers;
+    EXPECT_NE(headers.find("\r\nX-Capture-Us: " + std::to_string(1000 * (i + 1))), std::string::npos) << headers;
     while (stats().frames_sent < got) std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
   EXPECT_EQ(got, 5u);

@@ -26,6 +26,10 @@ TEST(PageMessages, OtherKinds) {
   const auto set = parse_page_message(R"({"t":"param_set","name":"pid.roll.kp","value":0.07})");
   ASSERT_TRUE(set.ok);
   EXPECT_FLOAT_EQ(std::get<ParamSetRequest>(set.message).value, 0.07f);
+  // The page's clock in full double precision (a float would round 3 hours of ms to 1 ms).
+  const auto clock = parse_page_message(R"({"t":"clock","page_ms":10800000.125})");
+  ASSERT_TRUE(clock.ok);
+  EXPECT_EQ(std::get<ClockRequest>(clock.message).page_ms, 10800000.125);
 }
 
 TEST(PageMessages, MalformedIsRefusedWithAReason) {
@@ -36,6 +40,8 @@ TEST(PageMessages, MalformedIsRefusedWithAReason) {
       {"{}", "no message type"},
       {R"({"t":5})", "no message type"},
       {R"({"t":"fly"})", "unknown message type"},
+      {R"({"t":"clock"})", "'page_ms'"},
+      {R"({"t":"clock","page_ms":"now"})", "'page_ms'"},
       {R"({"t":"pilot","roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})", "'throttle'"},
       {R"({"t":"pilot","throttle":"0.5","roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})", "'throttle'"},
       {R"({"t":"pilot","throttle":1e999,"roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})", "not JSON"},

@@ -169,6 +169,7 @@ struct FakeCamera final : hal::Camera {
     return true;
   }
   void release(const hal::CameraFrame& f) override { released.push_back(f.handle); }
+  float expected_fps() const override { return 25.0f; }
 };
 struct FakeUdp final : hal::Udp {
   std::vector<std::vector<std::uint8_t>> sent;
@@ -200,6 +201,29 @@ TEST(VideoStreamer, SendsEveryChunkAndReleasesEveryFrame) {
   ASSERT_EQ(link::parse_header(udp.sent[0].data(), udp.sent[0].size(), h), LinkError::kOk);
   EXPECT_EQ(h.type, link::MessageType::kVideoChunk);
   EXPECT_FALSE(h.is_signed());
+}
+
+// A camera that delivers 10 of its 25 frames a second: the streamer has the words for the
+// ground once, and the figures in camera_rate().
+TEST(VideoStreamer, SaysWhenTheCameraDeliversFewerFramesThanExpected) {
+  const auto f = testing::panning_jpeg(1);
+  FakeCamera camera;
+  FakeUdp udp;
+  VideoStreamer streamer(camera, udp, {});
+  int notices = 0;
+  std::string said;
+  for (std::uint32_t ms = 0; ms < 12'000; ms += 10) {
+    if (ms % 100 == 0) camera.ready.push_back({f.data(), f.size(), ms * 1000, ms});
+    streamer.poll(ms * 1000);
+    char text[link::kMaxStatusText + 1];
+    if (streamer.take_rate_notice(text)) {
+      ++notices;
+      said = text;
+    }
+  }
+  EXPECT_EQ(notices, 1);
+  EXPECT_EQ(said.rfind("camera: 10.0 FPS, fewer than the 25.0 expected", 0), 0u) << said;
+  EXPECT_NEAR(streamer.camera_rate().measured_fps(), 10.0f, 0.3f);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "jpeg_codec.h"
@@ -28,10 +29,11 @@ inline jpeg::Image decode_or_die(const std::vector<std::uint8_t>& jpeg_bytes) {
 }
 
 // One frame as the drone sends it: chunked (with resync side-information) and framed unsigned.
+// capture_us: the drone's clock when the camera took it; by default id x 40 ms (25 FPS).
 inline std::vector<std::vector<std::uint8_t>> datagrams_for(const std::vector<std::uint8_t>& f, std::uint32_t id,
-                                           video::ChunkerSettings s = {}) {
+                                           video::ChunkerSettings s = {}, std::optional<std::uint32_t> capture_us = {}) {
   video::VideoChunker chunker(s);
-  EXPECT_TRUE(chunker.begin_frame(f.data(), f.size(), id, id * 40000));
+  EXPECT_TRUE(chunker.begin_frame(f.data(), f.size(), id, capture_us.value_or(id * 40000)));
   std::vector<std::vector<std::uint8_t>> out;
   std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
   while (!chunker.done()) {

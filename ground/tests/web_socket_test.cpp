@@ -7,6 +7,8 @@
 #include <chrono>
 #include <mutex>
 
+#include <nlohmann/json.hpp>
+
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
 
@@ -112,6 +114,48 @@ TEST_F(WebSocketTest, TelemetryDownMessagesUpRepliesToOneClient) {
   c->close(websocket::close_code::normal);
   EXPECT_TRUE(wait_for([&] { return closed_.load() == 1; }));
   EXPECT_EQ(stats().ws_clients, 0u);
+}
+
+// Snapshots that arrive while a write is out are not skipped (the page's recorder needs every
+// one): they go together in the next message, a JSON array, oldest first; beyond the backlog
+// the oldest are skipped and counted.
+TEST_F(WebSocketTest, TelemetryDuringAWriteIsBatchedNotSkipped) {
+  auto c = open();
+  EXPECT_EQ(read_text(*c), "{}");  // nothing published yet
+  ASSERT_TRUE(wait_for([&] { return opened_.load() != 0; }));
+  auto burst = [&](int from, int to) {  // in one handler: all but the first wait for its write
+    on_io([&] {
+      for (int n = from; n <= to; ++n) {
+        server_->publish_telemetry(std::make_shared<const std::string>(R"({"t":"telemetry","n":)" + std::to_string(n) + "}"));
+      }
+    });
+  };
+  auto receive = [&](std::size_t count) {
+    std::vector<int> got;
+    int messages = 0;
+    while (got.size() < count) {
+      const auto j = nlohmann::json::parse(read_text(*c));
+      ++messages;
+      for (const auto& one : j.is_array() ? j : nlohmann::json::array({j})) got.push_back(one["n"].get<int>());
+    }
+    return std::make_pair(got, messages);
+  };
+  burst(1, 30);
+  const auto [all, messages] = receive(30);
+  for (int n = 1; n <= 30; ++n) EXPECT_EQ(all[static_cast<std::size_t>(n - 1)], n);
+  EXPECT_LT(messages, 30);  // batched
+  EXPECT_EQ(stats().ws_telemetry_skipped, 0u);
+  EXPECT_GE(stats().ws_telemetry_batches, 1u);
+  // 120 at once: the newest 50 wait (and the first alone, if the last write had finished).
+  burst(101, 220);
+  std::vector<int> kept;
+  while (kept.empty() || kept.back() != 220) {
+    const auto [some, m] = receive(1);
+    kept.insert(kept.end(), some.begin(), some.end());
+  }
+  ASSERT_GE(kept.size(), 50u);
+  for (std::size_t i = 0; i < 50; ++i) EXPECT_EQ(kept[kept.size() - 50 + i], 171 + static_cast<int>(i));
+  EXPECT_EQ(stats().ws_telemetry_skipped + kept.size(), 120u);
 }
 
 TEST_F(WebSocketTest, OversizedMessageClosesWith1009) {

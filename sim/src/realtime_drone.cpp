@@ -125,6 +125,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
       const hal::Endpoint viewer = drone_link.video_destination();
       if (!o.video_to.valid() && viewer.valid()) streamer.set_destination({viewer.ipv4, video::kDefaultVideoPort});
       streamer.poll(static_cast<std::uint32_t>(now));
+      char text[link::kMaxStatusText + 1];
+      if (streamer.take_rate_notice(text)) drone_link.announce(streamer.camera_rate().slow() ? 4 : 6, text, now);
     }
     if (o.comms_load_bytes_per_s > 0.0 && drone_link.video_destination().valid()) {
       load_credit += o.comms_load_bytes_per_s * 1e-3;  // called about every millisecond

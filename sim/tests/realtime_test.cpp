@@ -38,7 +38,7 @@ bool connect(ground::GroundLink& client, ports::PosixUdp& udp) {
   for (int i = 0; i < 300 && !client.has_session(); ++i) {
     if (i % 25 == 0) client.send_heartbeat(monotonic_ns() / 1000);  // again every 250 ms
     udp.wait_readable(10);
-    client.poll();
+    client.poll(monotonic_ns() / 1000);
   }
   return client.has_session();
 }
@@ -82,7 +82,7 @@ TEST(Realtime, GarbageFloodDoesNotSlowTheControlLoop) {
   for (int i = 0; i < 150; ++i) {  // 3 s of commands at 50 Hz
     client.send_command(link::CommandMessage{}, monotonic_ns() / 1000);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    client.poll();
+    client.poll(monotonic_ns() / 1000);
   }
   flooding.store(false);
   flood.join();
@@ -185,7 +185,7 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
       c.throttle = t < 1.5 ? 0.0f
                            : std::clamp(hover_stick + 0.3f * (z.load() + 1.5f) + 0.2f * vz.load(), 0.0f, 1.0f);
       client.send_command(c, monotonic_ns() / 1000);
-      client.poll();
+      client.poll(monotonic_ns() / 1000);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     ASSERT_EQ(state.load(), static_cast<int>(FlightState::kArmed)) << "seed " << seed;
@@ -268,11 +268,11 @@ TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
       hijack.arm = false;  // would disarm the drone if it were obeyed
       intruder.link->send_command(hijack, monotonic_ns() / 1000);
       if (static_cast<int>(t * 50) % 25 == 0) recorder.link->send_heartbeat(monotonic_ns() / 1000);
-      for (Program* p : {&status, &recorder, &intruder}) p->link->poll();
+      for (Program* p : {&status, &recorder, &intruder}) p->link->poll(monotonic_ns() / 1000);
       for (const auto& text : intruder.link->take_status_texts()) intruder_heard.emplace_back(text.text);
       EXPECT_NE(state.load(), static_cast<int>(FlightState::kDisarmed)) << "at " << t << " s";
     }
-    page.link->poll();
+    page.link->poll(monotonic_ns() / 1000);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const bool page_is_pilot = page.link->is_pilot();
@@ -324,7 +324,7 @@ TEST(Realtime, CommandsCapturedBeforeARestartAreRefusedAfterIt) {
     for (int i = 0; i < 100; ++i) {  // arm switch off, then on: these commands armed it
       c.arm = i >= 60;
       client.send_command(c, monotonic_ns() / 1000);
-      client.poll();
+      client.poll(monotonic_ns() / 1000);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     stop.store(true);

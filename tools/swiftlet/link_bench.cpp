@@ -100,7 +100,7 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
       next += period;
     }
     udp.wait_readable(1);
-    client.poll();
+    client.poll(sim::monotonic_ns() / 1000);
     if (telemetry_from == 0 && now > start + 1'000'000'000ull) telemetry_from = client.stats().telemetry;
   }
   out.telemetry = client.stats().telemetry - static_cast<std::uint32_t>(telemetry_from);

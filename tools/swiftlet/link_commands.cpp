@@ -147,7 +147,7 @@ struct Client {
     const std::uint64_t end = now_us() + static_cast<std::uint64_t>(seconds * 1e6);
     while (now_us() < end && !g_stop.load()) {
       udp.wait_readable(10);
-      link->poll();
+      link->poll(now_us());
       if (done()) return true;
     }
     return false;
@@ -276,33 +276,31 @@ std::vector<ScriptRow> load_script(const std::string& path) {
   return rows;
 }
 
-// Telemetry to CSV in the flight-log format (docs/flight-log.md, the page's too), one row per
-// new snapshot, time from 0 at the start of the recording.
+// Telemetry to CSV in the flight-log format (docs/flight-log.md, the page's too): every
+// snapshot that arrived since the recording started (the link keeps each one, not only the
+// newest), time from 0 at that start, by arrival.
 struct TelemetryRecorder {
   std::ofstream file;
-  std::uint32_t last_tick = 0;
-  bool any = false;
-  explicit TelemetryRecorder(const std::string& path) {
+  std::uint64_t start_us = 0;
+  TelemetryRecorder(const std::string& path, std::uint64_t start) : start_us(start) {
     if (path.empty()) return;
     file.open(path);
     if (!file) fail_with(path + ": cannot write");
     file << ground::flight_log_header() << '\n';
   }
-  void add(double t, const ground::GroundLink& link) {
-    if (!file || !link.has_telemetry()) return;
-    const link::TelemetryMessage& m = link.telemetry();
-    if (any && m.flight.tick == last_tick) return;
-    any = true;
-    last_tick = m.flight.tick;
-    file << ground::flight_log_row(t, m) << '\n';
+  void add(ground::GroundLink& link) {
+    for (const ground::ReceivedTelemetry& r : link.take_telemetry()) {
+      if (!file || r.received_us < start_us) continue;
+      file << ground::flight_log_row(static_cast<double>(r.received_us - start_us) * 1e-6, r.message) << '\n';
+    }
   }
 };
 
 void run_record(const LinkOptions& o) {
   Client c(o);
-  TelemetryRecorder rec(o.record);
   std::signal(SIGINT, on_signal);
   const std::uint64_t start = now_us();
+  TelemetryRecorder rec(o.record, start);
   std::uint64_t next_heartbeat = start;
   while (!g_stop.load() && now_us() - start < static_cast<std::uint64_t>(o.value * 1e6f)) {
     if (now_us() >= next_heartbeat) {  // proves the key so the drone sends telemetry here
@@ -310,8 +308,8 @@ void run_record(const LinkOptions& o) {
       next_heartbeat += 500'000;
     }
     c.udp.wait_readable(5);
-    c.link->poll();
-    rec.add(static_cast<double>(now_us() - start) * 1e-6, *c.link);
+    c.link->poll(now_us());
+    rec.add(*c.link);
   }
   if (!c.link->has_telemetry()) c.no_answer(o);
   std::cerr << "recorded " << c.link->stats().telemetry << " telemetry packets to " << o.record << "\n";
@@ -320,9 +318,9 @@ void run_record(const LinkOptions& o) {
 void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
   Client c(o);
   c.connect(o);
-  TelemetryRecorder rec(o.record);
   std::signal(SIGINT, on_signal);
   const std::uint64_t start = now_us();
+  TelemetryRecorder rec(o.record, start);
   std::size_t row = 0;
   const double end_t = script.back().t;
   std::uint64_t next_send = start;
@@ -335,9 +333,9 @@ void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
       next_send += 20000;
     }
     c.udp.wait_readable(2);
-    c.link->poll();
+    c.link->poll(now_us());
     for (const auto& text : c.link->take_status_texts()) std::cerr << "drone: " << text.text << "\n";
-    rec.add(t, *c.link);
+    rec.add(*c.link);
   }
   if (!c.link->has_telemetry()) c.no_answer(o);
   print_status(c.link->telemetry(), o.json);

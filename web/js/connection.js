@@ -1,5 +1,6 @@
 // The page's WebSocket to the ground station: reconnects after a second when it drops, hands
-// each message to the handler registered for its type ("t"), and says whether it is open.
+// each message (or each of a batch, a JSON array) to the handler registered for its type ("t"),
+// and says whether it is open.
 // While it is closed nothing is sent, so the drone's own failsafe acts (see docs/ground-station.md).
 export class Connection {
   constructor(onStatus) {
@@ -33,9 +34,13 @@ export class Connection {
     socket.onmessage = (event) => {
       let m;
       try { m = JSON.parse(event.data); } catch { return; }
-      if (m.t === 'hello') this.clientId = m.client;
-      const h = this.handlers.get(m.t);
-      if (h) h(m);
+      // Snapshots that arrived while the page was still reading come together, oldest first.
+      for (const one of Array.isArray(m) ? m : [m]) {
+        if (one === null || typeof one !== 'object') continue;
+        if (one.t === 'hello') this.clientId = one.client;
+        const h = this.handlers.get(one.t);
+        if (h) h(one);
+      }
     };
   }
 }

@@ -1,6 +1,7 @@
 // The ground station page: wires the connection, the pilot's controls, the displays, the
 // parameter panel and the recorder. Pilot input goes out at 50 Hz while the socket is open;
 // the ground station passes it on only with the deadman held (docs/ground-station.md).
+import { ClockSync } from './clock.js';
 import { Connection } from './connection.js';
 import { Controls } from './controls.js';
 import { armingStatus, refusalAdvice } from './arming.js';
@@ -8,6 +9,7 @@ import { drawHorizon } from './horizon.js';
 import { ParamPanel } from './params.js';
 import { Plots } from './plots.js';
 import { Recorder } from './recorder.js';
+import { VideoView } from './video.js';
 
 const $ = (id) => document.getElementById(id);
 const fixed = (v, digits, unit = '') => (typeof v === 'number' ? v.toFixed(digits) + unit : '–');
@@ -19,7 +21,9 @@ const connection = new Connection((open) => {
 });
 const controls = new Controls();
 const plots = new Plots($('plots'));
-window.swiftlet = { plots };  // read by the browser tests (web/tests/flight.e2e.mjs)
+const clock = new ClockSync(connection);
+const video = new VideoView($('video'), clock);
+window.swiftlet = { plots, video, clock };  // read by the browser tests (web/tests/*.e2e.mjs)
 const STALE_MS = 500;  // no telemetry (or no new video frame) for this long: say so
 const recorder = new Recorder();
 new ParamPanel($('params'), connection);
@@ -32,7 +36,6 @@ let armedSeen = false;
 let armAskedAt = 0;  // when the page's arm switch went on: a refusal puts it back off
 const ARM_ANSWER_MS = 1000;
 let latestAt = 0;  // performance.now() of the newest telemetry message
-let framesShown = -1, framesAt = 0;  // the video's frame counter and when it last moved
 
 // Arm and disarm need a second click within 3 s (an inline confirmation: a modal dialog would
 // block this page's 50 Hz input and so trip the failsafe in flight).
@@ -89,10 +92,6 @@ setInterval(() => {
 connection.on('telemetry', (t) => {
   latest = t;
   latestAt = performance.now();
-  if (t.video && t.video.frames_shown !== framesShown) {
-    framesShown = t.video.frames_shown;
-    framesAt = latestAt;
-  }
   plots.add(t);
   recorder.add(t);
   // The drone disarmed by itself (failsafe, landing, kill): put the page's switch down too, so
@@ -131,13 +130,26 @@ function showFreshness(now) {
     stale ? `no telemetry for ${(age / 1000).toFixed(1)} s` : `telemetry ${age.toFixed(0)} ms old`;
   $('telemetry-age').className = stale ? 'badge stale' : 'small ok';
   document.body.classList.toggle('telemetry-stale', stale);
-  const videoAge = framesShown < 0 ? Infinity : now - framesAt;
-  $('video-age').textContent = framesShown < 0 ? 'no video yet' :
+  // Age of the newest frame this page drew (not merely received by the station).
+  const videoAge = video.drawn === 0 ? Infinity : now - video.lastDrawnMs;
+  $('video-age').textContent = video.drawn === 0 ? 'no video yet' :
     videoAge > STALE_MS ? `no video frame for ${(videoAge / 1000).toFixed(1)} s` : '';
   $('video-age').className = videoAge > STALE_MS ? 'bad' : 'ok';
 }
 
-let lastFrames = 0, lastFramesAt = performance.now(), fps = 0;
+// What the eye gets: frames this page drew and their camera-to-screen time (video.js), beside
+// the station's receiver figures and the rate the drone sends at.
+function videoText(v) {
+  const fps = video.fps();
+  const latency = video.latencyMs();
+  let s = `video: ${fps.toFixed(1)} FPS shown, camera→screen ` +
+    (Number.isFinite(latency) ? `${latency.toFixed(0)} ms` : '–') +
+    `, ${v.concealed_percent.toFixed(1)} % concealed, ${v.frames_dropped} dropped`;
+  if (v.sent_fps > 0) s += `, drone sends ${v.sent_fps.toFixed(1)} FPS`;
+  if (v.sent_fps > 0 && fps < 0.8 * v.sent_fps && video.drawn > 0) s += ' — this page shows fewer than arrive';
+  return s;
+}
+
 function render() {
   const t = latest;
   showFreshness(performance.now());
@@ -169,16 +181,7 @@ function render() {
       t.pilot.client === 0 ? 'nobody is flying' :
         you ? (t.pilot.live ? 'you are flying' : 'you hold the controls (deadman released)') :
           'another page is flying';
-    if (t.video) {
-      const now = performance.now();
-      if (now - lastFramesAt >= 1000) {
-        fps = ((t.video.frames_shown - lastFrames) * 1000) / (now - lastFramesAt);
-        lastFrames = t.video.frames_shown;
-        lastFramesAt = now;
-      }
-      $('video-stats').textContent = `video: ${fps.toFixed(1)} FPS, ${t.video.concealed_percent.toFixed(1)} % concealed, ` +
-        `${t.video.frames_dropped} dropped, latency ${t.video.latency_p50_ms.toFixed(1)} ms`;
-    }
+    if (t.video) $('video-stats').textContent = videoText(t.video);
     drawHorizon($('horizon'), t.roll_deg, t.pitch_deg, t.yaw_deg);
   }
   $('record').textContent = recorder.recording ? `Stop recording (${recorder.rows.length} rows)` :

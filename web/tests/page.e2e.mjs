@@ -1,9 +1,10 @@
 // The ground station page in a real browser (Debian's chromium driven by playwright-core):
-// the page loads, the video <img> shows frames that change, telemetry numbers update.
+// the page loads, the video canvas shows frames that change, telemetry numbers update, and the
+// page's own video figures (frames it drew per second, camera-to-screen latency) are sane.
 // usage: node page.e2e.mjs URL ARTIFACT_DIR     (exit 1 with a message on the first failure)
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { fail, launch } from './browser.mjs';
+import { fail, launch, telemetry } from './browser.mjs';
 
 const [url, artifacts] = process.argv.slice(2);
 if (!url || !artifacts) {
@@ -27,9 +28,9 @@ try {
                                          document.getElementById('roll').textContent !== '–',
                              yaw1, { timeout: 5000 }).catch(() => fail('telemetry numbers never update'));
 
-  // The video element decodes frames, and they change over time.
-  await page.waitForFunction(() => document.getElementById('video').naturalWidth === 640,
-                             null, { timeout: 10000 }).catch(() => fail('no video frame decoded'));
+  // The page draws frames (the canvas is 640 x 480 once one is drawn), and they change.
+  await page.waitForFunction(() => window.swiftlet.video.drawn > 0 && document.getElementById('video').width === 640,
+                             null, { timeout: 10000 }).catch(() => fail('no video frame drawn'));
   const video = page.locator('#video');
   const first = await video.screenshot();
   let changed = false;
@@ -38,8 +39,19 @@ try {
     changed = !first.equals(await video.screenshot());
   }
   if (!changed) fail('the video image never changed');
+  // Honest numbers: frames drawn per second near what the drone sends, and camera-to-screen
+  // latency from the capture time (its clock synchronised), not the receiver's internal time.
+  await page.waitForTimeout(4000);
+  const v = await page.evaluate(() => window.swiftlet.video.summary());
+  const sent = (await telemetry(url)).video.sent_fps;
+  if (!(sent > 10)) fail(`the drone's send rate not reported: ${sent}`);
+  if (!(v.fps >= 0.8 * sent)) fail(`the page draws ${v.fps} FPS of the ${sent} sent: ` + JSON.stringify(v));
+  if (!(v.clock_rtt_ms < 100)) fail('no clock round trip: ' + JSON.stringify(v));
+  if (!(v.latency_ms > 0 && v.latency_ms < 1000)) fail('camera-to-screen latency not sane: ' + JSON.stringify(v));
   const stats = await page.textContent('#video-stats');
-  if (!/FPS, [0-9.]+ % concealed/.test(stats)) fail('video statistics missing: ' + stats);
+  if (!/[0-9.]+ FPS shown, camera→screen [0-9]+ ms, [0-9.]+ % concealed/.test(stats)) fail('video statistics missing: ' + stats);
+  console.log(`video: ${v.fps.toFixed(1)} FPS drawn of ${sent.toFixed(1)} sent, camera→screen ${v.latency_ms.toFixed(1)} ms ` +
+              `(clock round trip ${v.clock_rtt_ms.toFixed(2)} ms), ${v.skipped} skipped; "${stats}"`);
 
   await page.screenshot({ path: join(artifacts, 'ground-station.png') });
   console.log('ok: page loaded, telemetry updating, video changing; screenshot in ' + artifacts);

@@ -19,5 +19,5 @@ node "$tests/flight.e2e.mjs" "$url/" "$artifacts" || { tail -n 5 "$dir/gcs.err" 
 [ "$(head -n 1 "$dir/cli.csv")" = "$(head -n 1 "$artifacts/flight.csv")" ] ||
   { echo "FAIL: the CLI's and the page's flight logs differ: $(head -n 1 "$dir/cli.csv")"; exit 1; }
 rows=$(( $(wc -l < "$dir/cli.csv") - 1 ))
-[ "$rows" -ge 90 ] || { echo "FAIL: link record wrote $rows rows in 2 s (50 Hz telemetry)"; exit 1; }
+[ "$rows" -ge 96 ] || { echo "FAIL: link record wrote $rows rows in 2 s (50 Hz telemetry)"; exit 1; }
 node "$tests/stale.e2e.mjs" "$url/" "$sim" || exit 1

@@ -3,7 +3,14 @@
 namespace swiftlet::video {
 
 VideoStreamer::VideoStreamer(hal::Camera& camera, hal::Udp& udp, const VideoStreamerSettings& settings)
-    : camera_(camera), udp_(udp), settings_(settings), chunker_(settings.chunker) {}
+    : camera_(camera), udp_(udp), settings_(settings), rate_(camera.expected_fps()), chunker_(settings.chunker) {}
+
+bool VideoStreamer::take_rate_notice(char (&text)[link::kMaxStatusText + 1]) {
+  if (!rate_notice_) return false;
+  rate_notice_ = false;
+  for (std::size_t i = 0; i <= link::kMaxStatusText; ++i) text[i] = rate_text_[i];
+  return true;
+}
 
 void VideoStreamer::finish_current() {
   camera_.release(current_);
@@ -20,6 +27,7 @@ void VideoStreamer::poll(std::uint32_t now_us) {
       ++stats_.frames_dropped;
     }
   }
+  if (rate_.update(stats_.frames_captured, now_us, rate_text_)) rate_notice_ = true;
   for (std::uint16_t sent = 0; sent < settings_.chunks_per_poll;) {
     if (!sending_) {
       if (!fifo_.pop(current_)) return;

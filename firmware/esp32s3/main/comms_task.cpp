@@ -74,6 +74,11 @@ void comms_task(void* arg) {
       const hal::Endpoint viewer = d.link.video_destination();
       if (viewer.valid()) d.streamer.set_destination({viewer.ipv4, video::kDefaultVideoPort});
       d.streamer.poll(static_cast<std::uint32_t>(now));
+      char text[link::kMaxStatusText + 1];
+      if (d.streamer.take_rate_notice(text)) {
+        d.link.announce(d.streamer.camera_rate().slow() ? 4 : 6, text, now);
+        ESP_LOGW(kTag, "%s", text);
+      }
     }
     const FlightTelemetry& t = d.link.latest_telemetry();
     d.led.show(status_pattern(t, d.imu_ok, d.battery_monitor.low()), static_cast<std::uint32_t>(now / 1000));

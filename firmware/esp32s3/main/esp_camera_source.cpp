@@ -3,6 +3,7 @@
 #include "esp_camera.h"
 #include "esp_log.h"
 #include "esp_timer.h"
+#include "sdkconfig.h"
 #include "freertos/FreeRTOS.h"
 #include "freertos/task.h"
 
@@ -91,6 +92,8 @@ void EspCameraSource::capture_task(void* arg) {
 }
 
 bool EspCameraSource::grab(hal::CameraFrame& out) { return ready_.pop(out); }
+
+float EspCameraSource::expected_fps() const { return static_cast<float>(CONFIG_SWIFTLET_CAMERA_FPS); }
 
 void EspCameraSource::release(const hal::CameraFrame& frame) {
   esp_camera_fb_return(reinterpret_cast<camera_fb_t*>(frame.handle));

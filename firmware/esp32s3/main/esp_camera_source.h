@@ -19,6 +19,9 @@ class EspCameraSource final : public hal::Camera {
   const char* sensor_name() const { return sensor_; }
   bool grab(hal::CameraFrame& out) override;
   void release(const hal::CameraFrame& frame) override;
+  // CONFIG_SWIFTLET_CAMERA_FPS: esp32-camera has no frame-rate setting; this is what the
+  // board's sensor should deliver at VGA JPEG, for the drone's "fewer frames" warning.
+  float expected_fps() const override;
 
  private:
   static void capture_task(void* self);

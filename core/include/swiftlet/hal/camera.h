@@ -20,6 +20,8 @@ class Camera {
   virtual bool grab(CameraFrame& out) = 0;
   // Returns a frame's buffer to the camera.
   virtual void release(const CameraFrame& frame) = 0;
+  // The frame rate it is set up to deliver (the drone warns when it delivers fewer); 0: unknown.
+  virtual float expected_fps() const = 0;
 
  protected:
   ~Camera() = default;

@@ -96,6 +96,9 @@ class DroneLink {
   int live_peers() const;
   // fs.timeout once the parameters are loaded (they may come from storage after construction).
   void set_pilot_timeout_us(std::uint64_t us) { s_.pilot_timeout_us = us; }
+  // A StatusText from the drone's other parts (the camera's rate) to every ground program;
+  // syslog severity (4 warning, 6 info).
+  void announce(std::uint8_t severity, const char* text, std::uint64_t now_us) { send_text(nullptr, severity, text, now_us); }
   // The newest snapshot this link has taken from the control task (the status LED reads it).
   const FlightTelemetry& latest_telemetry() const { return latest_; }
 

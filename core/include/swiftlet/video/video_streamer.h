@@ -8,6 +8,7 @@
 
 #include "swiftlet/hal/camera.h"
 #include "swiftlet/hal/udp.h"
+#include "swiftlet/video/camera_rate.h"
 #include "swiftlet/link/protocol.h"
 #include "swiftlet/video/chunker.h"
 #include "swiftlet/video/frame_fifo.h"
@@ -41,6 +42,10 @@ class VideoStreamer {
   void poll(std::uint32_t now_us);
 
   const VideoStreamerStats& stats() const { return stats_; }
+  // True when the camera's rate has just fallen below (or come back to) what it should
+  // deliver, with the words for the ground in `text` (CameraRateMonitor).
+  bool take_rate_notice(char (&text)[link::kMaxStatusText + 1]);
+  const CameraRateMonitor& camera_rate() const { return rate_; }
   const ChunkerStats& chunker_stats() const { return chunker_.stats(); }
   std::size_t waiting() const { return fifo_.size(); }
 
@@ -52,6 +57,9 @@ class VideoStreamer {
   VideoStreamerSettings settings_;
   VideoStreamerStats stats_;
   FrameFifo<kFifoCapacity> fifo_;
+  CameraRateMonitor rate_;
+  bool rate_notice_ = false;
+  char rate_text_[link::kMaxStatusText + 1] = {};
   VideoChunker chunker_;
   hal::CameraFrame current_;
   bool sending_ = false;

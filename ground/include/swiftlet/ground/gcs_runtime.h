@@ -73,6 +73,7 @@ class GcsRuntime {
   std::unique_ptr<boost::asio::steady_timer> timer_;
   std::unique_ptr<boost::asio::signal_set> signals_;
   std::uint64_t tick_errors_ = 0;
+  std::uint64_t ticks_ = 0;
   std::uint64_t stop_at_us_ = 0;
   std::atomic<bool> running_{false};
 };

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "swiftlet/ground/drone_clock.h"
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/protocol.h"
@@ -25,6 +26,14 @@ struct GroundLinkStats {
   std::uint32_t dropped = 0;  // accepted but discarded: the caller had not taken the backlog
   std::uint32_t not_connected = 0;  // commands and requests not sent: no drone session known yet
   std::uint32_t sessions = 0;       // drone sessions learnt (1 + reboots seen)
+  std::uint32_t telemetry_overwritten = 0;  // snapshots not taken before kTelemetryBacklog more came
+};
+
+// One telemetry snapshot as it arrived.
+struct ReceivedTelemetry {
+  link::TelemetryMessage message;
+  std::uint64_t received_us = 0;  // the ground clock (poll's now_us)
+  std::uint32_t drone_us = 0;     // the drone's clock when it sent it (header timestamp)
 };
 
 class GroundLink {
@@ -58,11 +67,20 @@ class GroundLink {
   // caller that never takes them loses what arrives beyond that, counted in stats().dropped.
   static constexpr std::size_t kMaxBacklog = 1024;
 
-  // Takes in every pending datagram. Returns how many were accepted.
-  int poll();
+  // Takes in every pending datagram, which arrived by `now_us` (the caller's monotonic clock).
+  // Returns how many were accepted.
+  int poll(std::uint64_t now_us);
 
   bool has_telemetry() const { return stats_.telemetry > 0; }
+  // The newest snapshot (what a display shows).
   const link::TelemetryMessage& telemetry() const { return telemetry_; }
+  // Every snapshot since the last call, oldest first (what a recorder writes: two that arrive
+  // in one poll are both here). The newest kTelemetryBacklog are kept; a caller that never
+  // takes them loses only the oldest, counted in telemetry_overwritten.
+  static constexpr std::size_t kTelemetryBacklog = 64;
+  std::vector<ReceivedTelemetry> take_telemetry();
+  // The drone's clock, from its authenticated datagrams; reset when its session changes.
+  const DroneClock& drone_clock() const { return drone_clock_; }
   std::vector<link::ParamValueMessage> take_param_values();
   std::vector<link::StatusTextMessage> take_status_texts();
   std::uint32_t heartbeats() const { return heartbeats_; }
@@ -83,6 +101,9 @@ class GroundLink {
   std::uint64_t last_send_us_ = 0;
   GroundLinkStats stats_;
   link::TelemetryMessage telemetry_;
+  std::array<ReceivedTelemetry, kTelemetryBacklog> backlog_{};  // ring
+  std::size_t backlog_start_ = 0, backlog_size_ = 0;
+  DroneClock drone_clock_;
   std::vector<link::ParamValueMessage> params_;
   std::vector<link::StatusTextMessage> texts_;
   std::uint32_t heartbeats_ = 0;

@@ -6,15 +6,20 @@
 //
 // Messages down (JSON, "t" says which; docs/ground-station.md has the fields):
 //   hello      {client}                      on opening: the page's own id
-//   telemetry  telemetry_json.h's fields + video, pilot {client, live}, gcs counters
+//   telemetry  telemetry_json.h's fields + video, pilot {client, live}, gcs counters; every
+//              snapshot (a page that was still reading gets a JSON array of them)
 //   param      {index, count, name, value, type, result, min, max, unit, description}
 //   status     {severity, text}              the drone's status texts, and kills
 //   error      {why}                         a message of this page that was refused
+//   clock      {page_ms, gcs_us}             the answer to the page's clock message (its time and
+//                                            the station's steady clock, for the video's latency)
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <string>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "swiftlet/ground/ground_link.h"
 #include "swiftlet/ground/http_server.h"
@@ -26,7 +31,6 @@ namespace swiftlet::ground {
 struct GroundStationSettings {
   std::uint64_t command_period_us = 20'000;    // 50 Hz to the drone
   std::uint64_t heartbeat_period_us = 200'000; // so the drone sends its telemetry here
-  std::uint64_t telemetry_period_us = 20'000;  // every snapshot, at most ~67/s (3/4 period gap)
   PilotGateSettings gate;
 };
 
@@ -59,6 +63,7 @@ class GroundStation {
   void refuse(WebClientId client, const std::string& why);
   void forward_replies();
   void publish_telemetry(std::uint64_t now, const VideoSummary* video);
+  nlohmann::json snapshot_json(const ReceivedTelemetry& r, std::uint64_t now, const VideoSummary* video) const;
 
   GroundLink& link_;
   HttpServer& server_;
@@ -66,8 +71,7 @@ class GroundStation {
   GroundStationSettings s_;
   PilotGate gate_;
   GroundStationStats stats_;
-  std::uint64_t next_command_us_ = 0, next_heartbeat_us_ = 0, last_telemetry_us_ = 0;
-  std::uint32_t telemetry_seen_ = 0;
+  std::uint64_t next_command_us_ = 0, next_heartbeat_us_ = 0;
   std::uint64_t rate_window_start_us_ = 0;
   std::uint32_t rate_window_packets_ = 0;
 };

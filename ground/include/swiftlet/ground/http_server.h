@@ -5,9 +5,11 @@
 // - /ws: a WebSocket per page, telemetry down, the page's messages up (handed to the caller).
 // Backpressure per client, so a slow page never delays the link or the other pages:
 // - an MJPEG client is sent a frame only when its previous one has gone out; others are skipped;
-// - a WebSocket client is sent the newest telemetry when its last write has gone out (stale
-//   snapshots are skipped); replies (send/broadcast) queue, at most ws_max_queued, and a client
-//   that lets them pile up beyond that or leaves a write unfinished for ws_stall_ms is closed.
+// - a WebSocket client is sent every telemetry snapshot: those that arrive while a write is
+//   out go together in the next message, a JSON array (so the page shows the newest and its
+//   recorder misses none), at most ws_telemetry_backlog (older ones skipped, counted); replies
+//   (send/broadcast) queue, at most ws_max_queued, and a client that lets them pile up beyond
+//   that or leaves a write unfinished for ws_stall_ms is closed.
 // Safety: a request whose Host does not name this server is refused (DNS rebinding, see
 // host_policy.h), and so is a WebSocket upgrade from a page of another origin (a web site open
 // in the same browser must not fly the drone); messages above ws_max_message bytes close the
@@ -29,6 +31,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "swiftlet/ground/host_policy.h"
+#include "swiftlet/ground/mjpeg_frame.h"
 
 namespace swiftlet::ground {
 
@@ -47,6 +50,7 @@ struct HttpServerSettings {
   double ws_rate = 120.0;             // messages per second per client (the page sends 50)
   double ws_burst = 60.0;
   std::size_t ws_max_queued = 512;
+  std::size_t ws_telemetry_backlog = 50;  // snapshots waiting for one page: 1 s at 50 Hz
   std::uint64_t ws_stall_ms = 3000;
 };
 
@@ -67,7 +71,8 @@ struct HttpServerStats {
   std::uint64_t ws_messages = 0;       // handed to the caller
   std::uint64_t ws_rate_limited = 0;   // dropped: over the client's rate
   std::uint64_t ws_refused = 0;        // binary messages, oversized (socket closed)
-  std::uint64_t ws_telemetry_sent = 0, ws_telemetry_skipped = 0;
+  std::uint64_t ws_telemetry_sent = 0, ws_telemetry_skipped = 0;  // snapshots
+  std::uint64_t ws_telemetry_batches = 0;  // messages that carried more than one snapshot
   std::uint64_t ws_closed_slow = 0;    // queue overflow or a stalled write
   std::uint64_t handler_errors = 0;    // a request or message whose handling threw: that session closed
 };
@@ -90,8 +95,8 @@ class HttpServer {
 
   std::uint16_t port() const;
   void set_websocket_handlers(WebSocketHandlers handlers);
-  // Sends one JPEG to every MJPEG client that is ready for it.
-  void publish_frame(std::shared_ptr<const std::vector<std::uint8_t>> jpeg);
+  // Sends one frame to every MJPEG client that is ready for it.
+  void publish_frame(std::shared_ptr<const MjpegFrame> frame);
   // The newest telemetry: kept for /api/telemetry, and sent to each WebSocket client when ready.
   void publish_telemetry(std::shared_ptr<const std::string> json);
   // Queued text messages to one client / all clients (parameter values, errors, status texts).

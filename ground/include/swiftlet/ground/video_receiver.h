@@ -12,6 +12,7 @@
 #include "swiftlet/ground/concealment.h"
 #include "swiftlet/ground/frame_decoder.h"
 #include "swiftlet/ground/frame_reassembler.h"
+#include "swiftlet/ground/latency_window.h"
 #include "swiftlet/link/protocol.h"
 
 namespace swiftlet::ground {
@@ -64,7 +65,7 @@ class VideoReceiver {
   const ReassemblyStats& reassembly_stats() const { return reassembler_.stats(); }
   const DecoderStats& decoder_stats() const { return decoder_.stats(); }
   // Receive-to-display latency (first chunk to shown) of recent frames, microseconds.
-  std::uint64_t latency_percentile_us(double p) const;
+  std::uint64_t latency_percentile_us(double p) const { return latencies_.percentile(p); }
   void set_concealment(Concealment c) { concealer_.set_mode(c); }
 
  private:
@@ -82,12 +83,10 @@ class VideoReceiver {
   AssembledFrame assembled_;
   bool any_seen_ = false;  // a frame has been decoded or dropped: last_frame_id_ is valid
   std::uint32_t last_frame_id_ = 0;
-  std::vector<std::uint64_t> latencies_;  // ring of the last kLatencyWindow
-  std::size_t latency_next_ = 0;
+  LatencyWindow latencies_{512};
   double decode_tokens_ = kDecodeBurst;
   std::uint64_t tokens_at_us_ = 0;
   static constexpr double kDecodeBurst = 4.0;
-  static constexpr std::size_t kLatencyWindow = 512;
 };
 
 }  // namespace swiftlet::ground

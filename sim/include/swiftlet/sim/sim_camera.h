@@ -54,6 +54,7 @@ class SimCamera final : public hal::Camera {
 
   bool grab(hal::CameraFrame& out) override;
   void release(const hal::CameraFrame& frame) override;
+  float expected_fps() const override { return settings_.fps; }
 
   SimCameraStats stats() const;
 
