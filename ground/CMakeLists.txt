@@ -11,6 +11,7 @@ add_library(swiftlet_ground STATIC
   src/ground_link.cpp
   src/ground_station.cpp
   src/host_policy.cpp
+  src/hub.cpp
   src/http_server.cpp
   src/http_session.cpp
   src/web_socket_session.cpp
@@ -37,6 +38,7 @@ if(SWIFTLET_BUILD_TESTS)
     tests/ground_link_test.cpp
     tests/ground_station_test.cpp
     tests/host_policy_test.cpp
+    tests/hub_test.cpp
     tests/static_files_test.cpp
     tests/http_server_test.cpp
     tests/page_messages_test.cpp

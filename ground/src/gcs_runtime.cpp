@@ -24,11 +24,12 @@ GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settin
     throw std::runtime_error(std::string("cannot serve on ") + s_.http.address + ":" + std::to_string(s_.http.port) +
                              ": " + e.what());
   }
-  station_ = std::make_unique<GroundStation>(*link_, *server_, steady_now_us, s_.station);
-  HttpServer* server = server_.get();
+  hub_ = std::make_unique<Hub>(*link_, steady_now_us, s_.hub);
+  station_ = std::make_unique<GroundStation>(*hub_, *server_);
+  Hub* hub = hub_.get();
   video_ = std::make_unique<VideoService>(
-      video_udp_, s_.video, s_.video_service, [this, server](std::shared_ptr<const MjpegFrame> frame) {
-        asio::post(io_, [server, frame = std::move(frame)]() mutable { server->publish_frame(std::move(frame)); });
+      video_udp_, s_.video, s_.video_service, [this, hub](std::shared_ptr<const MjpegFrame> frame) {
+        asio::post(io_, [hub, frame = std::move(frame)]() mutable { hub->publish_frame(std::move(frame)); });
       });
   timer_ = std::make_unique<asio::steady_timer>(io_);
   if (s_.stop_on_signals) {
@@ -42,6 +43,7 @@ GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settin
 GcsRuntime::~GcsRuntime() {
   video_.reset();  // no more frames posted
   station_.reset();
+  hub_.reset();
   server_.reset();
 }
 
@@ -51,9 +53,9 @@ void GcsRuntime::tick() {
   // A failure in one tick (a bug, memory) is counted and the loop goes on: the ground station
   // must not end mid-flight.
   try {
-    const VideoSummary video = video_->summary();
-    station_->tick(&video);
-    video_->set_viewers(server_->stats().mjpeg_clients);
+    hub_->set_video(video_->summary());
+    hub_->tick();
+    video_->set_viewers(hub_->frames_wanted() ? 1 : 0);
     if (++ticks_ % 50 == 0) video_->set_drone_clock(link_->drone_clock());  // ~10 times a second
   } catch (const std::exception&) {
     ++tick_errors_;
@@ -81,7 +83,7 @@ void GcsRuntime::stop() { io_.stop(); }
 
 GcsStats GcsRuntime::stats() {
   auto collect = [this] {
-    return GcsStats{server_->stats(), station_->stats(), link_->stats(), video_->summary(), tick_errors_};
+    return GcsStats{server_->stats(), hub_->stats(), station_->stats(), link_->stats(), video_->summary(), tick_errors_};
   };
   if (!running_) return collect();
   std::promise<GcsStats> p;

@@ -12,18 +12,34 @@ namespace swiftlet::ground {
 
 using nlohmann::json;
 
-GroundStation::GroundStation(GroundLink& link, HttpServer& server, Clock clock, GroundStationSettings s)
-    : link_(link), server_(server), clock_(std::move(clock)), s_(s), gate_(s.gate) {
+GroundStation::GroundStation(Hub& hub, HttpServer& server) : hub_(hub), server_(server) {
   WebSocketHandlers h;
   h.on_open = [this](WebClientId id) {
-    server_.send(id, json_text(json{{"t", "hello"}, {"client", id}, {"log_header", flight_log_header()}}));
+    const SourceId source = hub_.open_source(SourceKind::kPage);
+    sources_[id] = source;
+    server_.send(id, json_text(json{{"t", "hello"}, {"client", source}, {"log_header", flight_log_header()}}));
   };
   h.on_message = [this](WebClientId id, std::string_view text) { on_message(id, text); };
-  h.on_close = [this](WebClientId id) { gate_.on_disconnect(id); };
+  h.on_close = [this](WebClientId id) {
+    const auto it = sources_.find(id);
+    if (it == sources_.end()) return;
+    hub_.close_source(it->second);
+    sources_.erase(it);
+  };
   server_.set_websocket_handlers(std::move(h));
+  hub_.add_listener(this);
 }
 
-GroundStation::~GroundStation() { server_.set_websocket_handlers({}); }
+GroundStation::~GroundStation() {
+  hub_.remove_listener(this);
+  server_.set_websocket_handlers({});
+  for (const auto& [client, source] : sources_) hub_.close_source(source);
+}
+
+SourceId GroundStation::source_of(WebClientId client) const {
+  const auto it = sources_.find(client);
+  return it == sources_.end() ? kNoClient : it->second;
+}
 
 void GroundStation::refuse(WebClientId client, const std::string& why) {
   ++stats_.page_refused;
@@ -37,80 +53,74 @@ void GroundStation::on_message(WebClientId client, std::string_view text) {
     refuse(client, r.error);
     return;
   }
-  const std::uint64_t now = clock_();
+  const SourceId source = source_of(client);
   if (const auto* pilot = std::get_if<PilotMessage>(&r.message)) {
-    if (gate_.on_input(client, pilot->input, now) == InputResult::kBadValue) {
+    if (hub_.pilot_input(source, pilot->input) == InputResult::kBadValue) {
       refuse(client, "pilot input out of range (throttle 0..1, sticks -1..1)");
     }
   } else if (const auto* clock = std::get_if<ClockRequest>(&r.message)) {
-    server_.send(client, json_text(json{{"t", "clock"}, {"page_ms", clock->page_ms}, {"gcs_us", now}}));
+    server_.send(client, json_text(json{{"t", "clock"}, {"page_ms", clock->page_ms}, {"gcs_us", hub_.now()}}));
   } else if (std::holds_alternative<KillMessage>(r.message)) {
-    gate_.on_kill(client, now);
-    server_.broadcast(json_text(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(client)}}));
-  } else if (!link_.has_session()) {
+    hub_.kill(source);
+    server_.broadcast(json_text(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(source)}}));
+  } else if (!hub_.connected_to_drone()) {
     refuse(client, "the drone has not answered yet: parameters once it is connected");
   } else if (std::holds_alternative<ParamListRequest>(r.message)) {
-    link_.list_params(now);
+    hub_.list_params();
   } else if (const auto* get = std::get_if<ParamGetRequest>(&r.message)) {
-    link_.get_param(get->name.c_str(), now);
+    hub_.get_param(get->name);
   } else if (const auto* set = std::get_if<ParamSetRequest>(&r.message)) {
-    link_.set_param(set->name.c_str(), set->value, now);
+    hub_.set_param(set->name, set->value);
   }
 }
 
-void GroundStation::forward_replies() {
-  for (const link::ParamValueMessage& v : link_.take_param_values()) {
-    json j = {{"t", "param"},          {"index", v.index}, {"count", v.count},
-              {"name", v.name},        {"value", v.value}, {"type", to_string(v.type)},
-              {"result", to_string(v.result)}};
-    // What the drone's own table says (not this build's: the two may differ).
-    if (v.index != 0xFFFF) {
-      j["default"] = v.default_value;
-      j["min"] = v.min;
-      j["max"] = v.max;
-      j["unit"] = v.unit;
-      j["description"] = v.description;
-    }
-    server_.broadcast(json_text(j));
+void GroundStation::on_param_value(const link::ParamValueMessage& v) {
+  json j = {{"t", "param"},          {"index", v.index}, {"count", v.count},
+            {"name", v.name},        {"value", v.value}, {"type", to_string(v.type)},
+            {"result", to_string(v.result)}};
+  // What the drone's own table says (not this build's: the two may differ).
+  if (v.index != 0xFFFF) {
+    j["default"] = v.default_value;
+    j["min"] = v.min;
+    j["max"] = v.max;
+    j["unit"] = v.unit;
+    j["description"] = v.description;
   }
-  for (const link::StatusTextMessage& m : link_.take_status_texts()) {
-    server_.broadcast(json_text(json{{"t", "status"}, {"severity", m.severity}, {"text", m.text}}));
-  }
+  server_.broadcast(json_text(j));
 }
 
-void GroundStation::publish_telemetry(std::uint64_t now, const VideoSummary* video) {
-  const std::uint32_t packets = link_.stats().telemetry;
-  if (now - rate_window_start_us_ >= 1'000'000) {
-    stats_.link_rx_hz = static_cast<double>(packets - rate_window_packets_) * 1e6 /
-                        static_cast<double>(now - rate_window_start_us_);
-    rate_window_start_us_ = now;
-    rate_window_packets_ = packets;
-  }
-  // Every snapshot, each in its own message, even when two arrived in one tick: the page's
-  // recorder writes them all (the server batches what a page has not read yet).
-  for (const ReceivedTelemetry& r : link_.take_telemetry()) {
-    server_.publish_telemetry(std::make_shared<const std::string>(json_text(snapshot_json(r, now, video))));
-    ++stats_.telemetry_published;
-  }
+void GroundStation::on_status_text(const link::StatusTextMessage& m) {
+  server_.broadcast(json_text(json{{"t", "status"}, {"severity", m.severity}, {"text", m.text}}));
 }
 
-nlohmann::json GroundStation::snapshot_json(const ReceivedTelemetry& r, std::uint64_t now, const VideoSummary* video) const {
+// Every snapshot, each in its own message, even when two arrived in one tick: the page's
+// recorder writes them all (the server batches what a page has not read yet).
+void GroundStation::on_telemetry(const ReceivedTelemetry& r) {
+  server_.publish_telemetry(std::make_shared<const std::string>(json_text(snapshot_json(r))));
+  ++stats_.telemetry_published;
+}
+
+bool GroundStation::wants_frames() const { return server_.stats().mjpeg_clients > 0; }
+
+void GroundStation::on_frame(const std::shared_ptr<const MjpegFrame>& frame) { server_.publish_frame(frame); }
+
+json GroundStation::snapshot_json(const ReceivedTelemetry& r) const {
   json j = telemetry_to_json(r.message);
   j["t"] = "telemetry";
   j["log"] = flight_log_fields(r.message);  // the page's recorder writes it as it is
   j["time_ms"] = static_cast<double>(r.received_us) / 1000.0;
-  j["pilot"] = {{"client", gate_.pilot()}, {"live", gate_.live(now)}};
+  j["pilot"] = {{"client", hub_.pilot()}, {"live", hub_.pilot_live()}, {"kind", to_string(hub_.kind_of(hub_.pilot()))}};
   // Who the drone obeys: this station, another ground program (a CLI script), or nobody yet.
   const link::LinkStats& dl = r.message.link;
-  const bool this_station = dl.has_pilot && dl.pilot == link_.sender_id();
+  const bool this_station = dl.has_pilot && dl.pilot == hub_.link().sender_id();
   j["drone_pilot"] = !dl.has_pilot ? "none" : (this_station ? "this station" : "another ground program");
-  const GroundLinkStats& ls = link_.stats();
-  j["gcs"] = {{"link_rx_hz", stats_.link_rx_hz},
+  const GroundLinkStats& ls = hub_.link().stats();
+  j["gcs"] = {{"link_rx_hz", hub_.stats().link_rx_hz},
               {"link_rejected", ls.rejected},
-              {"commands_sent", stats_.commands_sent},
-              {"commands_withheld", gate_.stats().withheld},
+              {"commands_sent", hub_.stats().commands_sent},
+              {"commands_withheld", hub_.gate().stats().withheld},
               {"page_refused", stats_.page_refused}};
-  if (video != nullptr) {
+  if (const VideoSummary* video = hub_.video()) {
     const VideoStats& v = video->stats;
     j["video"] = {{"frames_shown", v.frames_shown},
                   {"frames_concealed", v.frames_concealed},
@@ -126,26 +136,6 @@ nlohmann::json GroundStation::snapshot_json(const ReceivedTelemetry& r, std::uin
     j["video"]["sent_fps"] = video->sent_fps;
   }
   return j;
-}
-
-void GroundStation::tick(const VideoSummary* video) {
-  const std::uint64_t now = clock_();
-  if (now >= next_heartbeat_us_) {
-    link_.send_heartbeat(now);
-    next_heartbeat_us_ = now + s_.heartbeat_period_us;
-  }
-  link_.poll(now);
-  forward_replies();
-  if (now >= next_command_us_) {
-    // On the 20 ms grid, not 20 ms after a late tick (that ran at 48 Hz); after a long stall,
-    // a fresh start rather than a burst.
-    next_command_us_ = now - next_command_us_ > s_.command_period_us ? now + s_.command_period_us
-                                                                     : next_command_us_ + s_.command_period_us;
-    if (const auto c = gate_.command(now)) {
-      if (link_.send_command(*c, now)) ++stats_.commands_sent;
-    }
-  }
-  publish_telemetry(now, video);
 }
 
 }  // namespace swiftlet::ground

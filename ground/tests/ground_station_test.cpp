@@ -30,12 +30,18 @@ class GroundStationTest : public HttpServerTest {
  protected:
   void SetUp() override {
     HttpServerTest::SetUp();
-    on_io([this] { station_ = std::make_unique<GroundStation>(ground_link_, *server_, [this] { return now_; }); });
+    on_io([this] {
+      hub_ = std::make_unique<Hub>(ground_link_, [this] { return now_; });
+      station_ = std::make_unique<GroundStation>(*hub_, *server_);
+    });
     run_ms(5);  // hello, the drone's answer with its session, hello again: connected
     ASSERT_TRUE(ground_link_.has_session());
   }
   void TearDown() override {
-    on_io([this] { station_.reset(); });
+    on_io([this] {
+      station_.reset();
+      hub_.reset();
+    });
     HttpServerTest::TearDown();
   }
   void on_io(const std::function<void()>& f) {
@@ -52,7 +58,7 @@ class GroundStationTest : public HttpServerTest {
     on_io([&] {
       for (int i = 0; i < ms; ++i) {
         now_ += 1000;
-        station_->tick();
+        hub_->tick();
         carry(ground_udp_, drone_udp_, kGroundAt);
         drone_link_.poll(now_);
         link::serve_parameters(requests_, replies_, params_);
@@ -137,6 +143,7 @@ class GroundStationTest : public HttpServerTest {
   ParameterTable params_;
   link::DroneLink drone_link_{drone_udp_, mac_, commands_, telemetry_, requests_, replies_, {}};
   link::PacketSealer drone_sealer_ = fixture_drone_sealer(mac_);
+  std::unique_ptr<Hub> hub_;
   std::unique_ptr<GroundStation> station_;
   asio::io_context client_io_;
   std::uint32_t last_sequence_ = 0;
@@ -168,7 +175,7 @@ TEST_F(GroundStationTest, PageFliesOnlyWithDeadmanAndClosingItStopsTheCommands) 
   const int before = commands_seen_;
   run_ms(500);
   EXPECT_EQ(commands_seen_, before);  // page gone: the drone's failsafe takes over
-  EXPECT_EQ(station_->gate().pilot(), kNoClient);
+  EXPECT_EQ(hub_->gate().pilot(), kNoClient);
 }
 
 // Two or more snapshots in one tick (a delayed tick, a burst off the radio) all reach the page,

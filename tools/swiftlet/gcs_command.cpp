@@ -82,7 +82,7 @@ void run_gcs(const GcsOptions& o) {
             << " MJPEG parts sent (" << s.http.frames_skipped << " skipped for slow clients), " << s.http.requests
             << " requests (" << s.http.refused << " refused, " << s.http.unauthorized << " without the token, "
             << s.http.bad_host << " for another host, " << s.http.refused_busy << " over the connection cap), "
-            << s.link.telemetry << " telemetry packets, " << s.station.commands_sent << " commands sent, "
+            << s.link.telemetry << " telemetry packets, " << s.hub.commands_sent << " commands sent, "
             << s.http.ws_messages << " page messages (" << s.station.page_refused << " refused, " << s.http.ws_rate_limited
             << " over the rate, " << s.http.handler_errors << " that failed)\n";
 }

@@ -180,7 +180,8 @@ function render() {
       'another ground program (a script?) is flying the drone: this page is ignored until it stops' :
       t.pilot.client === 0 ? 'nobody is flying' :
         you ? (t.pilot.live ? 'you are flying' : 'you hold the controls (deadman released)') :
-          'another page is flying';
+          (t.pilot.kind && t.pilot.kind !== 'page' ? `${t.pilot.kind} is flying: this page is refused until it lets go` :
+            'another page is flying');
     if (t.video) $('video-stats').textContent = videoText(t.video);
     drawHorizon($('horizon'), t.roll_deg, t.pitch_deg, t.yaw_deg);
   }

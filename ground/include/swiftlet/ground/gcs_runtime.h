@@ -1,8 +1,9 @@
-// The ground station process (`swiftlet gcs`), as one object: the drone link (GroundLink on a
-// UDP socket), the HTTP/WebSocket server and the GroundStation on one Boost.Asio thread (the
-// caller's, in run()), and the video on a thread of its own (VideoService). The link's loop
-// runs every 2 ms and does nothing heavier than JSON, so its 50 Hz command rate holds whatever
-// the video port receives.
+// The ground station process (`swiftlet gcs`), as one object: the Hub that owns the drone link
+// (GroundLink on a UDP socket), the HTTP/WebSocket server and the page's front-end
+// (GroundStation) on one Boost.Asio thread (the caller's, in run()), and the video on a thread
+// of its own (VideoService). Other front-ends (ROS, MAVLink) attach to the same hub. The hub's
+// loop runs every 2 ms and does nothing heavier than JSON, so its 50 Hz command rate holds
+// whatever the video port receives.
 #pragma once
 
 #include <atomic>
@@ -17,6 +18,7 @@
 #include "swiftlet/ground/ground_link.h"
 #include "swiftlet/ground/ground_station.h"
 #include "swiftlet/ground/http_server.h"
+#include "swiftlet/ground/hub.h"
 #include "swiftlet/ground/video_service.h"
 #include "swiftlet/link/authenticator.h"
 #include "udp_socket.h"
@@ -29,7 +31,7 @@ struct GcsSettings {
   hal::Endpoint video_bind{0x7f000001, 14651};
   std::uint64_t counter_start = 0;          // the signing counter's start (ports::host_counter_start)
   HttpServerSettings http;
-  GroundStationSettings station;
+  HubSettings hub;
   VideoReceiverSettings video;
   VideoServiceSettings video_service;
   int tick_ms = 2;
@@ -38,6 +40,7 @@ struct GcsSettings {
 
 struct GcsStats {
   HttpServerStats http;
+  HubStats hub;
   GroundStationStats station;
   GroundLinkStats link;
   VideoSummary video;
@@ -53,6 +56,9 @@ class GcsRuntime {
   GcsRuntime& operator=(const GcsRuntime&) = delete;
 
   std::uint16_t http_port() const;
+  // For front-ends to attach (on the event loop's thread: post to io() from another).
+  Hub& hub() { return *hub_; }
+  boost::asio::io_context& io() { return io_; }
   hal::Endpoint video_endpoint() const { return video_udp_.local(); }
   // Runs on the calling thread until stop() (from any thread) or `seconds` (0: no limit).
   void run(double seconds = 0.0);
@@ -68,6 +74,7 @@ class GcsRuntime {
   std::unique_ptr<GroundLink> link_;
   boost::asio::io_context io_;
   std::unique_ptr<HttpServer> server_;
+  std::unique_ptr<Hub> hub_;
   std::unique_ptr<GroundStation> station_;
   std::unique_ptr<VideoService> video_;
   std::unique_ptr<boost::asio::steady_timer> timer_;
