@@ -16,6 +16,10 @@ packages=(
   libboost-dev curl chromium
   # fuzzing the link decoders (libFuzzer)
   clang libclang-rt-14-dev
+  # ROS 1 front-end of the ground hub (docs/ros.md): roscpp and the standard messages, the
+  # master and the command-line tools the tests and users run (roscore, rostopic, rosbag)
+  ros-core-dev libroscpp-dev ros-geometry-msgs libsensor-msgs-dev ros-std-srvs ros-diagnostic-msgs
+  libtf2-ros-dev librosbag-dev python3-rostopic rosbash
   # plots of the control experiments
   gnuplot-nox
   # embedded cross checks of the flight core

@@ -203,6 +203,7 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   f.target.angle_mode = true;
   f.attitude = normalized(Quaternion{0.9f, 0.1f, -0.3f, 0.2f});
   f.rate_dps[0] = -123.4f;
+  f.accel_m_s2 = {0.37f, -1.25f, -9.81f};
   f.target.roll = 12.5f;
   f.throttle = 0.55f;
   f.axes[1].p = 0.0123f;
@@ -231,6 +232,9 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   EXPECT_FALSE(d.flight.imu_healthy);
   EXPECT_NEAR(d.flight.attitude.y, f.attitude.y, 1.0f / 32767.0f);
   EXPECT_NEAR(d.flight.rate_dps[0], -123.4f, 0.05f);
+  EXPECT_NEAR(d.flight.accel_m_s2.x, 0.37f, 0.005f);
+  EXPECT_NEAR(d.flight.accel_m_s2.y, -1.25f, 0.005f);
+  EXPECT_NEAR(d.flight.accel_m_s2.z, -9.81f, 0.005f);
   EXPECT_NEAR(d.flight.target.roll, 12.5f, 0.05f);
   EXPECT_NEAR(d.flight.axes[1].p, 0.0123f, 1e-4f);
   EXPECT_NEAR(d.flight.axes[1].output, -0.4567f, 1e-4f);

@@ -1,7 +1,8 @@
 // `swiftlet gcs`: the ground station process (ground::GcsRuntime): one Boost.Asio event loop
 // runs the HTTP server (UI files, MJPEG of the frames shown, telemetry JSON, the pages'
-// WebSockets) and, on a 2 ms timer, the GroundStation (link client, pilot gate, parameters);
-// the video receiver has a thread of its own.
+// WebSockets) and, on a 2 ms timer, the Hub (link client, pilot gate, parameters) with its
+// front-ends: the page's, and with --ros the ROS 1 one; the video receiver has a thread of its own.
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "key_file.h"
 #include "swiftlet/ground/access_token.h"
 #include "swiftlet/ground/gcs_runtime.h"
+#include "swiftlet/ros/ros_frontend.h"
 #include "swiftlet/video/video_streamer.h"
 #include "udp_socket.h"
 
@@ -32,6 +34,8 @@ struct GcsOptions {
   std::vector<std::string> allow_hosts;
   double seconds = 0.0;
   int quality = 80;
+  bool ros = false;
+  std::string ros_namespace = "/swiftlet";
 };
 
 void run_gcs(const GcsOptions& o) {
@@ -69,12 +73,34 @@ void run_gcs(const GcsOptions& o) {
   } catch (const std::exception& e) {
     fail_with(e.what());
   }
+  std::unique_ptr<ros_frontend::RosFrontend> ros;
+  if (o.ros) {
+    ros_frontend::RosSettings rs;
+    rs.ns = o.ros_namespace;
+    rs.image_width = static_cast<int>(gs.video.size.width);
+    rs.image_height = static_cast<int>(gs.video.size.height);
+    try {
+      ros = std::make_unique<ros_frontend::RosFrontend>(gcs->hub(), gcs->io(), rs);
+    } catch (const std::exception& e) {
+      fail_with(e.what());
+    }
+    std::cerr << "swiftlet gcs: ROS topics under " << rs.ns << " (master " << (std::getenv("ROS_MASTER_URI") ? std::getenv("ROS_MASTER_URI") : "default")
+              << ")\n";
+  }
   const std::string shown_host = local ? "127.0.0.1" : (http.ipv4 == 0 ? "<this machine's address>" : gs.http.address);
   std::cerr << "swiftlet gcs: open http://" << shown_host << ":" << gcs->http_port() << "/"
             << (gs.http.token.empty() ? "" : "?token=" + gs.http.token) << "  (drone " << o.drone << ", video on "
             << ports::to_string(gs.video_bind) << "; Ctrl-C to stop)\n";
 
   gcs->run(o.seconds);
+  if (ros) {
+    const ros_frontend::RosStats r = ros->stats();
+    std::cerr << "swiftlet gcs: ROS: " << r.imu_published << " imu/data, " << r.images_published << " images ("
+              << r.raw_published << " raw), capture to publish p50 " << static_cast<double>(r.capture_to_publish_p50_us) / 1000.0
+              << " ms p99 " << static_cast<double>(r.capture_to_publish_p99_us) / 1000.0 << " ms; Joy " << r.joy_accepted
+              << " flown-eligible, " << r.joy_refused << " refused, " << r.joy_not_pilot << " while another source flew\n";
+    ros.reset();  // before the runtime it listens to
+  }
 
   const ground::GcsStats s = gcs->stats();
   std::cerr << "swiftlet gcs: " << s.video.stats.frames_shown << " frames shown (" << s.video.decoder.wrong_size
@@ -102,6 +128,8 @@ void add_gcs_command(CLI::App& app) {
   cmd->add_option("--video-size", o->video_size, "the stream's frame size, WxH (default 640x480); frames of any other size are dropped");
   cmd->add_option("--quality", o->quality, "JPEG quality of the MJPEG stream")->check(CLI::Range(10, 95));
   cmd->add_option("--seconds", o->seconds, "stop after S seconds (default: Ctrl-C)")->check(CLI::Range(0.0, 1e7));
+  cmd->add_flag("--ros", o->ros, "also serve ROS 1 topics and services (docs/ros.md; the master from ROS_MASTER_URI)");
+  cmd->add_option("--ros-namespace", o->ros_namespace, "namespace of the ROS topics and services")->capture_default_str();
   cmd->callback(guarded([o] { run_gcs(*o); }));
 }
 

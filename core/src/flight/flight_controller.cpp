@@ -152,6 +152,7 @@ MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& co
     t.rate_dps[a] = rates[a];
     t.axes[a] = controller_.terms(a);
   }
+  t.accel_m_s2 = imu.accel_m_s2;
   t.target = target;
   t.throttle = throttle;
   t.motors = motors;

@@ -396,6 +396,7 @@ std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t cap
   w.i16(to_i16(f.attitude.y, 32767.0f));
   w.i16(to_i16(f.attitude.z, 32767.0f));
   for (float r : f.rate_dps) w.i16(to_i16(r, 10.0f));
+  for (float a : {f.accel_m_s2.x, f.accel_m_s2.y, f.accel_m_s2.z}) w.i16(to_i16(a, 100.0f));
   w.i16(to_i16(f.target.roll, 10.0f));
   w.i16(to_i16(f.target.pitch, 10.0f));
   w.i16(to_i16(f.target.yaw_rate, 10.0f));
@@ -451,6 +452,7 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   const float q = 1.0f / 32767.0f;
   f.attitude = {r.i16() * q, r.i16() * q, r.i16() * q, r.i16() * q};
   for (float& rate : f.rate_dps) rate = r.i16() * 0.1f;
+  for (float* a : {&f.accel_m_s2.x, &f.accel_m_s2.y, &f.accel_m_s2.z}) *a = r.i16() * 0.01f;
   f.target.roll = r.i16() * 0.1f;
   f.target.pitch = r.i16() * 0.1f;
   f.target.yaw_rate = r.i16() * 0.1f;

@@ -24,6 +24,7 @@ inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
           {"pitch_deg", rad_to_deg(e.pitch)},
           {"yaw_deg", rad_to_deg(e.yaw)},
           {"rate_dps", {f.rate_dps[0], f.rate_dps[1], f.rate_dps[2]}},
+          {"accel_m_s2", {f.accel_m_s2.x, f.accel_m_s2.y, f.accel_m_s2.z}},
           {"target_roll", f.target.roll},
           {"target_pitch", f.target.pitch},
           {"target_yaw_rate", f.target.yaw_rate},
