@@ -75,6 +75,11 @@ void VideoReceiver::show(const AssembledFrame& frame, std::uint64_t now_us) {
   shown_.shown_us = now_us;
   shown_.mcus = decoded_.mcu_count();
   shown_.mcus_concealed = concealed;
+  if (concealed == 0 && frame.complete()) {
+    shown_.received_jpeg.assign(frame.bytes.begin(), frame.bytes.end());
+  } else {
+    shown_.received_jpeg.clear();
+  }
   ++stats_.frames_shown;
   if (concealed == 0) {
     ++stats_.frames_complete;

@@ -55,7 +55,7 @@ void VideoService::on_shown(const ShownFrame& f) {
 
 void VideoService::run() {
   std::uint8_t buffer[link::kMaxPacket + 1];
-  std::uint32_t encoded = 0;
+  std::uint32_t encoded = 0, passed = 0;
   while (!stop_.load(std::memory_order_relaxed)) {
     socket_.wait_readable(settings_.wait_ms);
     hal::Endpoint from;
@@ -69,9 +69,19 @@ void VideoService::run() {
     const bool shown = receiver_.poll(steady_now_us());
     if (shown) on_shown(receiver_.shown());
     if (shown && viewers_.load(std::memory_order_relaxed) > 0 && sink_) {
+      const ShownFrame& shown_frame = receiver_.shown();
       auto frame = std::make_shared<MjpegFrame>();
-      frame->jpeg = jpeg::encode(receiver_.shown().image, {settings_.quality, true});
-      frame->frame_id = receiver_.shown().frame_id;
+      frame->as_received = !shown_frame.received_jpeg.empty();
+      if (frame->as_received) {
+        frame->jpeg = shown_frame.received_jpeg;  // no decode-encode loss, and no encode cost
+        ++passed;
+      } else {
+        frame->jpeg = jpeg::encode(shown_frame.image, {settings_.quality, true});
+        ++encoded;
+      }
+      frame->frame_id = shown_frame.frame_id;
+      frame->mcus = shown_frame.mcus;
+      frame->mcus_concealed = shown_frame.mcus_concealed;
       std::uint64_t captured = 0;
       {
         std::lock_guard lock(summary_mutex_);
@@ -79,7 +89,6 @@ void VideoService::run() {
       }
       frame->capture_us = captured;
       sink_(std::move(frame));
-      ++encoded;
     }
     if (!shown && received == 0) continue;
     const std::uint64_t latency = shown ? receiver_.latency_percentile_us(0.5) : 0;
@@ -90,6 +99,7 @@ void VideoService::run() {
     if (shown) summary_.latency_p50_us = latency;
     summary_.capture_latency_p50_us = capture_latency;
     summary_.frames_encoded = encoded;
+    summary_.frames_passed = passed;
   }
 }
 

@@ -207,7 +207,7 @@ TEST_F(GcsRuntimeTest, FramesAreReencodedOnlyWhileAViewerWatches) {
   send_frames(1, 10);
   GcsStats s = gcs_->stats();
   EXPECT_GE(s.video.stats.frames_shown, 8u);
-  EXPECT_EQ(s.video.frames_encoded, 0u);
+  EXPECT_EQ(s.video.frames_encoded + s.video.frames_passed, 0u);
   asio::io_context io;
   asio::ip::tcp::socket viewer(io);
   viewer.connect({asio::ip::make_address("127.0.0.1"), gcs_->http_port()});
@@ -216,7 +216,8 @@ TEST_F(GcsRuntimeTest, FramesAreReencodedOnlyWhileAViewerWatches) {
   std::this_thread::sleep_for(20ms);  // the next tick tells the video thread
   send_frames(11, 10);
   s = gcs_->stats();
-  EXPECT_GE(s.video.frames_encoded, 8u);
+  EXPECT_GE(s.video.frames_passed, 8u);  // whole frames go as the drone sent them, not re-encoded
+  EXPECT_EQ(s.video.frames_encoded, 0u);
   EXPECT_GE(s.http.frames_sent + s.http.frames_skipped, 8u);
 }
 

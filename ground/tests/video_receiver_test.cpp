@@ -29,6 +29,7 @@ TEST(VideoReceiver, NoLossIsBitExactWithLibjpegTurbo) {
     EXPECT_EQ(rx.shown().frame_id, id);
     EXPECT_EQ(rx.shown().image.rgb, testing::decode_or_die(f).rgb);
     EXPECT_EQ(rx.shown().mcus_concealed, 0u);
+    EXPECT_EQ(rx.shown().received_jpeg, f);  // whole: the drone's own bytes, for viewers
   }
   EXPECT_EQ(rx.stats().frames_complete, 3u);
   EXPECT_EQ(rx.stats().malformed, 0u);
@@ -74,6 +75,7 @@ TEST(VideoReceiver, LostChunksCostOnlyTheirMcusAndTheRestDecodesExactly) {
     const ShownFrame& shown = rx.shown();
     EXPECT_EQ(shown.frame_id, 2u);
     EXPECT_GT(shown.mcus_concealed, 0u);
+    EXPECT_TRUE(shown.received_jpeg.empty());  // concealed: viewers get a re-encode
     EXPECT_LT(shown.mcus_concealed, 2400u / 6);  // two chunks of ~21 carry ~1/10 of the MCUs
     const jpeg::Image oracle = testing::decode_or_die(f2);
     // Every MCU whose row neighbours were decoded too equals libjpeg-turbo's full decode (4:2:2
@@ -100,6 +102,7 @@ TEST(VideoReceiver, ParityChunksRebuildLostOnes) {
   ASSERT_TRUE(rx.poll(0));
   EXPECT_EQ(rx.shown().image.rgb, testing::decode_or_die(f).rgb);
   EXPECT_EQ(rx.reassembly_stats().chunks_rebuilt, 2u);
+  EXPECT_EQ(rx.shown().received_jpeg, f);  // rebuilt by parity: whole again
 }
 
 TEST(VideoReceiver, LostHeaderChunkUsesTheCachedHeader) {

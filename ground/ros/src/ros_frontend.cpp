@@ -329,7 +329,8 @@ bool RosFrontend::wants_frames() const { return impl_->node->wants_frames(); }
 void RosFrontend::on_frame(const std::shared_ptr<const ground::MjpegFrame>& frame) {
   Impl& d = *impl_;
   // Stamped with the camera's capture time (on the hub's clock), not the arrival.
-  d.node->publish_frame(frame->jpeg, age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
+  const ros_node::FrameInfo info{frame->frame_id, frame->as_received, frame->mcus, frame->mcus_concealed};
+  d.node->publish_frame(frame->jpeg, info, age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
   if (d.node->wants_raw()) {
     {
       std::lock_guard lock(d.raw_mutex);

@@ -24,7 +24,7 @@ struct RosNode::Impl {
   NodeSettings s;
   Handlers h;
   std::unique_ptr<ros::NodeHandle> nh;
-  ros::Publisher imu, setpoint, battery, diagnostics, compressed, raw, info, status, param_value;
+  ros::Publisher imu, setpoint, battery, diagnostics, compressed, raw, info, frame_status, status, param_value;
   ros::Subscriber joy, param_get, param_set;
   ros::ServiceServer arm, disarm, kill, param_list;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf;
@@ -66,6 +66,7 @@ RosNode::RosNode(NodeSettings settings, Handlers handlers) : impl_(std::make_uni
   d.compressed = nh.advertise<sensor_msgs::CompressedImage>("camera/image/compressed", 5);
   d.raw = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
   d.info = nh.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 5);
+  d.frame_status = nh.advertise<diagnostic_msgs::DiagnosticStatus>("camera/frame_status", 5);
   d.status = nh.advertise<std_msgs::String>("status", 50);
   d.param_value = nh.advertise<diagnostic_msgs::DiagnosticStatus>("param/value", 200);
   d.tf = std::make_unique<tf2_ros::TransformBroadcaster>();
@@ -142,7 +143,7 @@ void RosNode::publish_param(const ParamValue& p) {
   impl_->param_value.publish(s);
 }
 
-void RosNode::publish_frame(const std::vector<std::uint8_t>& jpeg, double age_s) {
+void RosNode::publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameInfo& f, double age_s) {
   Impl& d = *impl_;
   const ros::Time t = Impl::stamp(age_s);
   if (d.compressed.getNumSubscribers() > 0) {
@@ -154,6 +155,24 @@ void RosNode::publish_frame(const std::vector<std::uint8_t>& jpeg, double age_s)
     d.compressed.publish(m);
   }
   d.info.publish(camera_info(d.s, t));
+  if (d.frame_status.getNumSubscribers() > 0) {
+    diagnostic_msgs::DiagnosticStatus s;
+    s.name = "frame " + std::to_string(f.frame_id);
+    s.hardware_id = "swiftlet";
+    s.level = f.as_received ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+    s.message = f.as_received ? "as received"
+                              : "concealed " + std::to_string(f.mcus_concealed) + " of " + std::to_string(f.mcus) +
+                                    " MCUs, re-encoded";
+    diagnostic_msgs::KeyValue id, mcus, concealed;
+    id.key = "frame_id";
+    id.value = std::to_string(f.frame_id);
+    mcus.key = "mcus";
+    mcus.value = std::to_string(f.mcus);
+    concealed.key = "mcus_concealed";
+    concealed.value = std::to_string(f.mcus_concealed);
+    s.values = {id, mcus, concealed};
+    d.frame_status.publish(s);
+  }
 }
 
 void RosNode::publish_raw(int width, int height, std::vector<std::uint8_t> rgb, double age_s) {
@@ -169,7 +188,9 @@ void RosNode::publish_raw(int width, int height, std::vector<std::uint8_t> rgb, 
 }
 
 bool RosNode::wants_frames() const {
-  return impl_->compressed.getNumSubscribers() + impl_->raw.getNumSubscribers() + impl_->info.getNumSubscribers() > 0;
+  return impl_->compressed.getNumSubscribers() + impl_->raw.getNumSubscribers() + impl_->info.getNumSubscribers() +
+             impl_->frame_status.getNumSubscribers() >
+         0;
 }
 
 bool RosNode::wants_raw() const { return impl_->raw.getNumSubscribers() > 0; }

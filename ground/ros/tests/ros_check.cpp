@@ -87,7 +87,7 @@ double percentile(std::vector<double> v, double p) {
 
 struct Watch {
   std::mutex m;
-  int raw = 0, bad_raw = 0;
+  int raw = 0, bad_raw = 0, as_received = 0, concealed = 0;
   int images = 0, bad_images = 0, non_monotonic = 0, imus = 0, infos = 0, bad_quaternions = 0;
   double last_image_stamp = 0.0;
   std::vector<double> image_latency_ms, tilt_deg, accel_z;
@@ -126,6 +126,10 @@ int watch(ros::NodeHandle& nh, double seconds, double fps) {
     ++w.raw;
     if (m->encoding != "rgb8" || m->width != 640 || m->height != 480 || m->data.size() != 640u * 480u * 3u) ++w.bad_raw;
   });
+  auto frames = nh.subscribe<diagnostic_msgs::DiagnosticStatus>("camera/frame_status", 10, [&](const auto& m) {
+    std::lock_guard lock(w.m);
+    ++(m->message == "as received" ? w.as_received : w.concealed);
+  });
   auto info = nh.subscribe<sensor_msgs::CameraInfo>("camera/camera_info", 10, [&](const auto& m) {
     std::lock_guard lock(w.m);
     if (m->width == 640 && m->K[0] > 0.0) ++w.infos;
@@ -143,10 +147,10 @@ int watch(ros::NodeHandle& nh, double seconds, double fps) {
   const double image_hz = (w.images - images0) / seconds, imu_hz = (w.imus - imus0) / seconds;
   std::printf("watch: camera/image/compressed %.1f Hz (camera %.0f FPS), %d undecodable, %d out of order; "
               "capture to ROS receive p50 %.1f ms p99 %.1f ms; imu/data %.1f Hz, tilt p50 %.2f deg, accel z p50 %.2f m/s2; "
-              "camera_info %d; camera/image_raw %d (%d malformed)\n",
+              "camera_info %d; camera/image_raw %d (%d malformed); frame_status %d as received, %d concealed\n",
               image_hz, fps, w.bad_images, w.non_monotonic, percentile(w.image_latency_ms, 0.5),
               percentile(w.image_latency_ms, 0.99), imu_hz, percentile(w.tilt_deg, 0.5), percentile(w.accel_z, 0.5),
-              w.infos, w.raw, w.bad_raw);
+              w.infos, w.raw, w.bad_raw, w.as_received, w.concealed);
   if (std::fabs(image_hz - fps) > 0.1 * fps) fail("image rate " + std::to_string(image_hz) + " not the camera's");
   if (w.bad_images > 0 || w.non_monotonic > 0) fail("undecodable or out-of-order images");
   if (std::fabs(imu_hz - 50.0) > 5.0) fail("imu/data rate " + std::to_string(imu_hz));
@@ -155,6 +159,7 @@ int watch(ros::NodeHandle& nh, double seconds, double fps) {
   if (!(std::fabs(percentile(w.accel_z, 0.5) - 9.81) < 0.8)) fail("at rest, specific force is not +g up");
   if (w.infos == 0) fail("no camera_info");
   if (w.raw < 10 || w.bad_raw > 0) fail("camera/image_raw missing or malformed while subscribed");
+  if (w.as_received < 10) fail("camera/frame_status: whole frames not marked as received");
   return 0;
 }
 

@@ -49,6 +49,9 @@ struct ShownFrame {
   std::uint64_t first_chunk_us = 0;   // receiver clock
   std::uint64_t shown_us = 0;
   std::uint32_t mcus = 0, mcus_concealed = 0;
+  // The frame as the drone sent it, when every chunk arrived (or was rebuilt) and nothing was
+  // concealed: viewers get these bytes, not a re-encode. Empty otherwise.
+  std::vector<std::uint8_t> received_jpeg;
 };
 
 class VideoReceiver {

@@ -32,7 +32,8 @@ struct VideoSummary {
   std::uint64_t latency_p50_us = 0;          // first chunk to shown (the receiver's own time)
   std::uint64_t capture_latency_p50_us = 0;  // camera to shown, 0 until the drone's clock is known
   double sent_fps = 0.0;  // frames the drone sent per second of its camera's clock (ids / capture times)
-  std::uint32_t frames_encoded = 0;  // re-encoded for viewers
+  std::uint32_t frames_encoded = 0;  // re-encoded for viewers (concealed ones)
+  std::uint32_t frames_passed = 0;   // handed to viewers as the drone sent them (whole ones)
 };
 
 class VideoService {

@@ -38,6 +38,13 @@ struct VideoFigures {
   double concealed_percent = 0.0, capture_to_shown_ms = 0.0, sent_fps = 0.0;
 };
 
+// What a published frame is: the drone's own JPEG (it arrived whole) or a concealed re-encode.
+struct FrameInfo {
+  std::uint32_t frame_id = 0;
+  bool as_received = false;
+  std::uint32_t mcus = 0, mcus_concealed = 0;
+};
+
 struct ParamValue {
   std::string name, type, result, unit, description;
   bool ok = true, described = false;  // described: default, min, max, unit, description are set
@@ -82,7 +89,8 @@ class RosNode {
   void publish_diagnostics(const Snapshot& s, const VideoFigures& v, double age_s);
   void publish_status(const std::string& text);
   void publish_param(const ParamValue& p);
-  void publish_frame(const std::vector<std::uint8_t>& jpeg, double age_s);  // compressed + camera_info
+  // camera/image/compressed, camera/frame_status (what the frame is) and camera_info.
+  void publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameInfo& info, double age_s);
   void publish_raw(int width, int height, std::vector<std::uint8_t> rgb, double age_s);
   bool wants_frames() const;  // someone subscribes to the compressed or raw image or camera_info
   bool wants_raw() const;
