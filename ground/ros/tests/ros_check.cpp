@@ -6,6 +6,9 @@
 //   ros_check fly                 arm through the service with the Joy deadman held, climb above
 //                                 1 m, stop publishing Joy: FAILSAFE, level, land, disarm; arm
 //                                 and disarm again; three broken Joy messages; kill
+//   ros_check page-vs-ros PORT    a page (a WebSocket client of the station on PORT) holds the
+//                                 deadman: ROS keeps watching, its arm is refused naming the
+//                                 page; once the page lets go, ROS arms and disarms
 // Prints its figures; exits 1 with the reason on the first failure.
 #include <algorithm>
 #include <atomic>
@@ -19,6 +22,10 @@
 #include <thread>
 #include <vector>
 
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/CompressedImage.h>
@@ -342,6 +349,79 @@ int fly(ros::NodeHandle& nh) {
   return 0;
 }
 
+int page_vs_ros(ros::NodeHandle& nh, const std::string& port) {
+  namespace asio = boost::asio;
+  namespace websocket = boost::beast::websocket;
+  asio::io_context io;
+  websocket::stream<asio::ip::tcp::socket> page(io);
+  asio::ip::tcp::resolver resolver(io);
+  asio::connect(page.next_layer(), resolver.resolve("127.0.0.1", port));
+  page.handshake("127.0.0.1:" + port, "/ws");
+  std::atomic<bool> page_flies{true}, stop{false};
+  std::mutex write;
+  std::thread reader([&] {  // a page reads what it is sent (or the station closes it as stalled)
+    boost::beast::flat_buffer b;
+    boost::system::error_code ec;
+    while (!stop.load()) {
+      page.read(b, ec);
+      if (ec) return;
+      b.consume(b.size());
+    }
+  });
+  std::thread sticks([&] {
+    const std::string held =
+        R"({"t":"pilot","throttle":0,"roll":0,"pitch":0,"yaw":0,"arm":false,"deadman":true,"mode":"angle"})";
+    while (page_flies.load()) {
+      {
+        std::lock_guard lock(write);
+        page.text(true);
+        boost::system::error_code ec;
+        page.write(asio::buffer(held), ec);
+        if (ec) fail("the page's WebSocket: " + ec.message());
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  std::atomic<int> imus{0};
+  auto imu = nh.subscribe<sensor_msgs::Imu>("imu/data", 100, [&](const auto&) { ++imus; });
+  ros::Publisher joy = nh.advertise<sensor_msgs::Joy>("joy", 10);
+  std::atomic<bool> ros_sends{true};
+  std::thread ros_sticks([&] {
+    ros::Rate rate(50);
+    while (ros_sends.load()) {
+      sensor_msgs::Joy j;
+      j.axes = {0.0f, 0.0f, 0.0f, 0.0f};
+      j.buttons = {1};
+      joy.publish(j);
+      rate.sleep();
+    }
+  });
+  ros::Duration(1.5).sleep();
+  const int before = imus.load();
+  ros::Duration(1.0).sleep();
+  const int watched = imus.load() - before;
+  std::string message;
+  const bool armed = call(nh, "arm", message);
+  std::printf("page-vs-ros: the page holds the deadman; ROS watched %d imu/data in 1 s; ROS arm -> %s (%s)\n", watched,
+              armed ? "ARMED" : "refused", message.c_str());
+  if (watched < 40) fail("ROS stopped receiving telemetry while the page flew");
+  if (armed || message.find("page is flying") == std::string::npos) fail("ROS took over from the page's pilot");
+  page_flies = false;
+  sticks.join();
+  ros::Duration(0.5).sleep();  // the page's input goes stale (250 ms): ROS may take over
+  if (!call(nh, "arm", message)) fail("after the page let go, ROS arm refused: " + message);
+  std::printf("page-vs-ros: the page let go; ROS arm -> %s\n", message.c_str());
+  if (!call(nh, "disarm", message)) fail("disarm: " + message);
+  ros_sends = false;
+  ros_sticks.join();
+  stop = true;
+  boost::system::error_code ignored;
+  page.next_layer().shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
+  page.next_layer().close(ignored);
+  reader.join();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -353,5 +433,6 @@ int main(int argc, char** argv) {
   const std::string what = argv[1];
   if (what == "watch" && argc == 4) finish(watch(nh, std::atof(argv[2]), std::atof(argv[3])));
   if (what == "fly") finish(fly(nh));
+  if (what == "page-vs-ros" && argc == 3) finish(page_vs_ros(nh, argv[2]));
   fail("usage: ros_check watch SECONDS FPS | fly");
 }

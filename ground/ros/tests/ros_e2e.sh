@@ -53,10 +53,13 @@ echo "rosbag 10 s: imu/data ${imu:-0}, camera/image/compressed ${images:-0}, dia
 [ "${diag:-0}" -ge 8 ] && [ "${diag:-0}" -le 11 ] || { echo "FAIL: diagnostics count"; cat "$dir/info.txt"; exit 1; }
 
 "$check" fly || { tail -5 "$dir/gcs.err"; exit 1; }
+"$check" page-vs-ros "$hport" || { tail -5 "$dir/gcs.err"; exit 1; }
 kill -TERM "$gcs" 2>/dev/null
 wait "$gcs"
 gcs=""
 grep "ROS:" "$dir/gcs.err"
 refused=$(sed -n 's/.* Joy [0-9]* flown-eligible, \([0-9]*\) refused.*/\1/p' "$dir/gcs.err")
 [ "${refused:-0}" -ge 3 ] || { echo "FAIL: the broken Joy messages were not refused and counted"; cat "$dir/gcs.err"; exit 1; }
+not_pilot=$(sed -n 's/.* refused, \([0-9]*\) while another source flew.*/\1/p' "$dir/gcs.err")
+[ "${not_pilot:-0}" -ge 10 ] || { echo "FAIL: ROS input was not refused while the page flew"; cat "$dir/gcs.err"; exit 1; }
 echo "ok: ROS watched, recorded and flew the simulated drone"
