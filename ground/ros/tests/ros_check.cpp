@@ -1,8 +1,10 @@
 // A roscpp node that uses Swiftlet as a lab's pipeline would (run by tests/ros_e2e.sh beside
 // `swiftlet sim` and `swiftlet gcs --ros`):
-//   ros_check watch SECONDS FPS   the camera at FPS ±10 %, each image a decodable 640x480 JPEG
+//   ros_check watch SECONDS FPS YAW
+//                                 the camera at FPS ±10 %, each image a decodable 640x480 JPEG
 //                                 with monotonic capture stamps; imu/data at 50 Hz ±10 %, a unit
-//                                 quaternion that is level and +g up at rest; camera_info
+//                                 quaternion that is level at rest and heads where the drone's
+//                                 telemetry says (YAW, degrees from north), +g up; camera_info
 //   ros_check fly                 arm through the service with the Joy deadman held, climb above
 //                                 1 m, stop publishing Joy: FAILSAFE, level, land, disarm; arm
 //                                 and disarm again; three broken Joy messages; kill
@@ -97,7 +99,7 @@ struct Watch {
   int raw = 0, bad_raw = 0, as_received = 0, concealed = 0;
   int images = 0, bad_images = 0, non_monotonic = 0, imus = 0, infos = 0, bad_quaternions = 0;
   double last_image_stamp = 0.0;
-  std::vector<double> image_latency_ms, tilt_deg, accel_z;
+  std::vector<double> image_latency_ms, tilt_deg, accel_z, heading_enu_deg;
 };
 
 double tilt_of(const geometry_msgs::Quaternion& q) {
@@ -106,7 +108,7 @@ double tilt_of(const geometry_msgs::Quaternion& q) {
   return std::acos(std::clamp(r22, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-int watch(ros::NodeHandle& nh, double seconds, double fps) {
+int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_deg) {
   Watch w;
   auto images = nh.subscribe<sensor_msgs::CompressedImage>("camera/image/compressed", 10, [&](const auto& m) {
     int width = 0, height = 0;
@@ -126,6 +128,8 @@ int watch(ros::NodeHandle& nh, double seconds, double fps) {
     ++w.imus;
     if (std::fabs(norm - 1.0) > 1e-3) ++w.bad_quaternions;
     w.tilt_deg.push_back(tilt_of(q));
+    // Where the body's forward axis (FLU x) points, counter-clockwise from east (ENU).
+    w.heading_enu_deg.push_back(std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)) * 180.0 / M_PI);
     w.accel_z.push_back(m->linear_acceleration.z);
   });
   auto raw = nh.subscribe<sensor_msgs::Image>("camera/image_raw", 2, [&](const auto& m) {
@@ -165,6 +169,12 @@ int watch(ros::NodeHandle& nh, double seconds, double fps) {
   if (!(percentile(w.tilt_deg, 0.5) < 5.0)) fail("the drone at rest is not level in imu/data");
   if (!(std::fabs(percentile(w.accel_z, 0.5) - 9.81) < 0.8)) fail("at rest, specific force is not +g up");
   if (w.infos == 0) fail("no camera_info");
+  // NED yaw (clockwise from north) to ENU heading (counter-clockwise from east): 90 - yaw.
+  const double expected = 90.0 - telemetry_yaw_deg, got = percentile(w.heading_enu_deg, 0.5);
+  const double heading_error = std::fabs(std::remainder(got - expected, 360.0));
+  std::printf("watch: heading in imu/data %.2f deg ENU, telemetry yaw %.2f deg NED (expected %.2f), error %.2f deg\n", got,
+              telemetry_yaw_deg, expected, heading_error);
+  if (heading_error > 2.0) fail("imu/data's orientation does not match the drone's telemetry");
   if (w.raw < 10 || w.bad_raw > 0) fail("camera/image_raw missing or malformed while subscribed");
   if (w.as_received < 10) fail("camera/frame_status: whole frames not marked as received");
   return 0;
@@ -426,13 +436,13 @@ int page_vs_ros(ros::NodeHandle& nh, const std::string& port) {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "swiftlet_ros_check", ros::init_options::AnonymousName);
-  if (argc < 2) fail("usage: ros_check watch SECONDS FPS | fly");
+  if (argc < 2) fail("usage: ros_check watch SECONDS FPS YAW | fly | page-vs-ros PORT");
   ros::NodeHandle nh("/swiftlet");
   ros::AsyncSpinner spinner(2);
   spinner.start();
   const std::string what = argv[1];
-  if (what == "watch" && argc == 4) finish(watch(nh, std::atof(argv[2]), std::atof(argv[3])));
+  if (what == "watch" && argc == 5) finish(watch(nh, std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4])));
   if (what == "fly") finish(fly(nh));
   if (what == "page-vs-ros" && argc == 3) finish(page_vs_ros(nh, argv[2]));
-  fail("usage: ros_check watch SECONDS FPS | fly");
+  fail("usage: ros_check watch SECONDS FPS YAW | fly | page-vs-ros PORT");
 }

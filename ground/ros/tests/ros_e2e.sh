@@ -40,7 +40,10 @@ gcs=$!
 sleep 2
 grep -q "ROS topics under /swiftlet" "$dir/gcs.err" || { echo "FAIL: gcs --ros did not start"; cat "$dir/gcs.err"; exit 1; }
 
-"$check" watch 6 25 || { tail -5 "$dir/gcs.err"; exit 1; }
+# The drone's own yaw, from the station's telemetry, to compare with imu/data's orientation.
+yaw=$(curl -s "http://127.0.0.1:$hport/api/telemetry" | python3 -c 'import json, sys; print(json.load(sys.stdin)["yaw_deg"])')
+[ -n "$yaw" ] || { echo "FAIL: no telemetry from the station"; exit 1; }
+"$check" watch 6 25 "$yaw" || { tail -5 "$dir/gcs.err"; exit 1; }
 rosbag record -q -O "$dir/run.bag" --duration=10 /swiftlet/imu/data /swiftlet/camera/image/compressed \
   /swiftlet/diagnostics > "$dir/rosbag.log" 2>&1 || { echo "FAIL: rosbag record"; cat "$dir/rosbag.log"; exit 1; }
 rosbag info "$dir/run.bag" > "$dir/info.txt" 2>&1 || { echo "FAIL: rosbag info"; cat "$dir/info.txt"; exit 1; }
