@@ -92,7 +92,7 @@ class GroundStationTest : public HttpServerTest {
     for (int i = 0; i < max_messages; ++i) {
       json found;
       for (const json& j : read_messages(c)) {
-        if (j["t"] == t) found = j;
+        if (j.value("t", "") == t) found = j;  // value(): the first message is {} (no "t")
       }
       if (!found.is_null()) return found;
     }
@@ -198,7 +198,7 @@ TEST_F(GroundStationTest, EverySnapshotReachesThePageEvenSeveralInOneTick) {
   std::vector<std::uint32_t> ticks;
   for (int i = 0; i < 100 && ticks.size() < 3; ++i) {
     for (const json& j : read_messages(*page)) {
-      if (j["t"] != "telemetry") continue;
+      if (j.value("t", "") != "telemetry") continue;
       const auto tick = static_cast<std::uint32_t>(std::stoul(j["log"].get<std::string>()));  // "tick,..."
       if (tick >= 7001) ticks.push_back(tick);
     }

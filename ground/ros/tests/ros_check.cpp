@@ -1,8 +1,8 @@
 // A roscpp node that uses Swiftlet as a lab's pipeline would (run by tests/ros_e2e.sh beside
 // `swiftlet sim` and `swiftlet gcs --ros`):
-//   ros_check watch SECONDS FPS YAW
+//   ros_check watch SECONDS FPS YAW TELEMETRY_HZ
 //                                 the camera at FPS ±10 %, each image a decodable 640x480 JPEG
-//                                 with monotonic capture stamps; imu/data at 50 Hz ±10 %, a unit
+//                                 with monotonic capture stamps; imu/data at TELEMETRY_HZ ±10 %, a unit
 //                                 quaternion that is level at rest and heads where the drone's
 //                                 telemetry says (YAW, degrees from north), +g up; camera_info
 //   ros_check fly                 arm through the service with the Joy deadman held, climb above
@@ -108,7 +108,7 @@ double tilt_of(const geometry_msgs::Quaternion& q) {
   return std::acos(std::clamp(r22, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_deg) {
+int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_deg, double telemetry_hz) {
   Watch w;
   auto images = nh.subscribe<sensor_msgs::CompressedImage>("camera/image/compressed", 10, [&](const auto& m) {
     int width = 0, height = 0;
@@ -156,7 +156,7 @@ int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_
   ros::Duration(seconds).sleep();
   std::lock_guard lock(w.m);
   const double image_hz = (w.images - images0) / seconds, imu_hz = (w.imus - imus0) / seconds;
-  std::printf("watch: camera/image/compressed %.1f Hz (camera %.0f FPS), %d undecodable, %d out of order; "
+  std::printf("watch: camera/image/compressed %.1f Hz (the drone sends %.1f FPS), %d undecodable, %d out of order; "
               "capture to ROS receive p50 %.1f ms p99 %.1f ms; imu/data %.1f Hz, tilt p50 %.2f deg, accel z p50 %.2f m/s2; "
               "camera_info %d; camera/image_raw %d (%d malformed); frame_status %d as received, %d concealed\n",
               image_hz, fps, w.bad_images, w.non_monotonic, percentile(w.image_latency_ms, 0.5),
@@ -164,7 +164,8 @@ int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_
               w.infos, w.raw, w.bad_raw, w.as_received, w.concealed);
   if (std::fabs(image_hz - fps) > 0.1 * fps) fail("image rate " + std::to_string(image_hz) + " not the camera's");
   if (w.bad_images > 0 || w.non_monotonic > 0) fail("undecodable or out-of-order images");
-  if (std::fabs(imu_hz - 50.0) > 5.0) fail("imu/data rate " + std::to_string(imu_hz));
+  if (!(fps > 1.0 && telemetry_hz > 1.0)) fail("the station reports no camera or telemetry rate");
+  if (std::fabs(imu_hz - telemetry_hz) > 0.1 * telemetry_hz) fail("imu/data rate " + std::to_string(imu_hz));
   if (w.bad_quaternions > 0) fail("a quaternion that is not unit");
   if (!(percentile(w.tilt_deg, 0.5) < 5.0)) fail("the drone at rest is not level in imu/data");
   if (!(std::fabs(percentile(w.accel_z, 0.5) - 9.81) < 0.8)) fail("at rest, specific force is not +g up");
@@ -436,13 +437,15 @@ int page_vs_ros(ros::NodeHandle& nh, const std::string& port) {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "swiftlet_ros_check", ros::init_options::AnonymousName);
-  if (argc < 2) fail("usage: ros_check watch SECONDS FPS YAW | fly | page-vs-ros PORT");
+  if (argc < 2) fail("usage: ros_check watch SECONDS FPS YAW TELEMETRY_HZ | fly | page-vs-ros PORT");
   ros::NodeHandle nh("/swiftlet");
   ros::AsyncSpinner spinner(2);
   spinner.start();
   const std::string what = argv[1];
-  if (what == "watch" && argc == 5) finish(watch(nh, std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4])));
+  if (what == "watch" && argc == 6) {
+    finish(watch(nh, std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5])));
+  }
   if (what == "fly") finish(fly(nh));
   if (what == "page-vs-ros" && argc == 3) finish(page_vs_ros(nh, argv[2]));
-  fail("usage: ros_check watch SECONDS FPS YAW | fly | page-vs-ros PORT");
+  fail("usage: ros_check watch SECONDS FPS YAW TELEMETRY_HZ | fly | page-vs-ros PORT");
 }

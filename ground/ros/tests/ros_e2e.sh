@@ -40,19 +40,27 @@ gcs=$!
 sleep 2
 grep -q "ROS topics under /swiftlet" "$dir/gcs.err" || { echo "FAIL: gcs --ros did not start"; cat "$dir/gcs.err"; exit 1; }
 
-# The drone's own yaw, from the station's telemetry, to compare with imu/data's orientation.
-yaw=$(curl -s "http://127.0.0.1:$hport/api/telemetry" | python3 -c 'import json, sys; print(json.load(sys.stdin)["yaw_deg"])')
+# From the station's own telemetry: the drone's yaw (to compare with imu/data's orientation),
+# the rate its camera sends at and the telemetry rate the station receives -- the rates ROS must
+# match (a sanitizer build's simulator renders fewer than the nominal 25 FPS).
+sleep 2
+set -- $(curl -s "http://127.0.0.1:$hport/api/telemetry" |
+  python3 -c 'import json, sys; t = json.load(sys.stdin); print(t["yaw_deg"], t["video"]["sent_fps"], t["gcs"]["link_rx_hz"])')
+yaw=${1:-}; fps=${2:-0}; telemetry_hz=${3:-0}
 [ -n "$yaw" ] || { echo "FAIL: no telemetry from the station"; exit 1; }
-"$check" watch 6 25 "$yaw" || { tail -5 "$dir/gcs.err"; exit 1; }
+echo "the station: the drone sends ${fps} FPS and ${telemetry_hz} telemetry/s; yaw ${yaw} deg"
+"$check" watch 6 "$fps" "$yaw" "$telemetry_hz" || { tail -5 "$dir/gcs.err"; exit 1; }
 rosbag record -q -O "$dir/run.bag" --duration=10 /swiftlet/imu/data /swiftlet/camera/image/compressed \
   /swiftlet/diagnostics > "$dir/rosbag.log" 2>&1 || { echo "FAIL: rosbag record"; cat "$dir/rosbag.log"; exit 1; }
 rosbag info "$dir/run.bag" > "$dir/info.txt" 2>&1 || { echo "FAIL: rosbag info"; cat "$dir/info.txt"; exit 1; }
 count() { grep "$1 " "$dir/info.txt" | sed -n 's/.* \([0-9][0-9]*\) msgs.*/\1/p' | head -n 1; }
 imu=$(count /swiftlet/imu/data); images=$(count /swiftlet/camera/image/compressed); diag=$(count /swiftlet/diagnostics)
 echo "rosbag 10 s: imu/data ${imu:-0}, camera/image/compressed ${images:-0}, diagnostics ${diag:-0} messages"
-# 10 s at 50, 25 and 1 Hz; rosbag's start and stop cut a few off either end.
-[ "${imu:-0}" -ge 450 ] && [ "${imu:-0}" -le 520 ] || { echo "FAIL: imu/data count"; cat "$dir/info.txt"; exit 1; }
-[ "${images:-0}" -ge 220 ] && [ "${images:-0}" -le 260 ] || { echo "FAIL: image count"; cat "$dir/info.txt"; exit 1; }
+# 10 s at the telemetry rate, the camera's and 1 Hz; rosbag's start and stop cut a few off
+# either end (within -12 % ... +4 %).
+within() { python3 -c "import sys; n, rate = float(sys.argv[1]), float(sys.argv[2]); sys.exit(0 if 8.8 * rate <= n <= 10.4 * rate else 1)" "$1" "$2"; }
+within "${imu:-0}" "$telemetry_hz" || { echo "FAIL: imu/data count at ${telemetry_hz} Hz"; cat "$dir/info.txt"; exit 1; }
+within "${images:-0}" "$fps" || { echo "FAIL: image count at ${fps} FPS"; cat "$dir/info.txt"; exit 1; }
 [ "${diag:-0}" -ge 8 ] && [ "${diag:-0}" -le 11 ] || { echo "FAIL: diagnostics count"; cat "$dir/info.txt"; exit 1; }
 
 "$check" fly || { tail -5 "$dir/gcs.err"; exit 1; }
