@@ -11,10 +11,13 @@ dir=$(mktemp -d); core=""; sim=""; gcs=""
 cleanup() {
   [ -n "$gcs" ] && kill "$gcs" 2>/dev/null
   [ -n "$sim" ] && kill "$sim" 2>/dev/null
-  if [ -n "$core" ]; then  # roscore, rosmaster and rosout: their own process group
-    kill -TERM -- "-$core" 2>/dev/null
-    sleep 1
-    kill -KILL -- "-$core" 2>/dev/null
+  if [ -n "$core" ]; then
+    # roscore stops rosmaster and rosout on TERM; each runs in a session of its own, so any
+    # left are found by their log folder (inside $dir) and killed.
+    kill -TERM "$core" 2>/dev/null
+    for _ in 1 2 3 4 5 6 7 8 9 10; do kill -0 "$core" 2>/dev/null || break; sleep 0.3; done
+    kill -KILL "$core" 2>/dev/null
+    pkill -KILL -f "__log:=$dir/" 2>/dev/null
   fi
   [ -n "$gcs" ] && wait "$gcs" 2>/dev/null
   [ -n "$sim" ] && wait "$sim" 2>/dev/null
@@ -23,7 +26,7 @@ cleanup() {
 trap cleanup EXIT
 port=$(( 21000 + $$ % 20000 ))
 export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOSTNAME=127.0.0.1 ROS_HOME="$dir/ros" ROS_LOG_DIR="$dir/log"
-setsid roscore -p "$port" > "$dir/roscore.log" 2>&1 &
+roscore -p "$port" > "$dir/roscore.log" 2>&1 &
 core=$!
 up=0
 for _ in $(seq 100); do rostopic list > /dev/null 2>&1 && { up=1; break; }; sleep 0.2; done
