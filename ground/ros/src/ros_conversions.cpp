@@ -31,9 +31,10 @@ diagnostic_msgs::KeyValue kv(const std::string& key, const std::string& value) {
   k.value = value;
   return k;
 }
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+// Six significant digits for figures; a parameter's value gets nine, so a float reads back exactly.
+std::string number(double v, int digits = 6) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
@@ -162,6 +163,37 @@ sensor_msgs::CameraInfo camera_info(const NodeSettings& n, const ros::Time& stam
   c.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
   c.P = {focal, 0.0, cx, 0.0, 0.0, focal, cy, 0.0, 0.0, 0.0, 1.0, 0.0};
   return c;
+}
+
+diagnostic_msgs::DiagnosticStatus to_param_status(const ParamValue& p) {
+  diagnostic_msgs::DiagnosticStatus s;
+  s.name = p.name;
+  s.hardware_id = "swiftlet";
+  s.level = p.ok ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::ERROR;
+  s.message = p.result;
+  s.values = {kv("value", number(p.value, 9)), kv("type", p.type), kv("index", std::to_string(p.index)),
+              kv("count", std::to_string(p.count))};
+  if (p.described) {
+    s.values.push_back(kv("default", number(p.default_value, 9)));
+    s.values.push_back(kv("min", number(p.min, 9)));
+    s.values.push_back(kv("max", number(p.max, 9)));
+    s.values.push_back(kv("unit", p.unit));
+    s.values.push_back(kv("description", p.description));
+  }
+  return s;
+}
+
+diagnostic_msgs::DiagnosticStatus to_frame_status(const FrameInfo& f) {
+  diagnostic_msgs::DiagnosticStatus s;
+  s.name = "frame " + std::to_string(f.frame_id);
+  s.hardware_id = "swiftlet";
+  s.level = f.as_received ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+  s.message = f.as_received ? "as received"
+                            : "concealed " + std::to_string(f.mcus_concealed) + " of " + std::to_string(f.mcus) +
+                                  " MCUs, re-encoded";
+  s.values = {kv("frame_id", std::to_string(f.frame_id)), kv("mcus", std::to_string(f.mcus)),
+              kv("mcus_concealed", std::to_string(f.mcus_concealed))};
+  return s;
 }
 
 }  // namespace swiftlet::ros_node

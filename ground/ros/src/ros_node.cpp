@@ -115,32 +115,7 @@ void RosNode::publish_status(const std::string& text) {
 }
 
 void RosNode::publish_param(const ParamValue& p) {
-  diagnostic_msgs::DiagnosticStatus s;
-  s.name = p.name;
-  s.hardware_id = "swiftlet";
-  s.level = p.ok ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::ERROR;
-  s.message = p.result;
-  auto kv = [](const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue e;
-    e.key = k;
-    e.value = v;
-    return e;
-  };
-  auto num = [](double x) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.7g", x);
-    return std::string(b);
-  };
-  s.values = {kv("value", num(p.value)), kv("type", p.type), kv("index", std::to_string(p.index)),
-              kv("count", std::to_string(p.count))};
-  if (p.described) {
-    s.values.push_back(kv("default", num(p.default_value)));
-    s.values.push_back(kv("min", num(p.min)));
-    s.values.push_back(kv("max", num(p.max)));
-    s.values.push_back(kv("unit", p.unit));
-    s.values.push_back(kv("description", p.description));
-  }
-  impl_->param_value.publish(s);
+  impl_->param_value.publish(to_param_status(p));
 }
 
 void RosNode::publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameInfo& f, double age_s) {
@@ -155,24 +130,7 @@ void RosNode::publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameIn
     d.compressed.publish(m);
   }
   d.info.publish(camera_info(d.s, t));
-  if (d.frame_status.getNumSubscribers() > 0) {
-    diagnostic_msgs::DiagnosticStatus s;
-    s.name = "frame " + std::to_string(f.frame_id);
-    s.hardware_id = "swiftlet";
-    s.level = f.as_received ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
-    s.message = f.as_received ? "as received"
-                              : "concealed " + std::to_string(f.mcus_concealed) + " of " + std::to_string(f.mcus) +
-                                    " MCUs, re-encoded";
-    diagnostic_msgs::KeyValue id, mcus, concealed;
-    id.key = "frame_id";
-    id.value = std::to_string(f.frame_id);
-    mcus.key = "mcus";
-    mcus.value = std::to_string(f.mcus);
-    concealed.key = "mcus_concealed";
-    concealed.value = std::to_string(f.mcus_concealed);
-    s.values = {id, mcus, concealed};
-    d.frame_status.publish(s);
-  }
+  if (d.frame_status.getNumSubscribers() > 0) d.frame_status.publish(to_frame_status(f));
 }
 
 void RosNode::publish_raw(int width, int height, std::vector<std::uint8_t> rgb, double age_s) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 
 #include "swiftlet/ros/ros_conversions.h"
 
@@ -106,6 +107,42 @@ TEST(RosConversions, DiagnosticsSayTheStateAndTheRefusal) {
   t.imu_healthy = true;
   t.failsafe = true;
   EXPECT_EQ(to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0].level, diagnostic_msgs::DiagnosticStatus::WARN);
+}
+
+std::string value_of(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
+  for (const auto& kv : s.values) if (kv.key == key) return kv.value;
+  return "(missing)";
+}
+
+TEST(RosConversions, ParamValueReadsBackAsTheSameFloat) {
+  ParamValue p;
+  p.name = "pid.roll.kp";
+  p.type = "float";
+  p.value = static_cast<double>(0.123456789f);
+  p.index = 3;
+  p.count = 40;
+  auto s = to_param_status(p);
+  EXPECT_EQ(s.level, diagnostic_msgs::DiagnosticStatus::OK);
+  EXPECT_EQ(std::strtof(value_of(s, "value").c_str(), nullptr), 0.123456789f) << value_of(s, "value");
+  EXPECT_EQ(value_of(s, "index"), "3");
+  EXPECT_EQ(value_of(s, "unit"), "(missing)");  // not described: no metadata
+  p.described = true;
+  p.unit = "1/s";
+  p.ok = false;
+  s = to_param_status(p);
+  EXPECT_EQ(s.level, diagnostic_msgs::DiagnosticStatus::ERROR);
+  EXPECT_EQ(value_of(s, "unit"), "1/s");
+}
+
+TEST(RosConversions, FrameStatusWarnsOfAConcealedFrame) {
+  FrameInfo f{.frame_id = 7, .as_received = true, .mcus = 1200, .mcus_concealed = 0};
+  EXPECT_EQ(to_frame_status(f).level, diagnostic_msgs::DiagnosticStatus::OK);
+  f.as_received = false;
+  f.mcus_concealed = 30;
+  const auto s = to_frame_status(f);
+  EXPECT_EQ(s.level, diagnostic_msgs::DiagnosticStatus::WARN);
+  EXPECT_EQ(s.message, "concealed 30 of 1200 MCUs, re-encoded");
+  EXPECT_EQ(value_of(s, "frame_id"), "7");
 }
 
 }  // namespace

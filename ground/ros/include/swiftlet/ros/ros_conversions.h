@@ -25,6 +25,9 @@ sensor_msgs::BatteryState to_battery(const Snapshot& s, const ros::Time& stamp, 
 // In the drone's own FRD convention (frame "<base>_frd").
 geometry_msgs::Vector3Stamped to_setpoint(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n);
 diagnostic_msgs::DiagnosticArray to_diagnostics(const Snapshot& s, const VideoFigures& v, const ros::Time& stamp);
+// A parameter's value (param/value) and a shown frame's status (camera/frame_status).
+diagnostic_msgs::DiagnosticStatus to_param_status(const ParamValue& p);
+diagnostic_msgs::DiagnosticStatus to_frame_status(const FrameInfo& f);
 // A pinhole camera, no distortion: the simulated camera exactly; the OV5640's lens nominally.
 sensor_msgs::CameraInfo camera_info(const NodeSettings& n, const ros::Time& stamp);
 
