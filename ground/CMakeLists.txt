@@ -2,6 +2,7 @@
 # HTTP/WebSocket server, the station between them, and the process that runs them (GcsRuntime).
 add_library(swiftlet_ground STATIC
   src/access_token.cpp
+  src/arm_request.cpp
   src/concealment.cpp
   src/drone_clock.cpp
   src/flight_log.cpp
@@ -32,6 +33,7 @@ if(SWIFTLET_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(ground_tests
     tests/access_token_test.cpp
+    tests/arm_request_test.cpp
     tests/drone_clock_test.cpp
     tests/flight_log_test.cpp
     tests/gcs_runtime_test.cpp

@@ -1,5 +1,6 @@
 #include "swiftlet/ros/ros_conversions.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -31,11 +32,16 @@ diagnostic_msgs::KeyValue kv(const std::string& key, const std::string& value) {
   k.value = value;
   return k;
 }
-// Six significant digits for figures; a parameter's value gets nine, so a float reads back exactly.
-std::string number(double v, int digits = 6) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+// A parameter's value: the shortest text that reads back as the same float ("0.003").
+std::string param_number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v));
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace
@@ -171,12 +177,12 @@ diagnostic_msgs::DiagnosticStatus to_param_status(const ParamValue& p) {
   s.hardware_id = "swiftlet";
   s.level = p.ok ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::ERROR;
   s.message = p.result;
-  s.values = {kv("value", number(p.value, 9)), kv("type", p.type), kv("index", std::to_string(p.index)),
+  s.values = {kv("value", param_number(p.value)), kv("type", p.type), kv("index", std::to_string(p.index)),
               kv("count", std::to_string(p.count))};
   if (p.described) {
-    s.values.push_back(kv("default", number(p.default_value, 9)));
-    s.values.push_back(kv("min", number(p.min, 9)));
-    s.values.push_back(kv("max", number(p.max, 9)));
+    s.values.push_back(kv("default", param_number(p.default_value)));
+    s.values.push_back(kv("min", param_number(p.min)));
+    s.values.push_back(kv("max", param_number(p.max)));
     s.values.push_back(kv("unit", p.unit));
     s.values.push_back(kv("description", p.description));
   }

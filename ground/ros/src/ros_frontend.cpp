@@ -9,6 +9,7 @@
 #include <boost/asio/post.hpp>
 
 #include "jpeg_codec.h"
+#include "swiftlet/ground/arm_request.h"
 #include "swiftlet/ground/latency_window.h"
 #include "swiftlet/ground/steady_clock.h"
 #include "swiftlet/params/parameters.h"
@@ -25,8 +26,6 @@ namespace {
 using Answer = std::shared_ptr<std::promise<Outcome>>;
 
 constexpr auto kServiceWait = std::chrono::seconds(3);     // the hub answers within 1.5 s, or says why
-constexpr std::uint64_t kArmAnswerUs = 1'500'000;
-constexpr std::uint64_t kRefusalSettleUs = 500'000;        // a refusal is believed after this long
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 double age_s(std::uint64_t steady_us) {
@@ -93,14 +92,8 @@ struct RosFrontend::Impl {
   std::unique_ptr<ros_node::RosNode> node;
 
   // The hub thread's.
-  bool arm_switch = false;
-  bool armed_seen = false;  // the drone has been armed since the switch last went on
-  struct Pending {
-    bool arming = true;
-    std::uint64_t start_us = 0;
-    Answer answer;
-  };
-  std::optional<Pending> pending;
+  ground::ArmRequest arm{"the Joy deadman held"};
+  Answer arm_answer;  // the service call waiting for arm's pending request
   std::uint64_t next_diagnostics_us = 0;
   ground::LatencyWindow publish_latency{512};
 
@@ -146,7 +139,7 @@ struct RosFrontend::Impl {
       return;
     }
     asio::post(io, [this, in = r.input]() mutable {
-      in.arm = arm_switch;
+      in.arm = arm.on();
       const ground::InputResult result = hub.pilot_input(source, in);
       count([&](RosStats& st) {
         if (result == ground::InputResult::kAccepted) ++st.joy_accepted;
@@ -179,53 +172,20 @@ struct RosFrontend::Impl {
   void start_arm(Answer a) {
     if (!hub.connected_to_drone()) return answer(a, false, "the drone has not answered yet");
     if (hub.pilot() != source || !hub.pilot_live()) return answer(a, false, not_flying_reason());
-    if (pending) answer(pending->answer, false, "superseded by another arm or disarm request");
-    arm_switch = true;
-    armed_seen = false;
-    pending = Pending{true, hub.now(), std::move(a)};
+    begin(true, std::move(a));
   }
 
   void start_disarm(Answer a) {
-    arm_switch = false;
-    if (!hub.connected_to_drone()) return answer(a, false, "the drone has not answered yet");
-    if (pending) answer(pending->answer, false, "superseded by another arm or disarm request");
-    pending = Pending{false, hub.now(), std::move(a)};
+    if (!hub.connected_to_drone()) {
+      if (const auto o = arm.cancel("superseded by a disarm request")) answer(arm_answer, false, o->text);
+      return answer(a, false, "the drone has not answered yet");
+    }
+    begin(false, std::move(a));
   }
 
-  // The drone disarmed by itself (landed after a failsafe, a kill): the switch goes off too, so
-  // that arming again is a deliberate call (and the drone's "release arm first" does not refuse it).
-  void follow_drone(const FlightTelemetry& f) {
-    if (f.state != FlightState::kDisarmed) armed_seen = true;
-    if (armed_seen && f.state == FlightState::kDisarmed && !(pending && pending->arming)) {
-      arm_switch = false;
-      armed_seen = false;
-    }
-  }
-
-  void settle_pending(const FlightTelemetry& f) {
-    if (!pending) return;
-    const std::uint64_t age = hub.now() - pending->start_us;
-    if (pending->arming) {
-      if (f.state == FlightState::kArmed) {
-        answer(pending->answer, true, "ARMED");
-      } else if (age > kRefusalSettleUs && f.state == FlightState::kDisarmed && f.arm_refusal != ArmRefusal::kNone) {
-        arm_switch = false;
-        answer(pending->answer, false, std::string("arming refused: ") + to_string(f.arm_refusal));
-      } else if (age > kArmAnswerUs) {
-        arm_switch = false;
-        answer(pending->answer, false, "the drone did not arm (is the Joy deadman still held?)");
-      } else {
-        return;
-      }
-    } else if (f.state == FlightState::kDisarmed) {
-      answer(pending->answer, true, "DISARMED");
-    } else if (age > kArmAnswerUs) {
-      answer(pending->answer, false, std::string("still ") + to_string(f.state) +
-                                         " (disarming needs the Joy deadman held, or a kill)");
-    } else {
-      return;
-    }
-    pending.reset();
+  void begin(bool arming, Answer a) {
+    if (const auto superseded = arm.request(arming, hub.now())) answer(arm_answer, false, superseded->text);
+    arm_answer = std::move(a);
   }
 
   void raw_loop() {
@@ -256,7 +216,7 @@ RosFrontend::RosFrontend(ground::Hub& hub, asio::io_context& io, RosSettings set
   h.kill = [&d] {
     return d.serve([&d](Answer a) {
       d.hub.kill(d.source);
-      d.arm_switch = false;
+      if (const auto o = d.arm.cancel("kill sent")) Impl::answer(d.arm_answer, false, o->text);
       Impl::answer(a, true, "kill sent (0.5 s): the motors stop");
     });
   };
@@ -283,15 +243,14 @@ RosFrontend::~RosFrontend() {
   }
   d.raw_cv.notify_all();
   if (d.raw_thread.joinable()) d.raw_thread.join();
-  if (d.pending) Impl::answer(d.pending->answer, false, "the ground station is stopping");
+  if (d.arm.cancel("the ground station is stopping")) Impl::answer(d.arm_answer, false, "the ground station is stopping");
   d.node.reset();  // its spinner stops: no more calls into the hub
   d.hub.close_source(d.source);
 }
 
 void RosFrontend::on_telemetry(const ReceivedTelemetry& r) {
   Impl& d = *impl_;
-  d.settle_pending(r.message.flight);
-  d.follow_drone(r.message.flight);
+  if (const auto o = d.arm.update(r.message.flight, d.hub.now())) Impl::answer(d.arm_answer, o->ok, o->text);
   // Stamped with the drone's send time on the hub's clock when that is known, else the arrival.
   const ground::DroneClock& clock = d.hub.link().drone_clock();
   const double age = age_s(clock.valid() ? clock.to_ground_us(r.drone_us) : r.received_us);

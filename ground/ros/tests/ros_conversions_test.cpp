@@ -125,6 +125,8 @@ TEST(RosConversions, ParamValueReadsBackAsTheSameFloat) {
   EXPECT_EQ(s.level, diagnostic_msgs::DiagnosticStatus::OK);
   EXPECT_EQ(std::strtof(value_of(s, "value").c_str(), nullptr), 0.123456789f) << value_of(s, "value");
   EXPECT_EQ(value_of(s, "index"), "3");
+  p.value = static_cast<double>(0.003f);
+  EXPECT_EQ(value_of(to_param_status(p), "value"), "0.003") << "the shortest text, as a user typed it";
   EXPECT_EQ(value_of(s, "unit"), "(missing)");  // not described: no metadata
   p.described = true;
   p.unit = "1/s";
