@@ -4,11 +4,25 @@
 #include <vector>
 
 #include "hmac_authenticator.h"
+#include "sha256.h"
 #include "swiftlet/link/protocol.h"
 #include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::ports {
 namespace {
+
+// FIPS 180-2 example "abc", split across the two pieces at every point.
+TEST(Sha256, MatchesTheFipsExampleHoweverItIsSplit) {
+  const std::uint8_t abc[] = {'a', 'b', 'c'};
+  const std::uint8_t expected[32] = {0xba, 0x78, 0x16, 0xbf, 0x8f, 0x01, 0xcf, 0xea, 0x41, 0x41, 0x40,
+                                     0xde, 0x5d, 0xae, 0x22, 0x23, 0xb0, 0x03, 0x61, 0xa3, 0x96, 0x17,
+                                     0x7a, 0x9c, 0xb4, 0x10, 0xff, 0x61, 0xf2, 0x00, 0x15, 0xad};
+  for (std::size_t cut = 0; cut <= 3; ++cut) {
+    std::uint8_t out[32];
+    ASSERT_TRUE(sha256({abc, cut}, {abc + cut, 3 - cut}, out));
+    EXPECT_EQ(std::memcmp(out, expected, 32), 0) << "cut at " << cut;
+  }
+}
 
 // RFC 4231, test case 2: key "Jefe", data "what do ya want for nothing?".
 TEST(Hmac, MatchesRfc4231TestCase2) {
