@@ -29,15 +29,18 @@ packages=(
   qemu-system-arm
 )
 
-# The page's npm packages (web/package-lock.json: uPlot, vendored into the build, and
-# playwright-core for the browser tests), from the npm registry.
-install_web_test_packages() {
-  local dir
-  dir="$(cd "$(dirname "$0")/.." && pwd)/web"
-  [ -d "$dir/node_modules/playwright-core" ] && [ -d "$dir/node_modules/uplot" ] && return 0
-  command -v npm >/dev/null 2>&1 || { echo "error: npm missing: cannot install uPlot and playwright-core" >&2; return 1; }
-  echo "installing the page's npm packages (npm ci in web/)"
-  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+# npm packages from the npm registry, by lockfile: the page's (web/package-lock.json: uPlot,
+# vendored into the build, and playwright-core for the browser tests) and the MAVLink test
+# peer's (ground/mavlink/peer/package-lock.json: node-mavlink).
+install_npm_packages() {
+  local root dir
+  root="$(cd "$(dirname "$0")/.." && pwd)"
+  for dir in "$root/web" "$root/ground/mavlink/peer"; do
+    [ -d "$dir/node_modules" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ] && continue
+    command -v npm >/dev/null 2>&1 || { echo "error: npm missing: cannot install $dir's packages" >&2; return 1; }
+    echo "installing npm packages (npm ci in ${dir#"$root"/})"
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  done
 }
 
 missing=()
@@ -47,7 +50,7 @@ for p in "${packages[@]}"; do
   fi
 done
 if [ ${#missing[@]} -eq 0 ]; then
-  install_web_test_packages
+  install_npm_packages
   exit 0
 fi
 
@@ -65,4 +68,4 @@ export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -qq
 "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 echo "dependencies installed"
-install_web_test_packages
+install_npm_packages

@@ -48,3 +48,12 @@ swiftlet_fuzz_target(fuzz_http_request
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/http_request
   DICT ${CMAKE_CURRENT_SOURCE_DIR}/http_request.dict
   MAX_LEN 2048)
+swiftlet_fuzz_target(fuzz_mavlink_parser
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mavlink_parser.cpp
+          ${CMAKE_SOURCE_DIR}/ground/mavlink/src/codec.cpp
+          ${CMAKE_SOURCE_DIR}/ground/mavlink/src/frame.cpp
+          ${CMAKE_SOURCE_DIR}/ports/mbedtls/sha256.cpp
+  INCLUDES ${CMAKE_SOURCE_DIR}/ground/mavlink/include ${CMAKE_SOURCE_DIR}/ports/mbedtls
+  LIBS -lmbedcrypto
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/mavlink
+  MAX_LEN 1024)

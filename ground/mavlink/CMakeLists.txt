@@ -24,3 +24,20 @@ if(SWIFTLET_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(mavlink_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+if(SWIFTLET_BUILD_TESTS)
+  # Golden frames both ways with node-mavlink (npm, ground/mavlink/peer: scripts/install-deps.sh).
+  add_executable(mavlink_golden_tool tests/golden_tool.cpp)
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(mavlink_golden_tool PRIVATE swiftlet_mavlink swiftlet_ports_mbedtls nlohmann_json::nlohmann_json)
+  swiftlet_host_warnings(mavlink_golden_tool)
+  add_test(NAME mavlink.golden COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/peer/golden.mjs $<TARGET_FILE:mavlink_golden_tool>
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/peer)
+  set_tests_properties(mavlink.golden PROPERTIES TIMEOUT 60)
+endif()
+
+if(SWIFTLET_BUILD_TESTS)
+  add_test(NAME mavlink.end_to_end
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/mavlink_e2e.sh $<TARGET_FILE:swiftlet> ${CMAKE_CURRENT_SOURCE_DIR}/peer)
+  set_tests_properties(mavlink.end_to_end PROPERTIES TIMEOUT 300 RUN_SERIAL ON)
+endif()

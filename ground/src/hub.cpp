@@ -96,7 +96,16 @@ void Hub::tick() {
     next_command_us_ = now - next_command_us_ > s_.command_period_us ? now + s_.command_period_us
                                                                      : next_command_us_ + s_.command_period_us;
     if (const auto c = gate_.command(now)) {
-      if (link_.send_command(*c, now)) ++stats_.commands_sent;
+      if (link_.send_command(*c, now)) {
+        ++stats_.commands_sent;
+        const std::uint64_t input_us = gate_.input_us();
+        if (input_us != 0 && input_us != last_input_flown_us_ && now >= input_us) {
+          last_input_flown_us_ = input_us;
+          input_to_command_.add(now - input_us);
+          stats_.input_to_command_p50_us = input_to_command_.percentile(0.5);
+          stats_.input_to_command_p99_us = input_to_command_.percentile(0.99);
+        }
+      }
     }
   }
   const std::uint32_t packets = link_.stats().telemetry;

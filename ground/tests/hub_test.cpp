@@ -183,5 +183,19 @@ TEST(HubBeforeTheDroneAnswers, ParameterRequestsAreRefusedAndCounted) {
   EXPECT_EQ(hub.stats().refused_not_connected, 3u);
 }
 
+TEST_F(HubTest, InputToCommandLatencyIsTheGridsWait) {
+  const SourceId s = hub_.open_source(SourceKind::kMavlink);
+  // Inputs every 40 ms, 7 ms after a command left: each waits 13 ms for the next 50 Hz slot.
+  hub_.pilot_input(s, sticks(0.3f, true, false));
+  for (int i = 0; i < 40 && commands().empty(); ++i) run_ms(1);  // find the grid's phase
+  for (int i = 0; i < 20; ++i) {
+    run_ms(7);
+    hub_.pilot_input(s, sticks(0.3f, true, false));
+    run_ms(33);
+  }
+  EXPECT_NEAR(static_cast<double>(hub_.stats().input_to_command_p50_us), 13'000.0, 1'000.0);
+  EXPECT_LE(hub_.stats().input_to_command_p99_us, 20'000u);
+}
+
 }  // namespace
 }  // namespace swiftlet::ground

@@ -14,7 +14,7 @@ add_executable(swiftlet
   video_bench_command.cpp
   video_commands.cpp
 )
-target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground swiftlet_ros swiftlet_video_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swiftlet PRIVATE swiftlet_core swiftlet_ahrs_eval swiftlet_sim swiftlet_sim_realtime swiftlet_ground swiftlet_ros swiftlet_mavlink swiftlet_ports_mbedtls swiftlet_video_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swiftlet PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}"
                                             SWIFTLET_WEB_DIR="${SWIFTLET_WEB_ROOT}")
 add_dependencies(swiftlet web_root)

@@ -1,7 +1,8 @@
 // `swiftlet gcs`: the ground station process (ground::GcsRuntime): one Boost.Asio event loop
 // runs the HTTP server (UI files, MJPEG of the frames shown, telemetry JSON, the pages'
 // WebSockets) and, on a 2 ms timer, the Hub (link client, pilot gate, parameters) with its
-// front-ends: the page's, and with --ros the ROS 1 one; the video receiver has a thread of its own.
+// front-ends: the page's, with --ros the ROS 1 one, with --mavlink the MAVLink 2 vehicle; the
+// video receiver has a thread of its own.
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,8 @@
 #include "key_file.h"
 #include "swiftlet/ground/access_token.h"
 #include "swiftlet/ground/gcs_runtime.h"
+#include "swiftlet/mavlink/mavlink_endpoint.h"
+#include "sha256.h"
 #include "swiftlet/ros/ros_frontend.h"
 #include "swiftlet/video/video_streamer.h"
 #include "udp_socket.h"
@@ -36,7 +39,37 @@ struct GcsOptions {
   int quality = 80;
   bool ros = false;
   std::string ros_namespace = "/swiftlet";
+  bool mavlink = false;
+  std::string mavlink_listen = "127.0.0.1:14555";
+  std::vector<std::string> mavlink_targets;  // default 127.0.0.1:14550
+  int mavlink_sysid = 1;
+  std::string mavlink_key;  // a passphrase: the key is its SHA-256, as Mission Planner and MAVProxy make it
+  bool mavlink_signed_only = false;
 };
+
+mavlink::EndpointSettings mavlink_settings(const GcsOptions& o) {
+  mavlink::EndpointSettings m;
+  if (!ports::parse_endpoint(o.mavlink_listen, 14555, m.listen)) fail_with("bad --mavlink-listen '" + o.mavlink_listen + "'");
+  if (!o.mavlink_targets.empty()) m.vehicle.targets.clear();
+  for (const std::string& t : o.mavlink_targets) {
+    hal::Endpoint e;
+    if (!ports::parse_endpoint(t, 14550, e)) fail_with("bad --mavlink-target '" + t + "'");
+    m.vehicle.targets.push_back(e);
+  }
+  m.vehicle.sysid = static_cast<std::uint8_t>(o.mavlink_sysid);
+  if (!o.mavlink_key.empty()) {
+    mavlink::SigningKey k{};
+    ports::sha256({reinterpret_cast<const std::uint8_t*>(o.mavlink_key.data()), o.mavlink_key.size()}, {nullptr, 0}, k.data());
+    m.vehicle.key = k;
+    m.vehicle.signed_only = o.mavlink_signed_only;
+  } else if (o.mavlink_signed_only) {
+    fail_with("--mavlink-signed-only needs --mavlink-key");
+  }
+#ifdef SWIFTLET_VERSION
+  m.vehicle.version = SWIFTLET_VERSION;
+#endif
+  return m;
+}
 
 void run_gcs(const GcsOptions& o) {
   ground::GcsSettings gs;
@@ -87,6 +120,20 @@ void run_gcs(const GcsOptions& o) {
     std::cerr << "swiftlet gcs: ROS topics under " << rs.ns << " (master " << (std::getenv("ROS_MASTER_URI") ? std::getenv("ROS_MASTER_URI") : "default")
               << ")\n";
   }
+  std::unique_ptr<mavlink::MavlinkEndpoint> mav;
+  if (o.mavlink) {
+    mavlink::EndpointSettings ms = mavlink_settings(o);
+    std::string targets;
+    for (const hal::Endpoint& t : ms.vehicle.targets) targets += (targets.empty() ? "" : ", ") + ports::to_string(t);
+    try {
+      mav = std::make_unique<mavlink::MavlinkEndpoint>(gcs->hub(), gcs->io(), ms);
+    } catch (const std::exception& e) {
+      fail_with(e.what());
+    }
+    std::cerr << "swiftlet gcs: MAVLink 2 vehicle " << o.mavlink_sysid << " on " << ports::to_string(ms.listen)
+              << ", heartbeats to " << targets << (ms.vehicle.key ? ms.vehicle.signed_only ? " (signed only)" : " (signed)" : "")
+              << "\n";
+  }
   const std::string shown_host = local ? "127.0.0.1" : (http.ipv4 == 0 ? "<this machine's address>" : gs.http.address);
   std::cerr << "swiftlet gcs: open http://" << shown_host << ":" << gcs->http_port() << "/"
             << (gs.http.token.empty() ? "" : "?token=" + gs.http.token) << "  (drone " << o.drone << ", video on "
@@ -100,6 +147,20 @@ void run_gcs(const GcsOptions& o) {
               << " ms p99 " << static_cast<double>(r.capture_to_publish_p99_us) / 1000.0 << " ms; Joy " << r.joy_accepted
               << " flown-eligible, " << r.joy_refused << " refused, " << r.joy_not_pilot << " while another source flew\n";
     ros.reset();  // before the runtime it listens to
+  }
+  if (mav) {
+    const mavlink::EndpointStats m = mav->stats();
+    const mavlink::VehicleStats& v = m.vehicle;
+    std::cerr << "swiftlet gcs: MAVLink: " << m.datagrams << " datagrams in, " << v.parser.frames << " frames accepted, "
+              << v.parser.dropped() << " dropped (" << v.parser.bad_crc << " bad CRC, " << v.parser.mavlink1
+              << " MAVLink 1, " << v.parser.unknown_id << " unknown ids, " << v.parser.unsigned_refused << " unsigned, "
+              << v.parser.bad_signature << " badly signed, " << v.parser.replayed << " replayed), " << v.parser.garbage_bytes
+              << " garbage bytes; " << v.sent << " frames sent; " << v.commands << " commands; MANUAL_CONTROL "
+              << v.manual_accepted << " flown-eligible, " << v.manual_not_pilot << " while another source flew\n";
+    const ground::HubStats h = gcs->stats().hub;
+    std::cerr << "swiftlet gcs: pilot input to command p50 " << static_cast<double>(h.input_to_command_p50_us) / 1000.0
+              << " ms p99 " << static_cast<double>(h.input_to_command_p99_us) / 1000.0 << " ms\n";
+    mav.reset();
   }
 
   const ground::GcsStats s = gcs->stats();
@@ -130,6 +191,12 @@ void add_gcs_command(CLI::App& app) {
   cmd->add_option("--seconds", o->seconds, "stop after S seconds (default: Ctrl-C)")->check(CLI::Range(0.0, 1e7));
   cmd->add_flag("--ros", o->ros, "also serve ROS 1 topics and services (docs/ros.md; the master from ROS_MASTER_URI)");
   cmd->add_option("--ros-namespace", o->ros_namespace, "namespace of the ROS topics and services")->capture_default_str();
+  cmd->add_flag("--mavlink", o->mavlink, "also be a MAVLink 2 vehicle for QGroundControl, MAVProxy, mavros (docs/mavlink.md)");
+  cmd->add_option("--mavlink-listen", o->mavlink_listen, "where the vehicle listens (ip[:port])")->capture_default_str();
+  cmd->add_option("--mavlink-target", o->mavlink_targets, "where heartbeats and telemetry go besides whoever talks to the vehicle (ip[:port]; default 127.0.0.1:14550); repeatable");
+  cmd->add_option("--mavlink-sysid", o->mavlink_sysid, "the vehicle's MAVLink system id")->check(CLI::Range(1, 254))->capture_default_str();
+  cmd->add_option("--mavlink-key", o->mavlink_key, "sign MAVLink 2 frames with SHA-256 of this passphrase (as MAVProxy's 'signing setup' makes it)");
+  cmd->add_flag("--mavlink-signed-only", o->mavlink_signed_only, "with --mavlink-key: drop every unsigned or wrongly signed frame");
   cmd->callback(guarded([o] { run_gcs(*o); }));
 }
 

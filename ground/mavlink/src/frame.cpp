@@ -71,17 +71,19 @@ Signing::Check Signing::accept(const std::uint8_t* frame, std::size_t size, std:
   return Check::kOk;
 }
 
-std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us) {
+std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us, bool boundary) {
   has_frame_ = false;
-  if (data[0] == kMagicV1) {
+  whole_ = false;
+  if (data[0] == kMagicV1 && boundary) {
     // MAVLink 1: 6-byte header, payload, CRC. Refused; skipped whole when it fits.
     ++stats_.mavlink1;
     const std::size_t whole = size >= 2 ? 8u + data[1] : size;
+    whole_ = whole <= size;
     return whole <= size ? whole : size;
   }
   if (data[0] != kMagicV2) {
     std::size_t skip = 1;
-    while (skip < size && data[skip] != kMagicV2 && data[skip] != kMagicV1) ++skip;
+    while (skip < size && data[skip] != kMagicV2) ++skip;
     stats_.garbage_bytes += skip;
     return skip;
   }
@@ -106,6 +108,7 @@ std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64
   const MessageInfo* info = find_message(msgid);
   if (info == nullptr) {
     ++stats_.unknown_id;
+    whole_ = true;
     return whole;  // a frame of a dialect we do not speak: skipped whole, unchecked
   }
   const std::uint16_t crc = static_cast<std::uint16_t>(data[kHeaderSize + len] | (data[kHeaderSize + len + 1] << 8));
@@ -115,13 +118,15 @@ std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64
   }
   if (is_signed && signing_ != nullptr) {
     switch (signing_->accept(data, whole, data[5], data[6], unix_us)) {
-      case Signing::Check::kOk: ++stats_.signed_frames; break;
-      case Signing::Check::kBadSignature: ++stats_.bad_signature; return whole;
-      case Signing::Check::kReplayed: ++stats_.replayed; return whole;
-      case Signing::Check::kTooOld: ++stats_.too_old; return whole;
+      case Signing::Check::kOk: break;
+      case Signing::Check::kBadSignature: ++stats_.bad_signature; whole_ = true; return whole;
+      case Signing::Check::kReplayed: ++stats_.replayed; whole_ = true; return whole;
+      case Signing::Check::kTooOld: ++stats_.too_old; whole_ = true; return whole;
     }
+    ++stats_.signed_frames;
   } else if (!is_signed && signing_ != nullptr && signing_->signed_only()) {
     ++stats_.unsigned_refused;
+    whole_ = true;
     return whole;
   }
   frame_.seq = data[4];

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "swiftlet/ground/ground_link.h"
+#include "swiftlet/ground/latency_window.h"
 #include "swiftlet/ground/mjpeg_frame.h"
 #include "swiftlet/ground/pilot_gate.h"
 #include "swiftlet/ground/video_service.h"
@@ -60,6 +61,9 @@ struct HubStats {
   std::uint64_t frames = 0;         // shown frames handed to the listeners
   std::uint64_t refused_not_connected = 0;  // parameter requests before the drone answered
   double link_rx_hz = 0.0;          // the drone's telemetry packets per second, last second
+  // From a pilot input arriving to the first command carrying it leaving for the drone (the
+  // 50 Hz grid's wait), over the last 512 inputs flown.
+  std::uint64_t input_to_command_p50_us = 0, input_to_command_p99_us = 0;
 };
 
 class Hub {
@@ -118,6 +122,8 @@ class Hub {
   std::map<SourceId, SourceKind> sources_;
   SourceId next_source_ = 1;
   std::uint64_t next_command_us_ = 0, next_heartbeat_us_ = 0;
+  std::uint64_t last_input_flown_us_ = 0;
+  LatencyWindow input_to_command_{512};
   std::uint64_t rate_window_start_us_ = 0;
   std::uint32_t rate_window_packets_ = 0;
   VideoSummary video_;

@@ -58,6 +58,8 @@ class PilotGate {
   std::optional<link::CommandMessage> command(std::uint64_t now_us);
 
   ClientId pilot() const { return pilot_; }
+  // When the pilot's input now in force arrived (0: none yet).
+  std::uint64_t input_us() const { return input_us_; }
   // The pilot is flying: deadman held and input fresh.
   bool live(std::uint64_t now_us) const;
   const PilotGateStats& stats() const { return stats_; }

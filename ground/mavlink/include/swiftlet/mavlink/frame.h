@@ -119,8 +119,10 @@ class Parser {
   template <class F>
   void parse(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us, F&& on_frame) {
     std::size_t at = 0;
+    bool boundary = true;  // at the datagram's start or just after a whole frame
     while (at < size) {
-      const std::size_t used = next(data + at, size - at, unix_us);
+      const std::size_t used = next(data + at, size - at, unix_us, boundary);
+      boundary = has_frame_ || whole_;
       if (has_frame_) on_frame(frame_);
       at += used;
     }
@@ -129,13 +131,16 @@ class Parser {
 
  private:
   // Reads at most one frame at the start of data (or skips what cannot start one); returns the
-  // bytes consumed (at least 1) and sets has_frame_.
-  std::size_t next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us);
+  // bytes consumed (at least 1), sets has_frame_, and whole_ when a whole (if refused) frame
+  // was consumed. A 0xFE byte is taken for a MAVLink 1 frame only at a boundary; elsewhere it
+  // is garbage (random bytes are full of them).
+  std::size_t next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us, bool boundary);
 
   Signing* signing_;
   ParserStats stats_;
   Frame frame_;
   bool has_frame_ = false;
+  bool whole_ = false;
 };
 
 // Frames messages from one (sysid, compid), numbering them; signs when given a Signing.
