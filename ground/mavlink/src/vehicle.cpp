@@ -41,7 +41,7 @@ std::uint8_t system_status(const FlightTelemetry& f) {
 
 std::uint32_t parse_version(const std::string& v) {
   unsigned major = 0, minor = 0, patch = 0;
-  std::sscanf(v.c_str(), "%u.%u.%u", &major, &minor, &patch);
+  if (std::sscanf(v.c_str(), "%u.%u.%u", &major, &minor, &patch) != 3) return 0;
   // flight_sw_version: major, minor, patch, FIRMWARE_VERSION_TYPE (255 official) in bytes 3..0.
   return (major & 0xFF) << 24 | (minor & 0xFF) << 16 | (patch & 0xFF) << 8 | 0xFF;
 }

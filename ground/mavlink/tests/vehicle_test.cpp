@@ -411,5 +411,77 @@ TEST_F(VehicleTest, PeersAreLearnedBoundedAndTelemetryGoesToAll) {
   EXPECT_EQ(vehicle_.stats().peers_refused, 20u - 6u);  // 8 peers at most
 }
 
+TEST_F(VehicleTest, SysStatusSaysThePrearmCheckAndTheSensors) {
+  flight_.imu_healthy = true;
+  flight_.estimator_ready = true;
+  flight_.arm_refusal = ArmRefusal::kThrottleNotLow;
+  run_ms(600);
+  auto st = take<SysStatus>();
+  ASSERT_FALSE(st.empty());
+  constexpr std::uint32_t kPrearm = 268435456, kGyro = 1;
+  EXPECT_TRUE(st.back().sensors_enabled & kPrearm);
+  EXPECT_FALSE(st.back().sensors_health & kPrearm) << "a refusal: not ready to fly";
+  EXPECT_TRUE(st.back().sensors_health & kGyro);
+  EXPECT_EQ(st.back().voltage_battery, 7900);
+  flight_.arm_refusal = ArmRefusal::kNone;
+  out_.clear();
+  run_ms(600);
+  st = take<SysStatus>();
+  ASSERT_FALSE(st.empty());
+  EXPECT_TRUE(st.back().sensors_health & kPrearm);
+}
+
+TEST_F(VehicleTest, ThePageFlyingRefusesMavlinksSticksUntilItLetsGo) {
+  const ground::SourceId page = hub_.open_source(ground::SourceKind::kPage);
+  ground::PilotInput held;
+  held.throttle = 0.5f;
+  held.deadman = true;
+  hub_.pilot_input(page, held);
+  from_gcs(sticks(300));
+  EXPECT_EQ(vehicle_.stats().manual_not_pilot, 1u);
+  ASSERT_FALSE(texts().empty());
+  EXPECT_EQ(texts().back(), "page is flying: MAVLink's sticks are refused until it lets go");
+  held.deadman = false;  // the page lets go
+  hub_.pilot_input(page, held);
+  from_gcs(sticks(300));
+  EXPECT_EQ(vehicle_.stats().manual_accepted, 1u);
+  EXPECT_EQ(hub_.kind_of(hub_.pilot()), ground::SourceKind::kMavlink);
+}
+
+TEST(VehicleSigning, SignedOnlyDropsUnsignedFramesAndSignsWhatItSends) {
+  std::uint64_t now = 5'000'000;
+  testing::ToyMac mac{9};
+  FakeUdp udp;
+  ground::GroundLink link{udp, mac, kDroneAt, 0};
+  ground::Hub hub{link, [&] { return now; }};
+  SigningKey key{};
+  key[3] = 7;
+  VehicleSettings s;
+  s.key = key;
+  s.signed_only = true;
+  std::vector<std::vector<std::uint8_t>> sent;
+  const std::uint64_t unix_us = 1'800'000'000'000'000ull;
+  MavlinkVehicle v{hub, s, [&](const hal::Endpoint&, const std::uint8_t* d, std::size_t n) { sent.emplace_back(d, d + n); },
+                   [&] { return unix_us; }};
+  CommandLong c;
+  c.command = 22;
+  c.target_system = 1;
+  std::uint8_t buf[kMaxFrame];
+  std::size_t n = Encoder(255, 190).encode(c, buf, unix_us);
+  v.on_datagram(kQgc, buf, n);
+  EXPECT_TRUE(sent.empty()) << "an unsigned command is not answered";
+  EXPECT_EQ(v.stats().parser.unsigned_refused, 1u);
+  Signing gcs_signing(key, 1, false);
+  n = Encoder(255, 190, &gcs_signing).encode(c, buf, unix_us);
+  v.on_datagram(kQgc, buf, n);
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0][2] & kIncompatSigned, kIncompatSigned) << "the ACK is signed";
+  Signing check(key, 0, true);
+  Parser p(&check);
+  int acks = 0;
+  p.parse(sent[0].data(), sent[0].size(), unix_us, [&](const Frame& f) { acks += f.msgid == CommandAck::kId; });
+  EXPECT_EQ(acks, 1);
+}
+
 }  // namespace
 }  // namespace swiftlet::mavlink

@@ -54,7 +54,7 @@ struct VehicleSettings {
   std::uint64_t param_period_us = 5'000;      // PARAM_VALUE pacing while listing: 200/s
   std::uint64_t peer_timeout_us = 10'000'000;  // a learned peer silent this long is dropped
   std::size_t max_peers = 8;
-  std::string version = "0.7.0";  // AUTOPILOT_VERSION's flight_sw_version (major.minor.patch)
+  std::string version;  // AUTOPILOT_VERSION's flight_sw_version, "major.minor.patch" (empty: 0)
 };
 
 struct VehicleStats {
