@@ -38,10 +38,7 @@ class HubTest : public ::testing::Test {
   }
   template <typename M>
   void from_drone(link::MessageType type, const M& m) {
-    std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
-    const std::size_t n = link::encode(m, payload, sizeof payload);
-    const std::size_t size = sealer_.seal(type, payload, n, static_cast<std::uint32_t>(now_), packet, sizeof packet);
-    udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)});
+    testing::deliver(udp_, sealer_, kDroneAt, type, m, static_cast<std::uint32_t>(now_));
   }
   void run_ms(int ms) {
     for (int i = 0; i < ms; ++i) {
@@ -51,14 +48,7 @@ class HubTest : public ::testing::Test {
   }
   // Commands sent since the last call, decoded.
   std::vector<link::CommandMessage> commands() {
-    std::vector<link::CommandMessage> out;
-    for (const auto& d : udp_.sent) {
-      link::Header h;
-      if (link::parse_header(d.bytes.data(), d.bytes.size(), h) == link::LinkError::kOk &&
-          h.type == link::MessageType::kCommand) {
-        out.push_back(testing::sent_payload<link::CommandMessage>(d));
-      }
-    }
+    auto out = testing::sent_of<link::CommandMessage>(udp_.sent, link::MessageType::kCommand);
     udp_.sent.clear();
     return out;
   }

@@ -415,6 +415,7 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
   const link::TelemetryMessage& t = *last_;
   const FlightTelemetry& f = t.flight;
   const bool armed = f.state != FlightState::kDisarmed;
+  const float rate[3] = {f.rate_dps[0] * kDegToRad, f.rate_dps[1] * kDegToRad, f.rate_dps[2] * kDegToRad};
   switch (msgid) {
     case Heartbeat::kId: {
       Heartbeat h;
@@ -442,9 +443,9 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       // Telemetry lost on the way here over the last second, from the hub's receive rate and
       // the rate the drone sends at (its loop.telemetry_hz), in 0.01 % units.
       std::size_t index = 0;
-      const CachedParam* rate = find_param(to_mavlink_name("loop.telemetry_hz"), &index);
-      if (rate != nullptr && rate->value > 0.0f) {
-        const double lost = std::clamp(1.0 - hub_.stats().link_rx_hz / rate->value, 0.0, 1.0);
+      const CachedParam* sent_hz = find_param(to_mavlink_name("loop.telemetry_hz"), &index);
+      if (sent_hz != nullptr && sent_hz->value > 0.0f) {
+        const double lost = std::clamp(1.0 - hub_.stats().link_rx_hz / sent_hz->value, 0.0, 1.0);
         st.drop_rate_comm = static_cast<std::uint16_t>(lost * 10000.0);
       }
       st.errors_comm = static_cast<std::uint16_t>(hub_.link().stats().rejected);
@@ -465,9 +466,9 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       a.roll = f.roll_deg * kDegToRad;
       a.pitch = f.pitch_deg * kDegToRad;
       a.yaw = f.yaw_deg * kDegToRad;
-      a.rollspeed = f.rate_dps[0] * kDegToRad;
-      a.pitchspeed = f.rate_dps[1] * kDegToRad;
-      a.yawspeed = f.rate_dps[2] * kDegToRad;
+      a.rollspeed = rate[0];
+      a.pitchspeed = rate[1];
+      a.yawspeed = rate[2];
       out(a);
       return true;
     }
@@ -478,9 +479,9 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       q.q2 = f.attitude.x;
       q.q3 = f.attitude.y;
       q.q4 = f.attitude.z;
-      q.rollspeed = f.rate_dps[0] * kDegToRad;
-      q.pitchspeed = f.rate_dps[1] * kDegToRad;
-      q.yawspeed = f.rate_dps[2] * kDegToRad;
+      q.rollspeed = rate[0];
+      q.pitchspeed = rate[1];
+      q.yawspeed = rate[2];
       out(q);
       return true;
     }
@@ -490,9 +491,9 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       imu.xacc = f.accel_m_s2.x;
       imu.yacc = f.accel_m_s2.y;
       imu.zacc = f.accel_m_s2.z;
-      imu.xgyro = f.rate_dps[0] * kDegToRad;
-      imu.ygyro = f.rate_dps[1] * kDegToRad;
-      imu.zgyro = f.rate_dps[2] * kDegToRad;
+      imu.xgyro = rate[0];
+      imu.ygyro = rate[1];
+      imu.zgyro = rate[2];
       imu.fields_updated = 0x3F;  // accelerometer and gyro; no magnetometer, pressure or temperature
       out(imu);
       return true;

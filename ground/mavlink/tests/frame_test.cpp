@@ -7,26 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "hex.h"
 #include "sha256.h"
 
 namespace swiftlet::mavlink {
 namespace {
 
-std::vector<std::uint8_t> hex(const std::string& h) {
-  std::vector<std::uint8_t> out;
-  for (std::size_t i = 0; i + 1 < h.size(); i += 2) out.push_back(static_cast<std::uint8_t>(std::stoi(h.substr(i, 2), nullptr, 16)));
-  return out;
-}
-
-std::string hex(const std::uint8_t* d, std::size_t n) {
-  static const char* digits = "0123456789abcdef";
-  std::string s;
-  for (std::size_t i = 0; i < n; ++i) {
-    s += digits[d[i] >> 4];
-    s += digits[d[i] & 15];
-  }
-  return s;
-}
+std::vector<std::uint8_t> hex(const std::string& h) { return testing::from_hex(h); }
+std::string hex(const std::uint8_t* d, std::size_t n) { return testing::to_hex(d, n); }
 
 SigningKey passphrase_key(const std::string& p) {
   SigningKey k{};

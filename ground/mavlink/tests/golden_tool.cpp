@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hex.h"
 #include "sha256.h"
 #include "swiftlet/mavlink/frame.h"
 
@@ -67,16 +68,6 @@ struct ToJson {
   }
 };
 
-std::string hex(const std::uint8_t* d, std::size_t n) {
-  static const char* digits = "0123456789abcdef";
-  std::string s;
-  for (std::size_t i = 0; i < n; ++i) {
-    s += digits[d[i] >> 4];
-    s += digits[d[i] & 15];
-  }
-  return s;
-}
-
 std::optional<mav::Signing> signing_from(int argc, char** argv, std::uint8_t link_id) {
   for (int i = 2; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--key") {
@@ -99,7 +90,7 @@ void encode_all(mav::MessageList<M...>, mav::Encoder& e) {
     const std::size_t n = e.encode(m, out, at += 1'000'000);
     nlohmann::json j = nlohmann::json::object();
     T::fields(m, ToJson{j});
-    std::cout << T::kName << ' ' << hex(out, n) << ' ' << j.dump() << '\n';
+    std::cout << T::kName << ' ' << mav::testing::to_hex(out, n) << ' ' << j.dump() << '\n';
   };
   (one(M{}), ...);
 }
@@ -138,8 +129,7 @@ int main(int argc, char** argv) {
   std::string line;
   std::uint64_t at = kUnixAt2025Us;
   while (std::getline(std::cin, line)) {
-    std::vector<std::uint8_t> bytes;
-    for (std::size_t i = 0; i + 1 < line.size(); i += 2) bytes.push_back(static_cast<std::uint8_t>(std::stoi(line.substr(i, 2), nullptr, 16)));
+    const std::vector<std::uint8_t> bytes = mav::testing::from_hex(line);
     const mav::ParserStats before = p.stats();
     bool any = false;
     p.parse(bytes.data(), bytes.size(), at += 1'000'000, [&](const mav::Frame& f) { any = decode_one(mav::KnownMessages{}, f); });

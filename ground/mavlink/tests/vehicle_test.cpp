@@ -34,10 +34,7 @@ class VehicleTest : public ::testing::Test {
   }
   template <typename M>
   void from_drone(link::MessageType type, const M& m) {
-    std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
-    const std::size_t n = link::encode(m, payload, sizeof payload);
-    const std::size_t size = sealer_.seal(type, payload, n, static_cast<std::uint32_t>(now_), packet, sizeof packet);
-    udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)});
+    testing::deliver(udp_, sealer_, kDroneAt, type, m, static_cast<std::uint32_t>(now_));
   }
   void telemetry() {
     ++flight_.tick;
@@ -83,14 +80,7 @@ class VehicleTest : public ::testing::Test {
     return t;
   }
   std::vector<link::CommandMessage> drone_commands() {
-    std::vector<link::CommandMessage> out;
-    for (const auto& d : udp_.sent) {
-      link::Header h;
-      if (link::parse_header(d.bytes.data(), d.bytes.size(), h) == link::LinkError::kOk &&
-          h.type == link::MessageType::kCommand) {
-        out.push_back(testing::sent_payload<link::CommandMessage>(d));
-      }
-    }
+    auto out = testing::sent_of<link::CommandMessage>(udp_.sent, link::MessageType::kCommand);
     udp_.sent.clear();
     return out;
   }
@@ -349,18 +339,10 @@ TEST_F(VehicleTest, ParametersListReadAndSetOverTheDronesTable) {
   s.param_value = 250.0f;
   s.param_type = kParamTypeReal32;
   from_gcs(s);
-  bool asked = false;
-  for (const auto& d : udp_.sent) {
-    link::Header h;
-    if (link::parse_header(d.bytes.data(), d.bytes.size(), h) == link::LinkError::kOk &&
-        h.type == link::MessageType::kParamSet) {
-      const auto m = testing::sent_payload<link::ParamSetMessage>(d);
-      EXPECT_STREQ(m.name, "ctl.angle_rate_limit");
-      EXPECT_FLOAT_EQ(m.value, 250.0f);
-      asked = true;
-    }
-  }
-  EXPECT_TRUE(asked);
+  const auto asked = testing::sent_of<link::ParamSetMessage>(udp_.sent, link::MessageType::kParamSet);
+  ASSERT_EQ(asked.size(), 1u);
+  EXPECT_STREQ(asked[0].name, "ctl.angle_rate_limit");
+  EXPECT_FLOAT_EQ(asked[0].value, 250.0f);
   link::ParamValueMessage answer;
   answer.index = 1;
   answer.count = 3;

@@ -59,6 +59,19 @@ M sent_payload(const Datagram& d) {
 }
 
 // Inbound datagrams are queued by the test; outbound ones are recorded.
+// The payloads of every captured datagram of message type `type`, decoded, in order.
+template <typename M>
+std::vector<M> sent_of(const std::vector<Datagram>& sent, link::MessageType type) {
+  std::vector<M> out;
+  for (const Datagram& d : sent) {
+    link::Header h;
+    if (link::parse_header(d.bytes.data(), d.bytes.size(), h) == link::LinkError::kOk && h.type == type) {
+      out.push_back(sent_payload<M>(d));
+    }
+  }
+  return out;
+}
+
 struct FakeUdp final : hal::Udp {
   std::deque<Datagram> inbox;
   std::vector<Datagram> sent;
@@ -79,5 +92,15 @@ struct FakeUdp final : hal::Udp {
     return d.bytes.size();
   }
 };
+
+// A message sealed as `sealer` would send it, queued in `udp` as if it came from `from`.
+template <typename M>
+void deliver(FakeUdp& udp, link::PacketSealer& sealer, const hal::Endpoint& from, link::MessageType type, const M& m,
+             std::uint32_t timestamp_us) {
+  std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
+  const std::size_t n = link::encode(m, payload, sizeof payload);
+  const std::size_t size = sealer.seal(type, payload, n, timestamp_us, packet, sizeof packet);
+  udp.inbox.push_back({from, std::vector<std::uint8_t>(packet, packet + size)});
+}
 
 }  // namespace swiftlet::testing

@@ -141,19 +141,15 @@ struct CrcExtra {
 }  // namespace detail
 
 // Payload length without / with the extension fields.
+struct PayloadLengths {
+  std::size_t base = 0, full = 0;
+};
 template <class M>
-std::size_t base_length() {
+PayloadLengths payload_lengths() {
   detail::Sizer s;
   M m{};
   M::fields(m, s);
-  return s.base;
-}
-template <class M>
-std::size_t full_length() {
-  detail::Sizer s;
-  M m{};
-  M::fields(m, s);
-  return s.total;
+  return {s.base, s.total};
 }
 
 // CRC_EXTRA from the field list (tests compare it with M::kCrcExtra, taken from the XML).
