@@ -178,10 +178,10 @@ if (Math.fround((await readBack).paramValue) !== newKp) fail('read back differs'
 console.log(`PARAM_SET rate.roll.kp ${kp.paramValue} -> ${newKp}, read back equal`)
 
 // --- fly with MANUAL_CONTROL at 25 Hz -----------------------------------------------------
-let stick = { z: 0, on: true }
+let stick = { z: 0, x: 0, on: true }
 const manual = setInterval(() => {
   if (!stick.on) return
-  const m = new common.ManualControl(); m.target = 1; m.x = 0; m.y = 0; m.z = stick.z; m.r = 0; m.buttons = 0
+  const m = new common.ManualControl(); m.target = 1; m.x = stick.x; m.y = 0; m.z = stick.z; m.r = 0; m.buttons = 0
   send(m)
 }, 40)
 // An arming refusal: throttle up.
@@ -207,7 +207,16 @@ while (!(seen.altitude > 1.0)) {
 }
 stick.z = 720
 await sleep(1000)
-console.log(`climbed to ${seen.altitude.toFixed(2)} m in ${((now() - climbStart) / 1000).toFixed(1)} s; MANUAL_CONTROL stops now`)
+console.log(`climbed to ${seen.altitude.toFixed(2)} m in ${((now() - climbStart) / 1000).toFixed(1)} s`)
+// Stick forward (x = 300, 30 % of the 30 deg angle-mode range): ATTITUDE must pitch nose down.
+stick.x = 300
+let minPitch = 0
+const leanStart = now()
+while (now() - leanStart < 1000) { minPitch = Math.min(minPitch, seen.attitude.pitch * 180 / Math.PI); await sleep(20) }
+stick.x = 0
+if (!(minPitch < -5)) fail(`stick forward: pitch ${minPitch.toFixed(1)} deg, expected nose down`)
+console.log(`stick forward: pitched ${minPitch.toFixed(1)} deg (nose down); MANUAL_CONTROL stops now`)
+await sleep(500)
 const stopAt = now()
 const textsFrom = seen.texts.length
 stick.on = false

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "swiftlet/math/euler.h"
 #include "swiftlet/mavlink/param_names.h"
 
 namespace swiftlet::mavlink {
@@ -416,6 +417,8 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
   const FlightTelemetry& f = t.flight;
   const bool armed = f.state != FlightState::kDisarmed;
   const float rate[3] = {f.rate_dps[0] * kDegToRad, f.rate_dps[1] * kDegToRad, f.rate_dps[2] * kDegToRad};
+  // The link carries the attitude as a quaternion only (roll_deg & co. are the drone's own).
+  const EulerZyx euler = euler_from_quaternion(f.attitude);
   switch (msgid) {
     case Heartbeat::kId: {
       Heartbeat h;
@@ -463,9 +466,9 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       // Swiftlet's frames are MAVLink's: FRD body, NED earth.
       Attitude a;
       a.time_boot_ms = boot_ms(t);
-      a.roll = f.roll_deg * kDegToRad;
-      a.pitch = f.pitch_deg * kDegToRad;
-      a.yaw = f.yaw_deg * kDegToRad;
+      a.roll = euler.roll;
+      a.pitch = euler.pitch;
+      a.yaw = euler.yaw;
       a.rollspeed = rate[0];
       a.pitchspeed = rate[1];
       a.yawspeed = rate[2];
@@ -509,9 +512,9 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
     case VfrHud::kId: {
       VfrHud h;
       h.alt = t.has_height() ? t.port.height_m : 0.0f;
-      float heading = std::fmod(f.yaw_deg, 360.0f);
+      float heading = std::fmod(euler.yaw / kDegToRad, 360.0f);
       if (heading < 0.0f) heading += 360.0f;
-      h.heading = static_cast<std::int16_t>(heading);
+      h.heading = static_cast<std::int16_t>(std::lround(heading) % 360);  // 0..359, to the nearest degree
       h.throttle = static_cast<std::uint16_t>(std::clamp(f.throttle, 0.0f, 1.0f) * 100.0f + 0.5f);
       out(h);
       return true;

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "swiftlet/link/authenticator.h"
+#include "swiftlet/math/euler.h"
 #include "swiftlet/testing/test_link.h"
 
 namespace swiftlet::mavlink {
@@ -185,6 +186,26 @@ TEST_F(VehicleTest, StreamsRunAtTheirIntervalsAndSetMessageIntervalChangesThem) 
   EXPECT_EQ(vehicle_.interval_us(Attitude::kId), 0);
   from_gcs(command(kCmdSetMessageInterval, 9999, 1000));  // not a stream
   EXPECT_EQ(take<CommandAck>().back().result, static_cast<std::uint8_t>(Result::kDenied));
+}
+
+TEST_F(VehicleTest, AttitudeAndHeadingComeFromTheDronesQuaternion) {
+  // The link carries only the quaternion: roll 10 deg, pitch -5 deg, yaw 270 deg (west).
+  constexpr float kDeg = 3.14159265f / 180.0f;
+  flight_.attitude = quaternion_from_euler({10 * kDeg, -5 * kDeg, -90 * kDeg});
+  flight_.rate_dps[0] = 45.0f;
+  run_ms(1000);
+  const auto a = take<Attitude>();
+  ASSERT_FALSE(a.empty());
+  EXPECT_NEAR(a.back().roll, 10 * kDeg, 1e-3f);
+  EXPECT_NEAR(a.back().pitch, -5 * kDeg, 1e-3f);
+  EXPECT_NEAR(a.back().yaw, -90 * kDeg, 1e-3f);
+  EXPECT_NEAR(a.back().rollspeed, 45 * kDeg, 1e-3f);
+  const auto q = take<AttitudeQuaternion>();
+  ASSERT_FALSE(q.empty());
+  EXPECT_NEAR(q.back().q1, flight_.attitude.w, 1e-4f);
+  const auto h = take<VfrHud>();
+  ASSERT_FALSE(h.empty());
+  EXPECT_EQ(h.back().heading, 270);
 }
 
 TEST_F(VehicleTest, RequestMessageAnswersAutopilotVersionAfterTheAck) {
