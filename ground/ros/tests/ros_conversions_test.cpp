@@ -137,7 +137,10 @@ TEST(RosConversions, ParamValueReadsBackAsTheSameFloat) {
 }
 
 TEST(RosConversions, FrameStatusWarnsOfAConcealedFrame) {
-  FrameInfo f{.frame_id = 7, .as_received = true, .mcus = 1200, .mcus_concealed = 0};
+  FrameInfo f;
+  f.frame_id = 7;
+  f.as_received = true;
+  f.mcus = 1200;
   EXPECT_EQ(to_frame_status(f).level, diagnostic_msgs::DiagnosticStatus::OK);
   f.as_received = false;
   f.mcus_concealed = 30;
