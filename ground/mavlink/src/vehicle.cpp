@@ -617,9 +617,14 @@ void MavlinkVehicle::on_param_value(const link::ParamValueMessage& v) {
 
 void MavlinkVehicle::tick() {
   const std::uint64_t now = hub_.now();
-  // The drone's table, once per session, and again while it is incomplete.
+  // The drone's table, once per drone session (a reboot may have changed it), and again while
+  // it is incomplete.
   const bool connected = hub_.connected_to_drone();
-  if (connected && (!was_connected_ || (!params_complete() && now - params_requested_us_ > kParamTableRetryUs))) {
+  const std::uint32_t sessions = hub_.link().stats().sessions;
+  const bool new_session = sessions != sessions_seen_;
+  sessions_seen_ = sessions;
+  if (connected && (!was_connected_ || new_session ||
+                    (!params_complete() && now - params_requested_us_ > kParamTableRetryUs))) {
     if (hub_.list_params()) params_requested_us_ = now;
   }
   if (!connected && was_connected_) params_.clear();

@@ -386,6 +386,23 @@ TEST_F(VehicleTest, ParametersListReadAndSetOverTheDronesTable) {
   EXPECT_NE(texts().back().find("refused"), std::string::npos) << texts().back();
 }
 
+TEST_F(VehicleTest, TheTableIsAskedForOncePerDroneBoot) {
+  auto lists = [&] {
+    const auto n = testing::sent_of<link::ParamGetMessage>(udp_.sent, link::MessageType::kParamList).size();
+    udp_.sent.clear();
+    return n;
+  };
+  run_ms(50);
+  EXPECT_EQ(lists(), 1u) << "asked at connection";
+  drone_answers_params();
+  run_ms(5000);
+  EXPECT_EQ(lists(), 0u) << "complete: not asked again";
+  sealer_.set_session(0x5678);  // the drone rebooted
+  from_drone(link::MessageType::kHeartbeat, link::HeartbeatMessage{});
+  run_ms(50);
+  EXPECT_EQ(lists(), 1u) << "asked again after the reboot";
+}
+
 TEST_F(VehicleTest, LongStatusTextsGoInChunks) {
   link::StatusTextMessage m;
   m.severity = 4;

@@ -173,6 +173,7 @@ class MavlinkVehicle final : public ground::HubListener {
   std::vector<CachedParam> params_;
   std::uint64_t params_requested_us_ = 0;
   bool was_connected_ = false;
+  std::uint32_t sessions_seen_ = 0;  // the drone's boots the link has learnt; a new one: ask again
   std::vector<Listing> listings_;
   std::uint64_t next_param_us_ = 0;
   std::map<std::string, PendingSet> pending_sets_;  // by the drone's name; bounded by the table
