@@ -534,7 +534,7 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
   }
 }
 
-void MavlinkVehicle::emit_streams(const link::TelemetryMessage&, std::uint64_t now_us) {
+void MavlinkVehicle::emit_streams(std::uint64_t now_us) {
   for (Stream& st : streams_) {
     if (st.interval_us <= 0 || now_us < st.next_us) continue;
     // On the interval's grid, but never bursting to catch up after a gap.
@@ -557,7 +557,7 @@ void MavlinkVehicle::on_telemetry(const ground::ReceivedTelemetry& r) {
       arm_waiting_.reset();
     }
   }
-  emit_streams(r.message, hub_.now());
+  emit_streams(hub_.now());
 }
 
 void MavlinkVehicle::on_status_text(const link::StatusTextMessage& m) {
@@ -623,12 +623,10 @@ void MavlinkVehicle::tick() {
   const std::uint32_t sessions = hub_.link().stats().sessions;
   const bool new_session = sessions != sessions_seen_;
   sessions_seen_ = sessions;
-  if (connected && (!was_connected_ || new_session ||
+  if (connected && (new_session ||
                     (!params_complete() && now - params_requested_us_ > kParamTableRetryUs))) {
     if (hub_.list_params()) params_requested_us_ = now;
   }
-  if (!connected && was_connected_) params_.clear();
-  was_connected_ = connected;
   // Paced lists: one PARAM_VALUE per period, round-robin over the requesters. A list waits
   // for the table (up to the retry time) rather than send a partial count.
   if (!listings_.empty() && now >= next_param_us_) {

@@ -151,7 +151,7 @@ class MavlinkVehicle final : public ground::HubListener {
   void start_arm(const hal::Endpoint& from, const Command& c);
   void start_disarm(const hal::Endpoint& from, const Command& c);
   bool send_message_now(const hal::Endpoint* to, std::uint32_t msgid);
-  void emit_streams(const link::TelemetryMessage& t, std::uint64_t now_us);
+  void emit_streams(std::uint64_t now_us);  // from last_, each stream that is due
   void send_param(const hal::Endpoint* to, std::size_t index);
   const CachedParam* find_param(const std::string& mavlink_name, std::size_t* index) const;
   bool params_complete() const;
@@ -172,7 +172,6 @@ class MavlinkVehicle final : public ground::HubListener {
   std::uint64_t last_telemetry_us_ = 0;
   std::vector<CachedParam> params_;
   std::uint64_t params_requested_us_ = 0;
-  bool was_connected_ = false;
   std::uint32_t sessions_seen_ = 0;  // the drone's boots the link has learnt; a new one: ask again
   std::vector<Listing> listings_;
   std::uint64_t next_param_us_ = 0;
