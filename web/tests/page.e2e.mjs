@@ -44,7 +44,9 @@ try {
   await page.waitForTimeout(4000);
   const v = await page.evaluate(() => window.swiftlet.video.summary());
   const sent = (await telemetry(url)).video.sent_fps;
-  if (!(sent > 10)) fail(`the drone's send rate not reported: ${sent}`);
+  // Only that it is reported: the simulated camera's rate is the machine's to set (a sanitizer
+  // build on a loaded 2-core machine sent 9.8 of its 25 FPS); the ratio below is the page's.
+  if (!(sent > 0)) fail(`the drone's send rate not reported: ${sent}`);
   // At least 60 % (here 94-100 %; a sanitizer build's station delivers in bursts, and a burst
   // shows only its newest frame).
   if (!(v.fps >= 0.6 * sent)) fail(`the page draws ${v.fps} FPS of the ${sent} sent: ` + JSON.stringify(v));
