@@ -33,6 +33,10 @@ add_library(swiftlet_core STATIC
   src/flight/status_pattern.cpp
   src/params/parameter_blob.cpp
   src/params/parameters.cpp
+  src/params/parameter_service.cpp
+  src/runtime/comms_task.cpp
+  src/runtime/control_task.cpp
+  src/text/text_writer.cpp
   src/timing/loop_stats.cpp
   src/video/camera_rate.cpp
   src/video/chunker.cpp

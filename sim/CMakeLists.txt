@@ -38,7 +38,7 @@ endif()
 
 # The simulated drone on the network (real time, threads, sockets, mbedTLS).
 find_package(Threads REQUIRED)
-add_library(swiftlet_sim_realtime STATIC src/realtime_drone.cpp src/sim_camera.cpp)
+add_library(swiftlet_sim_realtime STATIC src/realtime_drone.cpp src/sim_board.cpp src/sim_camera.cpp)
 target_link_libraries(swiftlet_sim_realtime PUBLIC swiftlet_sim swiftlet_ports_posix swiftlet_ports_mbedtls
                                             Threads::Threads)
 swiftlet_host_warnings(swiftlet_sim_realtime)

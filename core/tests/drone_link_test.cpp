@@ -6,6 +6,7 @@
 
 #include "swiftlet/link/drone_link.h"
 #include "swiftlet/link/sender_table.h"
+#include "swiftlet/testing/drone_parameters.h"
 #include "swiftlet/testing/test_link.h"
 
 namespace swiftlet::link {
@@ -100,7 +101,8 @@ struct Rig {
   TripleBuffer<FlightTelemetry> telemetry;
   ParamRequestQueue requests;
   ParamReplyQueue replies;
-  ParameterTable params;
+  swiftlet::testing::DroneParameters drone_params{requests, replies};
+  ParameterTable& params = drone_params.table;
   DroneLink link;
   Ground ground{mac};
 
@@ -111,7 +113,7 @@ struct Rig {
   void serve_until_quiet(std::uint64_t now) {
     for (int i = 0; i < 200; ++i) {
       link.poll(now);
-      serve_parameters(requests, replies, params);
+      drone_params.serve();
     }
     link.poll(now);
   }

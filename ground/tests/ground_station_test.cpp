@@ -12,6 +12,7 @@
 #include "swiftlet/ground/ground_station.h"
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/drone_link.h"
+#include "swiftlet/testing/drone_parameters.h"
 #include "swiftlet/testing/test_link.h"
 
 namespace swiftlet::ground {
@@ -61,7 +62,7 @@ class GroundStationTest : public HttpServerTest {
         hub_->tick();
         carry(ground_udp_, drone_udp_, kGroundAt);
         drone_link_.poll(now_);
-        link::serve_parameters(requests_, replies_, params_);
+        drone_params_.serve();
         PilotCommand c;
         if (commands_.read(c) && c.sequence != last_sequence_) {
           last_sequence_ = c.sequence;
@@ -140,7 +141,8 @@ class GroundStationTest : public HttpServerTest {
   TripleBuffer<FlightTelemetry> telemetry_;
   link::ParamRequestQueue requests_;
   link::ParamReplyQueue replies_;
-  ParameterTable params_;
+  swiftlet::testing::DroneParameters drone_params_{requests_, replies_};
+  ParameterTable& params_ = drone_params_.table;
   link::DroneLink drone_link_{drone_udp_, mac_, commands_, telemetry_, requests_, replies_, {}};
   link::PacketSealer drone_sealer_ = fixture_drone_sealer(mac_);
   std::unique_ptr<Hub> hub_;

@@ -8,8 +8,9 @@
 #include <thread>
 
 #include "hmac_authenticator.h"
+#include "swiftlet/runtime/comms_task.h"
+#include "swiftlet/sim/sim_board.h"
 #include "key_file.h"
-#include "swiftlet/exchange/triple_buffer.h"
 #include "swiftlet/sim/jitter_histogram.h"
 #include "udp_socket.h"
 
@@ -83,8 +84,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   ls.ground = o.ground;
   ls.counter_start = ports::host_counter_start();
   ls.session = ports::random_link_id();  // a new boot: replays of the last run's commands fail
-  ls.pilot_timeout_us = static_cast<std::uint64_t>(sim.controller().parameters().get(ParamId::kFsTimeout) * 1e6f);
   link::DroneLink drone_link(udp, mac, sim.command_input(), sim.telemetry_output(), requests, replies, ls);
+  ParameterService parameter_service(sim.parameter_channel(), requests, replies);
 
   const std::uint64_t period_ns = static_cast<std::uint64_t>(1e9 / static_cast<double>(sim.control_rate_hz()));
   const std::uint64_t end_ns = o.duration_s > 0.0 ? t0 + static_cast<std::uint64_t>(o.duration_s * 1e9) : ~0ull;
@@ -95,16 +96,13 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
                                      ? static_cast<std::size_t>(o.duration_s * sim.control_rate_hz()) + 16
                                      : 0;
   series.reserve(series_cap);
-  // Battery and height cross from the control thread (the model) to the comms thread (the
-  // telemetry) like every other cross-thread value: through a triple buffer.
-  TripleBuffer<link::PortReadings> port_readings;
-  auto read_port = [&sim] {
-    link::PortReadings port;
-    port.battery_v = sim.model().battery_voltage();
-    port.height_m = -sim.model().state().position.z;  // NED: z down; the sim's rangefinder
-    return port;
+  // The model belongs to the control thread; the comms side's battery pin and height sensor
+  // read it through the board's triple buffer.
+  SimBoard board(o.log);
+  auto publish_board = [&sim, &board] {
+    board.publish({sim.model().battery_voltage(), -sim.model().state().position.z});  // NED: z down
   };
-  port_readings.write(read_port());  // before the threads start: the first telemetry has it
+  publish_board();  // before the threads start: the first telemetry has it
   std::uint64_t last_tick = 0;
   std::vector<std::uint8_t> load(1000, 0x55);
   double load_credit = 0.0;
@@ -116,18 +114,18 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   video::VideoStreamer streamer(camera, udp, vs);
   if (o.camera) camera.start([&] { return static_cast<std::uint32_t>(now_us()); });
 
+  // The drone's own comms task body, on the simulator's board.
+  ConsoleQueue console;
+  CommsTaskSettings cs;
+  cs.battery.divider = 1.0f;  // SimBoard::read_mv
+  cs.camera_name = o.camera ? "simulated" : "none";
+  cs.video_to = o.video_to;
+  CommsTask comms(CommsTaskPorts{drone_link, parameter_service, o.camera ? &streamer : nullptr, &board, &board, board,
+                                 board, board, console},
+                  cs);
+
   auto comms_step = [&] {
-    const std::uint64_t now = now_us();
-    link::PortReadings port;
-    port_readings.read(port);
-    drone_link.poll(now, port);
-    if (o.camera) {
-      const hal::Endpoint viewer = drone_link.video_destination();
-      if (!o.video_to.valid() && viewer.valid()) streamer.set_destination({viewer.ipv4, video::kDefaultVideoPort});
-      streamer.poll(static_cast<std::uint32_t>(now));
-      char text[link::kMaxStatusText + 1];
-      if (streamer.take_rate_notice(text)) drone_link.announce(streamer.camera_rate().slow() ? 4 : 6, text, now);
-    }
+    comms.step(now_us());
     if (o.comms_load_bytes_per_s > 0.0 && drone_link.video_destination().valid()) {
       load_credit += o.comms_load_bytes_per_s * 1e-3;  // called about every millisecond
       while (load_credit >= static_cast<double>(load.size())) {
@@ -147,9 +145,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     }
     last_tick = start;
     sim.tick();
-    port_readings.write(read_port());
+    publish_board();
     if (o.camera) camera.pose_input().write({sim.model().state().position, sim.model().state().attitude});
-    link::serve_parameters(requests, replies, sim.controller().parameters());
     if (o.on_tick) o.on_tick(sim.controller().telemetry().command_sequence, monotonic_ns());
     if (o.observe) o.observe(sim);
     if (monotonic_ns() > deadline + period_ns) ++summary.overruns;

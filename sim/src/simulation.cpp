@@ -46,10 +46,10 @@ Simulation::Simulation(const Vehicle& vehicle, const SimConfig& config)
       model_(vehicle, 1.0f / (control_rate(vehicle) *
                               static_cast<float>(substeps_for(control_rate(vehicle), config.physics_hz)))),
       imu_model_(spec_for(vehicle, config.sensor_noise), model_.dt(), control_rate(vehicle), config.seed),
+      control_(imu_, motors_, clock_, controller_, commands_, telemetry_, parameter_channel_),
       wind_rng_(config.seed, 0x3a7) {
   apply_vehicle_parameters(vehicle, controller_.parameters());
-  loop_.emplace(imu_, motors_, clock_, controller_, commands_, telemetry_);
-  const float rate = controller_.parameters().get(ParamId::kCtlRateHz);
+  const float rate = control_.start();
   substeps_ = substeps_for(rate, config.physics_hz);
   control_period_us_ = static_cast<std::uint64_t>(std::lround(1e6 / static_cast<double>(rate)));
   control_period_s_ = static_cast<double>(control_period_us_) * 1e-6;
@@ -79,7 +79,7 @@ void Simulation::tick() {
     c.sequence = static_cast<std::uint32_t>(tick_count_);
     commands_.write(c);
   }
-  loop_->tick();
+  control_.step();
 
   if (config_.wind.gust_sigma > 0.0f) {
     // Exact OU update over one control period: g <- g e^{-dt/tau} + sigma sqrt(1 - e^{-2dt/tau}) n.

@@ -11,6 +11,10 @@ FlightLoop::FlightLoop(hal::Imu& imu, hal::Motors& motors, const hal::Clock& clo
       controller_(controller),
       commands_(commands),
       telemetry_(telemetry) {
+  configure();
+}
+
+void FlightLoop::configure() {
   const ParameterTable& p = controller_.parameters();
   scheduler_.configure(p.get(ParamId::kCtlRateHz));
   telemetry_hz_ = p.get(ParamId::kLoopTelemetryHz);

@@ -26,14 +26,6 @@ void name_sender(char (&out)[16], std::uint32_t id) {
   out[n] = '\0';
 }
 
-// A table string into a message field, cut to fit (the table's texts fit: a test checks).
-template <std::size_t N>
-void copy_text(char (&dst)[N], const char* src) {
-  std::size_t n = 0;
-  for (; src[n] != '\0' && n + 1 < N; ++n) dst[n] = src[n];
-  dst[n] = '\0';
-}
-
 // Concatenates parts into a StatusText's text, cut at kMaxStatusText.
 void compose(char (&text)[kMaxStatusText + 1], std::initializer_list<const char*> parts) {
   std::size_t n = 0;
@@ -333,7 +325,7 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
   }
   continue_listing();
   ParamValueMessage v;
-  // The largest ParamValue: 2 + 2 + 25 + 4 + 2 + 12 + 21 + 161 = 229 bytes (the comms task's
+  // The largest ParamValue: 2 + 2 + 25 + 4 + 2 + 12 + 21 + 161 + 5 = 234 bytes (the comms task's
   // stack is 8 KB on the S3: no kMaxPacket buffer here).
   std::uint8_t payload[256];
   while (replies_.pop(v)) {  // to everyone: every ground program's table stays current
@@ -361,37 +353,6 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
   if (now_us >= next_heartbeat_us_ && has_recipients()) {
     next_heartbeat_us_ = now_us + 1'000'000;
     send_heartbeat(nullptr, now_us);
-  }
-}
-
-void serve_parameters(ParamRequestQueue& requests, ParamReplyQueue& replies, ParameterTable& table,
-                      int budget) {
-  ParamRequest r;
-  // Pop a request only when its answer has room: no request is ever lost.
-  for (int i = 0; i < budget && replies.can_push() && requests.pop(r); ++i) {
-    ParamValueMessage v;
-    v.count = static_cast<std::uint16_t>(kParamCount);
-    int index = r.index != 0xFFFF ? static_cast<int>(r.index) : find_param(r.name);
-    if (index < 0 || index >= kParamCount) {
-      v.index = 0xFFFF;  // unknown: the reply carries the name asked for and the error
-      copy_name(v.name, r.name[0] != '\0' ? r.name : "?");
-      v.result = ParamError::kUnknownName;
-      replies.push(v);
-      continue;
-    }
-    const auto id = static_cast<ParamId>(index);
-    if (r.kind == ParamRequest::Kind::kSet) v.result = table.set(id, r.value);
-    const ParamDef& d = param_def(id);
-    v.index = static_cast<std::uint16_t>(index);
-    copy_name(v.name, d.name);
-    v.value = table.get(id);
-    v.type = d.type;
-    v.default_value = d.default_value;
-    v.min = d.min;
-    v.max = d.max;
-    copy_text(v.unit, d.unit);
-    copy_text(v.description, d.description);
-    replies.push(v);
   }
 }
 

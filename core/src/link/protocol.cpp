@@ -334,6 +334,8 @@ std::size_t encode(const ParamValueMessage& m, std::uint8_t* out, std::size_t ca
   w.u32(float_bits(m.max));
   put_text(w, m.unit, kMaxParamUnit);
   put_text(w, m.description, kMaxParamDescription);
+  w.u8(m.boot_only ? 1 : 0);
+  w.u32(float_bits(m.running));
   return w.ok() ? w.size() : 0;
 }
 
@@ -352,16 +354,20 @@ LinkError decode(const std::uint8_t* p, std::size_t size, ParamValueMessage& m) 
   v.max = bits_float(r.u32());
   e = get_text(r, v.unit, kMaxParamUnit);
   if (e == LinkError::kOk) e = get_text(r, v.description, kMaxParamDescription);
+  const std::uint8_t flags = r.u8();
+  v.running = bits_float(r.u32());
   if (e == LinkError::kOk) e = finish(r);
   if (e != LinkError::kOk) return e;
   // index 0xFFFF answers a request for an unknown name (result says why).
   const bool unknown = v.index == 0xFFFF && result != 0;
-  if ((!unknown && v.index >= v.count) || type > 3 || result > 4 || !std::isfinite(v.value) ||
+  if ((!unknown && v.index >= v.count) || type > 3 || result > static_cast<std::uint8_t>(ParamError::kBootOnlyArmed) ||
+      flags > 1 || !std::isfinite(v.running) || !std::isfinite(v.value) ||
       !std::isfinite(v.default_value) || !std::isfinite(v.min) || !std::isfinite(v.max) || v.min > v.max) {
     return LinkError::kOutOfRange;
   }
   v.type = static_cast<ParamType>(type);
   v.result = static_cast<ParamError>(result);
+  v.boot_only = flags != 0;
   m = v;
   return LinkError::kOk;
 }

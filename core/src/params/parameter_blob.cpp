@@ -29,7 +29,7 @@ std::size_t encode_parameters(const ParameterTable& table, std::uint8_t* out, st
     char name[kNameField] = {};
     std::strncpy(name, param_def(i).name, kNameField - 1);
     w.bytes(name, kNameField);
-    w.u32(std::bit_cast<std::uint32_t>(table.get(static_cast<ParamId>(i))));
+    w.u32(std::bit_cast<std::uint32_t>(table.stored(static_cast<ParamId>(i))));
   }
   if (!w.ok()) return 0;
   const std::uint32_t crc = crc32(out, w.size());

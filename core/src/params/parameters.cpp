@@ -6,9 +6,18 @@
 namespace swiftlet {
 
 namespace {
+constexpr bool is_boot_only(ParamId id) {
+#define SWIFTLET_BOOT_ONLY_CASE(boot_id) \
+  if (id == ParamId::boot_id) return true;
+  SWIFTLET_BOOT_ONLY_PARAMETERS(SWIFTLET_BOOT_ONLY_CASE)
+#undef SWIFTLET_BOOT_ONLY_CASE
+  return false;
+}
+
 constexpr ParamDef kDefs[] = {
-#define SWIFTLET_PARAM_DEF(id, name, type, def, lo, hi, unit, desc) \
-  {name, ParamType::type, static_cast<float>(def), static_cast<float>(lo), static_cast<float>(hi), unit, desc},
+#define SWIFTLET_PARAM_DEF(id, name, type, def, lo, hi, unit, desc)                                             \
+  {name, ParamType::type, static_cast<float>(def), static_cast<float>(lo), static_cast<float>(hi), unit, desc, \
+   is_boot_only(ParamId::id)},
     SWIFTLET_PARAMETERS(SWIFTLET_PARAM_DEF)
 #undef SWIFTLET_PARAM_DEF
 };
@@ -30,6 +39,7 @@ const char* to_string(ParamError e) {
     case ParamError::kNotANumber: return "value is not a finite number";
     case ParamError::kOutOfRange: return "value outside the parameter's range";
     case ParamError::kNotWhole: return "value must be a whole number for this parameter";
+    case ParamError::kBootOnlyArmed: return "takes effect at the next start: disarm to change it";
   }
   return "?";
 }
@@ -58,7 +68,10 @@ int find_param(const char* name) {
 ParameterTable::ParameterTable() { reset_to_defaults(); }
 
 void ParameterTable::reset_to_defaults() {
-  for (int i = 0; i < kParamCount; ++i) values_[i] = kDefs[i].default_value;
+  for (int i = 0; i < kParamCount; ++i) {
+    stored_[i] = kDefs[i].default_value;
+    if (!(started_ && kDefs[i].boot_only)) values_[i] = stored_[i];
+  }
   ++version_;
 }
 
@@ -67,11 +80,12 @@ ParamError ParameterTable::set(ParamId id, float value) {
   if (!std::isfinite(value)) return ParamError::kNotANumber;
   if (d.type != ParamType::kFloat && std::floor(value) != value) return ParamError::kNotWhole;
   if (value < d.min || value > d.max) return ParamError::kOutOfRange;
-  float& slot = values_[static_cast<int>(id)];
-  if (slot != value) {
-    slot = value;
+  const int i = static_cast<int>(id);
+  if (stored_[i] != value) {
+    stored_[i] = value;
     ++version_;
   }
+  if (!(started_ && d.boot_only)) values_[i] = value;
   return ParamError::kOk;
 }
 

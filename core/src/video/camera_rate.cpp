@@ -1,38 +1,8 @@
 #include "swiftlet/video/camera_rate.h"
 
+#include "swiftlet/text/text_writer.h"
+
 namespace swiftlet::video {
-
-namespace {
-
-// Appends to a status text, cut at its capacity (no printf: the core has no libc formatting).
-struct TextWriter {
-  char (&text)[link::kMaxStatusText + 1];
-  std::size_t n = 0;
-  void put(const char* s) {
-    for (; *s != '\0' && n < link::kMaxStatusText; ++s) text[n++] = *s;
-    text[n] = '\0';
-  }
-  // A non-negative value with one decimal: 12.3
-  void put_tenths(float v) {
-    const auto tenths = static_cast<std::uint32_t>(v * 10.0f + 0.5f);
-    char digits[12];
-    int d = 0;
-    std::uint32_t whole = tenths / 10;
-    do {
-      digits[d++] = static_cast<char>('0' + whole % 10);
-      whole /= 10;
-    } while (whole != 0 && d < 10);
-    char out[16];
-    int o = 0;
-    while (d > 0) out[o++] = digits[--d];
-    out[o++] = '.';
-    out[o++] = static_cast<char>('0' + tenths % 10);
-    out[o] = '\0';
-    put(out);
-  }
-};
-
-}  // namespace
 
 bool CameraRateMonitor::update(std::uint32_t frames, std::uint32_t now_us, char (&text)[link::kMaxStatusText + 1]) {
   if (expected_ <= 0.0f) return false;
@@ -52,12 +22,12 @@ bool CameraRateMonitor::update(std::uint32_t frames, std::uint32_t now_us, char 
   if (!slow_ && measured_ < kSlowFraction * expected_) slow_ = true;
   if (slow_ && measured_ >= kRecoveredFraction * expected_) slow_ = false;
   if (slow_ == was_slow) return false;
-  TextWriter w{text};
-  w.put("camera: ");
-  w.put_tenths(measured_);
-  w.put(slow_ ? " FPS, fewer than the " : " FPS, back to the ");
-  w.put_tenths(expected_);
-  w.put(slow_ ? " expected (exposure, sensor clock or PSRAM bus?)" : " expected");
+  TextWriter(text)
+      .put("camera: ")
+      .put_fixed(measured_, 1)
+      .put(slow_ ? " FPS, fewer than the " : " FPS, back to the ")
+      .put_fixed(expected_, 1)
+      .put(slow_ ? " expected (exposure, sensor clock or PSRAM bus?)" : " expected");
   return true;
 }
 

@@ -74,6 +74,23 @@ void start_imu(Drone& d) {
   init_and_calibrate(d, d.mpu, "MPU-6050");
 }
 
+// The stored table over the defaults. For ctl.rate_hz, Kconfig (CONFIG_SWIFTLET_CONTROL_RATE_HZ)
+// is the default and a stored value wins: a rate set from the ground survives a reboot, and the
+// log says which one this start flies.
+void load_parameters(Drone& d) {
+  ParameterTable& p = d.controller.parameters();
+  p.set(ParamId::kCtlRateHz, d.board.control_rate_hz);
+  const int restored = d.nvs.load_parameters(p);
+  ESP_LOGI(kTag, "%d parameters restored from NVS", restored);
+  const float rate = p.get(ParamId::kCtlRateHz);
+  if (rate != d.board.control_rate_hz) {
+    ESP_LOGW(kTag, "ctl.rate_hz %.0f Hz: the stored value wins over Kconfig's %.0f Hz", static_cast<double>(rate),
+             static_cast<double>(d.board.control_rate_hz));
+  } else {
+    ESP_LOGI(kTag, "ctl.rate_hz %.0f Hz (Kconfig, no other value stored)", static_cast<double>(rate));
+  }
+}
+
 void boot() {
   const BoardConfig board = board_config();
   ESP_LOGI(kTag, "Swiftlet on %s, %s motors", board.preset->name, to_string(board.motor_output));
@@ -102,14 +119,9 @@ void boot() {
   const esp_err_t motors = d.motors.open(board);  // outputs at "stopped" from here on
   if (motors != ESP_OK) ESP_LOGE(kTag, "motor outputs would not open (%s): check the motor pins", esp_err_to_name(motors));
   d.motors.write(MotorOutputs::stopped());
-  ParameterTable& p = d.controller.parameters();
-  p.set(ParamId::kCtlRateHz, board.control_rate_hz);
-  const int restored = d.nvs.load_parameters(p);
-  d.link.set_pilot_timeout_us(static_cast<std::uint64_t>(p.get(ParamId::kFsTimeout) * 1e6f));
-  ESP_LOGI(kTag, "%d parameters restored from NVS", restored);
+  load_parameters(d);
 
   d.led.open(board.led, board.led_active_low);
-  d.battery_monitor = BatteryMonitor(BatteryMonitorSettings{board.battery_divider});
   d.battery_ok = d.battery.open(board.battery_adc);
   if (!d.battery_ok) ESP_LOGW(kTag, "no battery measurement (GPIO %d is not an ADC1 pin, or none set)", board.battery_adc);
   start_imu(d);
@@ -117,6 +129,17 @@ void boot() {
   if (!d.udp.open(14650)) ESP_LOGE(kTag, "UDP port 14650 would not open");
   if (board.camera) d.camera_ok = d.camera.open(board.preset->camera);
   if (!d.camera_ok) ESP_LOGW(kTag, "no camera: the drone flies without video");
+
+  // The run starts with the table as it is now: ctl.rate_hz and the other boot-only
+  // parameters are fixed until the next start.
+  d.control.start();
+  CommsTaskSettings cs;
+  cs.battery.divider = board.battery_divider;
+  cs.imu_ok = d.imu_ok;
+  cs.camera_name = d.camera_ok ? d.camera.sensor_name() : "none";
+  d.comms.emplace(CommsTaskPorts{d.link, d.parameter_service, d.camera_ok ? &d.streamer : nullptr,
+                                 d.battery_ok ? &d.battery : nullptr, nullptr, d.led, d.nvs, d.system, d.console},
+                  cs);
 
   // Core 1: control, above everything else the application runs. Core 0: Wi-Fi (pinned there by
   // sdkconfig), comms, camera capture, console.

@@ -1,8 +1,8 @@
 // The control task, pinned to core 1 at the highest application priority. A GPTimer alarm
 // wakes it every control period (its interrupt is allocated on the core that registers the
-// callback, so it is created here, on core 1); each wake runs one FlightLoop tick (IMU read,
-// FlightController, motor write, telemetry hand-over), then answers queued parameter requests.
-// Between ticks it blocks, so core 1's idle task runs and the task watchdog is fed.
+// callback, so it is created here, on core 1); each wake runs one step of the core's control
+// task body (runtime/control_task.h: FlightLoop tick, then queued parameter changes). Between
+// wakes it blocks, so core 1's idle task runs and the task watchdog is fed.
 #include "drone.h"
 #include "driver/gptimer.h"
 #include "esp_attr.h"
@@ -29,7 +29,7 @@ bool IRAM_ATTR on_alarm(gptimer_handle_t, const gptimer_alarm_event_data_t*, voi
 
 void control_task(void* arg) {
   Drone& d = *static_cast<Drone*>(arg);
-  const float rate_hz = d.controller.parameters().get(ParamId::kCtlRateHz);
+  const float rate_hz = d.control.rate_hz();  // started in boot(), before the comms task runs
   const auto period_us = static_cast<std::uint64_t>(1e6f / rate_hz);
   gptimer_handle_t timer = nullptr;
   gptimer_config_t tc{};
@@ -50,20 +50,13 @@ void control_task(void* arg) {
   ESP_ERROR_CHECK(gptimer_start(timer));
   ESP_LOGI(kTag, "%.0f Hz on core %d", static_cast<double>(rate_hz), xPortGetCoreID());
 
-  std::uint32_t saved_version = d.controller.parameters().version();
   int back_to_back = 0;
   for (;;) {
     // The timer's notification; 100 ms without one means the timer stopped: the motors then
     // hold their last command only until the watchdog resets the chip.
     const std::uint32_t pending = ulTaskNotifyTake(pdTRUE, pdMS_TO_TICKS(100));
     if (pending == 0) continue;
-    d.loop.tick();
-    link::serve_parameters(d.requests, d.replies, d.controller.parameters());
-    const ParameterTable& p = d.controller.parameters();
-    if (p.version() != saved_version) {
-      saved_version = p.version();
-      d.parameters_to_save.write(p);  // the comms task stores it in NVS later
-    }
+    d.control.step();
     esp_task_wdt_reset();
     back_to_back = pending > 1 ? back_to_back + 1 : 0;
     if (back_to_back >= kMaxBackToBack) {

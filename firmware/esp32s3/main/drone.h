@@ -1,13 +1,17 @@
 // Everything the firmware runs, in one place, created once at boot (no heap after): the ports,
 // the flight core's objects, and the wait-free exchanges between the two cores.
 //
-//   core 1  control task   FlightLoop (IMU -> FlightController -> motors), parameter service
-//   core 0  comms task     DroneLink (commands, telemetry 50 Hz, parameters), VideoStreamer,
-//                          battery, status LED, saving parameters, console commands
+//   core 1  control task   ControlTask (runtime/control_task.h): FlightLoop (IMU ->
+//                          FlightController -> motors), parameter changes by id
+//   core 0  comms task     CommsTask (runtime/comms_task.h): DroneLink (commands, telemetry
+//                          50 Hz), ParameterService, VideoStreamer, battery, status LED,
+//                          saving parameters, console commands
 //           camera task    esp_camera_fb_get -> queue (esp_camera_source.h)
 //           console task   serial lines -> queue
-//   between  TripleBuffer<PilotCommand>, TripleBuffer<FlightTelemetry>, the parameter request
-//            and reply queues, TripleBuffer<ParameterTable> (to save), SpscQueue<ConsoleLine>
+//   between  TripleBuffer<PilotCommand>, TripleBuffer<FlightTelemetry>, the ParameterChannel
+//            (change and result queues, the published table), ConsoleQueue
+// The task bodies are the core's, so `swiftlet sim` runs them too; the files here only wait
+// for the wake-up and call them.
 #pragma once
 
 #include "board.h"
@@ -17,18 +21,20 @@
 #include "esp_i2c_bus.h"
 #include "esp_spi_bus.h"
 #include "esp_motors.h"
+#include "esp_system_port.h"
 #include "esp_udp.h"
 #include "hmac_authenticator.h"
 #include "nvs_store.h"
 #include "status_led.h"
-#include "swiftlet/drivers/battery_monitor.h"
 #include "swiftlet/drivers/icm42688.h"
 #include "swiftlet/drivers/mpu6050.h"
-#include "swiftlet/exchange/spsc_queue.h"
+#include <optional>
+
 #include "swiftlet/exchange/triple_buffer.h"
-#include "swiftlet/flight/flight_loop.h"
 #include "swiftlet/link/drone_link.h"
 #include "swiftlet/link/pairing.h"
+#include "swiftlet/runtime/comms_task.h"
+#include "swiftlet/runtime/control_task.h"
 #include "swiftlet/video/video_streamer.h"
 
 namespace swiftlet::firmware {
@@ -39,10 +45,11 @@ struct Drone {
       : board(b),
         mpu(i2c, clock, mpu_settings),
         icm(spi, clock, icm_settings),
-        loop(b.imu_chip == ImuChip::kIcm42688 ? static_cast<hal::Imu&>(icm) : static_cast<hal::Imu&>(mpu), motors,
-             clock, controller, commands, telemetry),
+        control(b.imu_chip == ImuChip::kIcm42688 ? static_cast<hal::Imu&>(icm) : static_cast<hal::Imu&>(mpu), motors,
+                clock, controller, commands, telemetry, parameters),
         mac(key),
         link(udp, mac, commands, telemetry, requests, replies, link_settings),
+        parameter_service(parameters, requests, replies),
         streamer(camera, udp, video::VideoStreamerSettings{}) {}
 
   BoardConfig board;
@@ -56,22 +63,24 @@ struct Drone {
   FlightController controller;
   TripleBuffer<PilotCommand> commands;
   TripleBuffer<FlightTelemetry> telemetry;
-  TripleBuffer<ParameterTable> parameters_to_save;
+  ParameterChannel parameters;
   link::ParamRequestQueue requests;
   link::ParamReplyQueue replies;
-  FlightLoop loop;
+  ControlTask control;
   EspUdp udp;
   ports::HmacAuthenticator mac;
   link::DroneLink link;
+  ParameterService parameter_service;
   EspCameraSource camera;
   bool camera_ok = false;
   video::VideoStreamer streamer;
   EspBattery battery;
   bool battery_ok = false;
-  BatteryMonitor battery_monitor;
   StatusLed led;
   NvsStore nvs;
-  SpscQueue<link::ConsoleLine, 4> console;
+  EspSystem system;
+  ConsoleQueue console;
+  std::optional<CommsTask> comms;  // built in boot() once the board's parts are probed
 };
 
 void control_task(void* drone);  // core 1

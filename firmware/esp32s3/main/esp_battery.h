@@ -5,13 +5,14 @@
 
 #include "esp_adc/adc_cali.h"
 #include "esp_adc/adc_oneshot.h"
+#include "swiftlet/hal/comms_hal.h"
 
 namespace swiftlet::firmware {
 
-class EspBattery {
+class EspBattery final : public hal::BatterySensor {
  public:
   bool open(int gpio);          // false: no pin configured, or not an ADC1 pin
-  bool read_mv(float& pin_mv);  // calibrated millivolts at the pin
+  bool read_mv(float& pin_mv) override;  // calibrated millivolts at the pin
 
  private:
   adc_oneshot_unit_handle_t unit_ = nullptr;

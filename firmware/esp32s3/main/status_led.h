@@ -3,14 +3,14 @@
 
 #include <cstdint>
 
-#include "swiftlet/flight/status_pattern.h"
+#include "swiftlet/hal/comms_hal.h"
 
 namespace swiftlet::firmware {
 
-class StatusLed {
+class StatusLed final : public hal::StatusLight {
  public:
   void open(int gpio, bool active_low);
-  void show(StatusPattern p, std::uint32_t now_ms);
+  void show(StatusPattern p, std::uint32_t now_ms) override;
 
  private:
   int gpio_ = -1;

@@ -1,7 +1,7 @@
 // FlightLoop: one control tick against the HAL. Reads the IMU, takes the newest command from
 // the comms side, steps the FlightController, writes the motors, publishes the telemetry
 // snapshot at loop.telemetry_hz, and times itself. The platform calls tick() at the control
-// rate: from a timer-notified task on the ESP32-S3, from the lockstep loop in the simulator.
+// rate, through the control task's body (runtime/control_task.h).
 #pragma once
 
 #include "swiftlet/exchange/triple_buffer.h"
@@ -17,6 +17,9 @@ class FlightLoop {
              FlightController& controller, TripleBuffer<PilotCommand>& commands,
              TripleBuffer<FlightTelemetry>& telemetry);
 
+  // Sets the rates up from the table (the constructor does too): after the table's values for
+  // this run are in (stored parameters loaded, boot-only ones fixed by ParameterTable::start).
+  void configure();
   void tick();
 
   std::uint64_t ticks() const { return scheduler_.tick(); }

@@ -19,34 +19,24 @@
 // datagram; a ground datagram naming another session is authentic but old, refused
 // (kWrongSession) and answered with a heartbeat so a live ground program learns the new session.
 //
-// The parameter table belongs to the control task: serve_parameters() (below) serves the queue
-// there, a few requests per tick, so gains change between control steps, never during one.
+// Parameter requests go to the parameter service (params/parameter_service.h) through a queue,
+// its answers come back through another; the link only frames them.
 #pragma once
 
 #include <array>
 #include <cstdint>
 
-#include "swiftlet/exchange/spsc_queue.h"
 #include "swiftlet/exchange/triple_buffer.h"
 #include "swiftlet/flight/flight_telemetry.h"
 #include "swiftlet/flight/pilot_command.h"
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/authenticator.h"
+#include "swiftlet/link/param_requests.h"
 #include "swiftlet/link/protocol.h"
 #include "swiftlet/link/sender_table.h"
-#include "swiftlet/params/parameters.h"
 
 namespace swiftlet::link {
 
-struct ParamRequest {
-  enum class Kind : std::uint8_t { kGet, kSet } kind = Kind::kGet;
-  std::uint16_t index = 0xFFFF;
-  char name[kMaxNameLength + 1] = {};
-  float value = 0.0f;
-};
-
-using ParamRequestQueue = SpscQueue<ParamRequest, 32>;
-using ParamReplyQueue = SpscQueue<ParamValueMessage, 32>;
 
 struct DroneLinkSettings {
   bool require_signing = true;
@@ -158,9 +148,5 @@ class DroneLink {
   std::uint8_t rx_[kMaxPacket + 1];
   std::uint8_t tx_[kMaxPacket];
 };
-
-// The control task's half of the parameter service: answers up to `budget` queued requests.
-void serve_parameters(ParamRequestQueue& requests, ParamReplyQueue& replies, ParameterTable& table,
-                      int budget = 4);
 
 }  // namespace swiftlet::link

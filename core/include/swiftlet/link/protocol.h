@@ -22,7 +22,7 @@
 namespace swiftlet::link {
 
 inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
-inline constexpr std::uint8_t kVersion = 4;  // 4: specific force; 3: sender, session, direction; 2: height
+inline constexpr std::uint8_t kVersion = 5;  // 5: boot-only parameters; 4: specific force; 3: sender, session, direction; 2: height
 inline constexpr std::size_t kHeaderSize = 24;
 inline constexpr std::size_t kAuthSize = 16;    // 64-bit counter + 8-byte truncated HMAC
 inline constexpr std::size_t kTagSize = 8;
@@ -144,6 +144,10 @@ struct ParamValueMessage {
   float min = 0.0f, max = 0.0f;
   char unit[kMaxParamUnit + 1] = {};
   char description[kMaxParamDescription + 1] = {};
+  // Boot-only parameters (parameters.h): `value` is the stored one, for the next start;
+  // `running` what this run flies with (equal unless a change waits for a restart).
+  bool boot_only = false;
+  float running = 0.0f;
 };
 
 // Link statistics the drone reports about what it received.

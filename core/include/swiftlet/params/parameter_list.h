@@ -93,4 +93,12 @@
   X(kEstTauMag, "est.tau_mag", kFloat, 9, 0.1f, 100, "s", "inertial: heading correction time constant") \
   X(kEstBiasGain, "est.bias_gain", kFloat, 0.005f, 0, 1, "1/s", "inertial: gyro-bias correction gain while moving (at rest the bias is tracked directly)") \
   X(kLoopTelemetryHz, "loop.telemetry_hz", kFloat, 200, 1, 1000, "Hz", "rate at which the control task publishes its snapshot")
+
+// Boot-only parameters: what the platform sets up once from them (the control timer or the IMU's
+// sample-rate divider, the telemetry scheduler, the simulator's period) cannot follow a change,
+// so a change is refused while armed and, disarmed, stored for the next start
+// (ParameterTable::start). ctl.rate_hz: the controller would rescale its gains to a rate the loop
+// does not run at (400 -> 800 Hz doubles the D term on a loop still at 400 Hz).
+#define SWIFTLET_BOOT_ONLY_PARAMETERS(X) \
+  X(kCtlRateHz)
 // clang-format on

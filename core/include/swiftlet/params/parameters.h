@@ -2,6 +2,11 @@
 // every write. Values are stored as float (ints, bools and enums are whole numbers, exact in a
 // float up to 2^24). The table is owned by the control task; `version()` changes on every
 // successful write so consumers re-derive their settings only when something changed.
+//
+// Boot-only parameters (ParamDef::boot_only): until start() a write changes them like any other;
+// from start() on, get() keeps the value this run started with and a write only changes the
+// value stored for the next start (stored(), what storage saves). Whether a write is allowed at
+// all while armed is the parameter service's decision (params/parameter_service.h).
 #pragma once
 
 #include <cstdint>
@@ -29,6 +34,7 @@ struct ParamDef {
   float max;
   const char* unit;
   const char* description;
+  bool boot_only;  // takes effect at the next start (SWIFTLET_BOOT_ONLY_PARAMETERS)
 };
 
 enum class ParamError : std::uint8_t {
@@ -37,6 +43,7 @@ enum class ParamError : std::uint8_t {
   kNotANumber,
   kOutOfRange,
   kNotWhole,  // an int, bool or enum given a fractional value
+  kBootOnlyArmed,  // a boot-only parameter changed while armed
 };
 
 const char* to_string(ParamError e);
@@ -62,11 +69,20 @@ class ParameterTable {
   ParamError set(const char* name, float value);
   void reset_to_defaults();
 
+  // The run starts with the values held now: boot-only parameters are fixed from here on.
+  void start() { started_ = true; }
+  bool started() const { return started_; }
+  // The value the next start uses: get() except for a boot-only parameter changed since start().
+  float stored(ParamId id) const { return stored_[static_cast<int>(id)]; }
+  bool pending(ParamId id) const { return stored(id) != get(id); }
+
   std::uint32_t version() const { return version_; }
 
  private:
   float values_[kParamCount];
+  float stored_[kParamCount];
   std::uint32_t version_ = 0;
+  bool started_ = false;
 };
 
 }  // namespace swiftlet

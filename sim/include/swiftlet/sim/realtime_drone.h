@@ -2,10 +2,14 @@
 // for the link on UDP (14650 by default), flies the simulation in real time with the control
 // loop at ctl.rate_hz, and sends telemetry back.
 //
+// The two threads run the drone's own task bodies (runtime/control_task.h inside Simulation::tick,
+// runtime/comms_task.h on SimBoard), so what flies here is what flies on the S3.
+//
 // Dual threads (default, the seed paper's dual-core split): the control thread, pinned to CPU 1,
-// sleeps to absolute deadlines (clock_nanosleep TIMER_ABSTIME) and runs one tick plus the
-// parameter service per period; the comms thread, on CPU 0, polls the link. Single thread: one
-// loop does both, as the paper's single-core baseline. They share only the wait-free buffers.
+// sleeps to absolute deadlines (clock_nanosleep TIMER_ABSTIME) and runs one control step per
+// period; the comms thread, on CPU 0, runs the comms step about every millisecond. Single
+// thread: one loop does both, as the paper's single-core baseline. They share only the
+// wait-free buffers.
 #pragma once
 
 #include <atomic>
@@ -14,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "swiftlet/hal/comms_hal.h"
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/drone_link.h"
 #include "swiftlet/sim/sim_camera.h"
@@ -47,6 +52,8 @@ struct RealtimeOptions {
   // Called on the control thread after every tick with the simulation (tests read the truth).
   std::function<void(const Simulation&)> observe;
   std::atomic<bool>* ready = nullptr;  // set true once the socket is bound
+  // The drone's log lines (SimBoard); empty: stderr.
+  std::function<void(hal::LogLevel, const char*)> log;
 };
 
 struct RealtimeSummary {

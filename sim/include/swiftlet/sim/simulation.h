@@ -1,19 +1,18 @@
 // Simulation: the real FlightController (the object the ESP32-S3 runs) flying the physics
 // model in lockstep. The simulator owns time: each control tick it samples the IMU model,
-// delivers the pilot command as the link would, runs one FlightLoop tick against simulated
-// HAL back-ends (IMU, motors, clock), then advances the physics by one control period in equal
-// sub-steps no longer than 1 / physics_hz. Same seed, same inputs: the same trajectory, bit for
+// delivers the pilot command as the link would, runs one step of the drone's own control task
+// body (runtime/control_task.h) against simulated HAL back-ends (IMU, motors, clock), then
+// advances the physics by one control period in equal sub-steps no longer than 1 / physics_hz. Same seed, same inputs: the same trajectory, bit for
 // bit (no wall clock, no threads, seeded noise).
 #pragma once
 
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <vector>
 
 #include "swiftlet/exchange/triple_buffer.h"
 #include "swiftlet/flight/flight_controller.h"
-#include "swiftlet/flight/flight_loop.h"
+#include "swiftlet/runtime/control_task.h"
 #include "swiftlet/sim/imu_model.h"
 #include "swiftlet/sim/quad_model.h"
 #include "swiftlet/sim/random.h"
@@ -62,6 +61,9 @@ class Simulation {
   // core sees comes from `now_us` instead of the tick count.
   TripleBuffer<PilotCommand>& command_input() { return commands_; }
   TripleBuffer<FlightTelemetry>& telemetry_output() { return telemetry_; }
+  // The control side's end of the parameter service: a comms side (the real-time drone's
+  // ParameterService) reads and writes the controller's table through it.
+  ParameterChannel& parameter_channel() { return parameter_channel_; }
   void set_time_source(std::function<std::uint64_t()> now_us) { time_source_ = std::move(now_us); }
 
   void tick();  // one control period
@@ -106,7 +108,8 @@ class Simulation {
   Imu imu_;
   Motors motors_;
   Clock clock_;
-  std::optional<FlightLoop> loop_;  // built once the vehicle's parameters are in
+  ParameterChannel parameter_channel_;
+  ControlTask control_;  // started once the vehicle's parameters are in
   PilotCommand pilot_;
   bool link_up_ = true;
   double control_period_s_ = 0.0025;
