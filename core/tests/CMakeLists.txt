@@ -21,9 +21,11 @@ add_executable(core_tests
   mpu6050_test.cpp
   parameter_blob_test.cpp
   parameters_test.cpp
+  parameter_service_test.cpp
   pid_test.cpp
   protocol_test.cpp
   rate_scheduler_test.cpp
+  runtime_test.cpp
   selective_derivative_test.cpp
   triple_buffer_test.cpp
 )

@@ -272,10 +272,20 @@ TEST(Protocol, ParamValueCarriesTheDronesDescriptionOfTheParameter) {
   v.max = 0.05f;
   std::strcpy(v.unit, "torque/(deg/s)");
   std::strcpy(v.description, "proportional gain");
+  v.boot_only = true;
+  v.running = 0.002f;
+  v.result = ParamError::kBootOnlyArmed;
   std::uint8_t buf[kMaxPacket];
   const std::size_t n = encode(v, buf, sizeof buf);
   ASSERT_GT(n, 0u);
   ParamValueMessage d;
+  ASSERT_EQ(decode(buf, n, d), LinkError::kOk);
+  EXPECT_TRUE(d.boot_only);
+  EXPECT_FLOAT_EQ(d.running, 0.002f);
+  EXPECT_EQ(d.result, ParamError::kBootOnlyArmed);
+  buf[n - 5] = 2;  // the boot-only byte is 0 or 1
+  EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
+  buf[n - 5] = 1;
   ASSERT_EQ(decode(buf, n, d), LinkError::kOk);
   EXPECT_FLOAT_EQ(d.default_value, 0.0025f);
   EXPECT_FLOAT_EQ(d.max, 0.05f);

@@ -85,6 +85,8 @@ void GroundStation::on_param_value(const link::ParamValueMessage& v) {
     j["max"] = v.max;
     j["unit"] = v.unit;
     j["description"] = v.description;
+    j["boot_only"] = v.boot_only;  // value is for the next start; running is what flies now
+    j["running"] = v.running;
   }
   server_.broadcast(json_text(j));
 }

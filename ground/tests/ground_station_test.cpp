@@ -267,6 +267,8 @@ TEST_F(GroundStationTest, ParameterDescriptionsComeFromTheDrone) {
   v.max = 4.0f;
   std::snprintf(v.unit, sizeof v.unit, "furlong");
   std::snprintf(v.description, sizeof v.description, "a parameter only the drone's firmware knows");
+  v.boot_only = true;
+  v.running = 3.0f;  // 2.5 is for the next start
   from_drone(link::MessageType::kParamValue, v);
   const json p = await(*page, "param");
   EXPECT_EQ(p["name"], "new.firmware_only");
@@ -275,6 +277,8 @@ TEST_F(GroundStationTest, ParameterDescriptionsComeFromTheDrone) {
   EXPECT_NEAR(p["default"].get<double>(), 2.0, 1e-6);
   EXPECT_NEAR(p["min"].get<double>(), 1.0, 1e-6);
   EXPECT_NEAR(p["max"].get<double>(), 4.0, 1e-6);
+  EXPECT_TRUE(p["boot_only"].get<bool>());
+  EXPECT_NEAR(p["running"].get<double>(), 3.0, 1e-6);
 }
 
 TEST_F(GroundStationTest, ParameterSetFromThePageReadsBack) {

@@ -295,6 +295,72 @@ TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
   std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
 }
 
+// Parameters through the real link and the drone's own task bodies: ctl.rate_hz, boot-only, is
+// stored for the next start when disarmed and refused with the reason once armed; the loop keeps
+// the rate it started with throughout; an ordinary gain changes in flight.
+TEST(Realtime, BootOnlyParameterWaitsForTheNextStartAndIsRefusedArmed) {
+  ports::LinkKey key{};
+  const std::string key_path = fresh_key("swiftlet_boot_only", key);
+  RealtimeOptions o;
+  o.bind = {0x7f000001, static_cast<std::uint16_t>(35000 + getpid() % 5000)};
+  o.duration_s = 6.0;
+  o.key_path = key_path;
+  std::atomic<bool> ready{false}, stop{false};
+  std::atomic<int> state{0};
+  std::atomic<float> running_rate{0.0f};
+  o.ready = &ready;
+  o.observe = [&](const Simulation& s) {
+    state.store(static_cast<int>(s.controller().state()));
+    running_rate.store(s.controller().parameters().get(ParamId::kCtlRateHz));
+  };
+  RealtimeSummary summary;
+  std::thread drone([&] { summary = run_realtime(load_vehicle(preset_path("micro_s3_cam")), o, stop); });
+  while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ports::PosixUdp udp;
+  ASSERT_TRUE(udp.open({0x7f000001, 0}));
+  const ports::HmacAuthenticator mac(key);
+  ground::GroundLink client(udp, mac, o.bind, ports::host_counter_start());
+  ASSERT_TRUE(connect(client, udp));
+  std::vector<link::ParamValueMessage> answers;
+  const std::uint64_t t0 = monotonic_ns();
+  auto seconds = [&] { return static_cast<double>(monotonic_ns() - t0) * 1e-9; };
+  bool asked_disarmed = false, asked_armed = false;
+  link::CommandMessage c;
+  while (seconds() < 4.5) {
+    const double t = seconds();
+    const std::uint64_t now = monotonic_ns() / 1000;
+    if (!asked_disarmed && t > 0.3) {
+      asked_disarmed = client.set_param("ctl.rate_hz", 800.0f, now);
+    }
+    c.arm = t > 1.2;
+    client.send_command(c, now);
+    if (!asked_armed && state.load() == static_cast<int>(FlightState::kArmed) && t > 2.5) {
+      asked_armed = client.set_param("ctl.rate_hz", 600.0f, now) && client.set_param("ang.roll.kp", 4.5f, now);
+    }
+    udp.wait_readable(20);
+    client.poll(monotonic_ns() / 1000);
+    for (const auto& v : client.take_param_values()) answers.push_back(v);
+  }
+  stop.store(true);
+  drone.join();
+  ASSERT_TRUE(summary.error.empty()) << summary.error;
+  ASSERT_TRUE(asked_armed) << "never armed";
+  ASSERT_EQ(answers.size(), 3u);
+  EXPECT_STREQ(answers[0].name, "ctl.rate_hz");
+  EXPECT_EQ(answers[0].result, ParamError::kOk);
+  EXPECT_TRUE(answers[0].boot_only);
+  EXPECT_EQ(answers[0].value, 800.0f);  // stored for the next start
+  EXPECT_EQ(answers[0].running, 400.0f);
+  EXPECT_EQ(answers[1].result, ParamError::kBootOnlyArmed);
+  EXPECT_EQ(answers[1].value, 800.0f);  // unchanged
+  EXPECT_STREQ(answers[2].name, "ang.roll.kp");
+  EXPECT_EQ(answers[2].result, ParamError::kOk);
+  EXPECT_EQ(answers[2].running, 4.5f);
+  EXPECT_EQ(running_rate.load(), 400.0f);
+  EXPECT_NEAR(summary.achieved_rate_hz, 400.0, 4.0);
+  std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
+}
+
 // Replay after a reboot: signed commands captured on the way to one run of the simulated drone
 // are replayed to the next run (a new boot session). Every one is refused and counted, and none
 // arms the drone.

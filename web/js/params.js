@@ -3,7 +3,8 @@
 // why it refused. Everything it shows about a parameter (range, unit, default, description)
 // comes from the drone's own reply. Parameters are grouped by their prefix in collapsible
 // sections (closed at first, opened by the filter). Save writes the table to a JSON file; Load
-// sets every value from one (spaced out, under the ground station's rate limit).
+// sets every value from one (spaced out, under the ground station's rate limit). A boot-only
+// parameter (ctl.rate_hz) is tagged so; a change to it shows what runs until the next start.
 import { formatNumber, groupOf, isChanged, isGain, sliderStep } from './param_format.js';
 
 const SEND_SPACING_MS = 25;
@@ -45,7 +46,9 @@ export class ParamPanel {
     row.value = m.value;
     if (document.activeElement !== row.input) row.input.value = formatNumber(m.value);
     if (row.slider && document.activeElement !== row.slider) row.slider.value = String(m.value);
-    row.result.textContent = m.result;
+    const pending = m.boot_only && m.running !== m.value;
+    row.result.textContent = pending ? `${m.result}: applies at the next start (running ${formatNumber(m.running)})` : m.result;
+    row.tr.classList.toggle('pending', pending);
     const changed = isChanged(m.value, row.def);
     row.marker.textContent = changed ? 'changed' : '';
     row.tr.classList.toggle('changed', changed);
@@ -80,6 +83,13 @@ export class ParamPanel {
     name.innerHTML = '<span class="pname"></span><br><span class="small description"></span>';
     name.querySelector('.pname').textContent = m.name;
     name.querySelector('.description').textContent = m.description || '';
+    if (m.boot_only) {
+      const tag = document.createElement('span');
+      tag.className = 'boot-only small';
+      tag.textContent = ' boot-only';
+      tag.title = 'takes effect at the next start; refused while armed';
+      name.querySelector('.pname').after(tag);
+    }
     const valueCell = document.createElement('td');
     const input = document.createElement('input');
     input.type = 'number';

@@ -113,9 +113,19 @@ try {
   await row.locator('button.reset').click();
   await until('reset to default', async () => Math.abs(Number(await value.inputValue()) - 0.0025) < 1e-9 &&
               (await row.locator('.marker').textContent()) === '', 5000);
+  // A boot-only parameter: tagged, and a change (disarmed) waits for the next start.
+  await page.fill('#param-filter', 'ctl.rate_hz');
+  const rateRow = page.locator('#params tr[data-name="ctl.rate_hz"]');
+  if (!/boot-only/.test(await rateRow.textContent())) fail('ctl.rate_hz is not tagged boot-only');
+  await rateRow.locator('input.value').fill('800');
+  await rateRow.locator('input.value').press('Enter');
+  await until('ctl.rate_hz stored for the next start', async () =>
+    (await rateRow.locator('td.result').textContent()) === 'ok: applies at the next start (running 400)', 5000);
+  await rateRow.locator('button.reset').click();
+  await until('ctl.rate_hz back to 400', async () => (await rateRow.locator('td.result').textContent()) === 'ok', 5000);
   await page.fill('#param-filter', '');
   await page.locator('#param-filter').blur();  // keys typed into a field are not the pilot's
-  log(`parameters: panel ${panelHeight.toFixed(0)} px closed; rate.roll.kp ${before} -> ${wanted}, read back; 1e5 refused; reset to 0.0025`);
+  log(`parameters: panel ${panelHeight.toFixed(0)} px closed; rate.roll.kp ${before} -> ${wanted}, read back; 1e5 refused; reset to 0.0025; ctl.rate_hz 800 shown as applying at the next start`);
 
   // Arming refused (throttle up): the page says why and what to do, and its switch goes back
   // off instead of staying latched; throttle to zero and it says "ready to arm".
