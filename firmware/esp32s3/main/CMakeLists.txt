@@ -4,4 +4,7 @@ idf_component_register(
   INCLUDE_DIRS .
   REQUIRES swiftlet_core
   # espressif/esp32-camera comes from idf_component.yml, which adds it to this component.
-  PRIV_REQUIRES driver esp_adc esp_timer esp_wifi esp_netif esp_event nvs_flash lwip)
+  # The driver components by name: from IDF 6.0 the `driver` component no longer pulls them in
+  # (v6.0.2 components/driver/CMakeLists.txt); each exists under this name from 5.4 on.
+  PRIV_REQUIRES esp_driver_gpio esp_driver_gptimer esp_driver_i2c esp_driver_ledc esp_driver_rmt esp_driver_spi
+                esp_adc esp_timer esp_wifi esp_netif esp_event nvs_flash lwip)

@@ -49,7 +49,11 @@ bool EspCameraSource::open(const CameraPins& p) {
   c.pin_href = p.href;
   c.pin_pclk = p.pclk;
   c.xclk_freq_hz = 20'000'000;
-  c.ledc_timer = LEDC_TIMER_1;      // the motors use LEDC_TIMER_0 and channels 0-3
+  // On the S3 the LCD_CAM peripheral makes XCLK and these two are unused (esp32-camera 2.1.x:
+  // esp_camera.c leaves CAMERA_ENABLE_OUT_CLOCK empty there, target/esp32s3/ll_cam.c sets the
+  // LCD_CAM clock divider). Set to what the motors do not use all the same, should a build for
+  // another chip read them.
+  c.ledc_timer = LEDC_TIMER_1;
   c.ledc_channel = LEDC_CHANNEL_4;
   c.pixel_format = PIXFORMAT_JPEG;
   c.frame_size = FRAMESIZE_VGA;

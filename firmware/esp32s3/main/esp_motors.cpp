@@ -9,7 +9,7 @@ namespace mp = motor_protocol;
 
 namespace {
 constexpr ledc_mode_t kLedcMode = LEDC_LOW_SPEED_MODE;  // the S3's LEDC has only this mode
-constexpr ledc_timer_t kLedcTimer = LEDC_TIMER_0;       // the camera's XCLK uses LEDC_TIMER_1
+constexpr ledc_timer_t kLedcTimer = LEDC_TIMER_0;       // the only LEDC user: on the S3 the camera's XCLK comes from LCD_CAM
 constexpr std::uint32_t kRmtResolutionHz = 40'000'000;  // 80 MHz APB / 2: 25 ns ticks
 
 float pulse_us(MotorOutput o, float command) {
