@@ -38,6 +38,7 @@ add_library(swiftlet_core STATIC
   src/runtime/control_task.cpp
   src/text/text_writer.cpp
   src/timing/loop_stats.cpp
+  src/timing/wake_supervisor.cpp
   src/video/camera_rate.cpp
   src/video/chunker.cpp
   src/video/erasure_code.cpp

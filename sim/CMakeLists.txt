@@ -25,6 +25,7 @@ if(SWIFTLET_BUILD_TESTS)
     tests/replay_test.cpp
     tests/response_metrics_test.cpp
     tests/closed_loop_test.cpp
+    tests/imu_clock_test.cpp
     tests/experiments_test.cpp
     tests/vehicle_test.cpp
   )

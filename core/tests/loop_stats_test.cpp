@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "swiftlet/timing/loop_stats.h"
+#include "swiftlet/timing/us_histogram.h"
+#include "swiftlet/timing/wake_supervisor.h"
 
 namespace swiftlet {
 namespace {
@@ -100,6 +102,69 @@ TEST(LoopStats, BackwardsClockIsBounded) {
   s.on_tick(5000);  // clock stepped back: period 0, jitter one period
   for (int i = 1; i < 400; ++i) s.on_tick(5000 + static_cast<std::uint64_t>(i) * 2500);
   EXPECT_EQ(s.timing().jitter_max_us, 2500u);
+}
+
+// Sample age: one value per tick, percentiles per window; unknown until a sample had a time.
+TEST(LoopStats, SampleAgeOverTheWindow) {
+  LoopStats s = stats_400hz();
+  std::uint64_t t = 0;
+  s.on_tick(t);
+  for (int i = 0; i < 400; ++i) {
+    t += 2500;
+    s.on_tick(t);
+    if (i == 200) {
+      EXPECT_FALSE(s.timing().sample_age_known);
+    }
+    if (i < 399) s.on_sample_age(static_cast<std::uint32_t>((i % 100) * 25));  // 0 .. 2475 us
+  }
+  const LoopTiming& lt = s.timing();
+  ASSERT_EQ(lt.windows, 1u);
+  EXPECT_TRUE(lt.sample_age_known);
+  EXPECT_NEAR(static_cast<double>(lt.sample_age_p50_us), 1250.0, 30.0);
+  EXPECT_NEAR(static_cast<double>(lt.sample_age_p99_us), 2475.0, 30.0);
+  // A window without timed samples says so.
+  for (int i = 0; i < 400; ++i) s.on_tick(t += 2500);
+  EXPECT_FALSE(s.timing().sample_age_known);
+}
+
+TEST(UsHistogram, BinsPercentilesAndOverflow) {
+  UsHistogram<8, 4> h;  // 0-3, 4-7, ..., 24-27, overflow from 28
+  EXPECT_EQ(h.percentile(50), 0u);  // empty
+  for (std::uint32_t v : {1u, 2u, 5u, 9u, 13u, 100u}) h.add(v);
+  EXPECT_EQ(h.count(), 6u);
+  EXPECT_EQ(h.min(), 1u);
+  EXPECT_EQ(h.max(), 100u);
+  EXPECT_EQ(h.percentile(50), 7u);    // rank 3 (5) falls in bin 4-7: its upper edge
+  EXPECT_EQ(h.percentile(100), 100u);  // the overflow bin: the exact maximum
+  h.clear();
+  EXPECT_EQ(h.count(), 0u);
+}
+
+TEST(WakeSupervisor, FallsBackToTheTimerOnceAfterThreeMissedDataReadies) {
+  WakeSupervisor w;
+  w.start(WakeSource::kDataReady, 400.0f);
+  EXPECT_EQ(w.timeout_us(), 5000u);  // two periods
+  EXPECT_FALSE(w.on_wait(false));
+  EXPECT_FALSE(w.on_wait(false));
+  EXPECT_FALSE(w.on_wait(true));  // an edge came: the count starts again
+  EXPECT_FALSE(w.on_wait(false));
+  EXPECT_FALSE(w.on_wait(false));
+  EXPECT_TRUE(w.on_wait(false));  // the third in a row
+  EXPECT_EQ(w.source(), WakeSource::kTimer);
+  EXPECT_TRUE(w.fell_back());
+  EXPECT_EQ(w.timeout_us(), WakeSupervisor::kTimerTimeoutUs);
+  EXPECT_FALSE(w.on_wait(false));  // on the timer a miss is the watchdog's business
+  EXPECT_EQ(w.misses(), 6u);
+  WakeSupervisor timer;
+  timer.start(WakeSource::kTimer, 400.0f);
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(timer.on_wait(false));
+}
+
+TEST(WakeSupervisor, WidensA32BitStamp) {
+  const std::uint64_t now = (std::uint64_t{5} << 32) + 100;  // just past a 32-bit wrap
+  EXPECT_EQ(widen_us(now, 0xFFFFFF00u), now - 100 - 256);
+  EXPECT_EQ(widen_us(now, 40u), now - 60);
+  EXPECT_EQ(widen_us(now, 100u), now);
 }
 
 }  // namespace

@@ -60,6 +60,41 @@ TEST(Mpu6050, SampleRateDivider) {
   EXPECT_NEAR(actual, 3.906f, 0.001f);
 }
 
+// Woken by data-ready, the chip must sample at the control rate itself.
+TEST(Mpu6050, SamplesAtTheControlRateForDataReady) {
+  Mpu6050Settings s;  // 98 Hz low-pass: 1 kHz / n
+  ASSERT_TRUE(sample_at_control_rate(s, 500.0f));
+  EXPECT_EQ(s.low_pass, GyroLowPass::k98Hz);  // 1 kHz / 2 keeps the low-pass
+  EXPECT_EQ(s.sample_rate_hz, 500.0f);
+  Mpu6050Settings t;
+  ASSERT_TRUE(sample_at_control_rate(t, 400.0f));
+  EXPECT_EQ(t.low_pass, GyroLowPass::k256Hz);  // only 8 kHz / 20 makes 400 Hz
+  Rig r(t);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
+  EXPECT_EQ(r.chip.reg(reg::kSmplrtDiv), 19);
+  EXPECT_EQ(r.chip.reg(reg::kConfig), 0);
+  EXPECT_EQ(r.chip.reg(reg::kIntPinCfg), 0);  // active high, push-pull, 50 us pulse
+  EXPECT_FLOAT_EQ(r.imu.sample_rate_hz(), 400.0f);
+  Mpu6050Settings u;
+  EXPECT_FALSE(sample_at_control_rate(u, 450.0f));  // neither 1 kHz / n nor 8 kHz / n
+  EXPECT_EQ(u.sample_rate_hz, 1000.0f);              // untouched
+  EXPECT_FALSE(sample_at_control_rate(u, 0.0f));
+}
+
+// A read carries the data-ready time it was given, once; without one, the time it was made.
+TEST(Mpu6050, ReadIsStampedWithTheDataReadyTime) {
+  Rig r;
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
+  r.imu.stamp_next_read(123'456);
+  ImuSample a, b;
+  ASSERT_TRUE(r.imu.read(a));
+  EXPECT_TRUE(a.measured);
+  EXPECT_EQ(a.timestamp_us, 123'456u);
+  ASSERT_TRUE(r.imu.read(b));
+  EXPECT_FALSE(b.measured);
+  EXPECT_EQ(b.timestamp_us, r.clock.now_us());
+}
+
 TEST(Mpu6050, ParsesTheBigEndianBurst) {
   const std::uint8_t b[14] = {0x12, 0x34, 0xFF, 0xFE, 0x80, 0x00, 0x01, 0x00, 0x7F, 0xFF, 0x00, 0x01, 0xC0, 0x00};
   const RawInertial r = parse_mpu6050_burst(b);

@@ -213,6 +213,10 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   f.loop.rate_hz = 399.8f;
   f.loop.jitter_p99_us = 42;
   f.loop.overruns = 3;
+  f.loop.wake = WakeSource::kDataReady;
+  f.loop.sample_age_known = true;
+  f.loop.sample_age_p50_us = 17;
+  f.loop.sample_age_p99_us = 70000;  // beyond 16 bits: clamped, never read as "unknown"
   m.port.battery_v = 3.912f;
   m.port.height_m = -1.23f;
   m.link.rejected = 17;
@@ -230,6 +234,10 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   EXPECT_EQ(d.flight.arm_refusal, ArmRefusal::kLoopRateLow);
   EXPECT_TRUE(d.flight.link_fresh && d.flight.mixer_saturated && d.flight.target.angle_mode);
   EXPECT_FALSE(d.flight.imu_healthy);
+  EXPECT_EQ(d.flight.loop.wake, WakeSource::kDataReady);
+  EXPECT_TRUE(d.flight.loop.sample_age_known);
+  EXPECT_EQ(d.flight.loop.sample_age_p50_us, 17u);
+  EXPECT_EQ(d.flight.loop.sample_age_p99_us, 65534u);
   EXPECT_NEAR(d.flight.attitude.y, f.attitude.y, 1.0f / 32767.0f);
   EXPECT_NEAR(d.flight.rate_dps[0], -123.4f, 0.05f);
   EXPECT_NEAR(d.flight.accel_m_s2.x, 0.37f, 0.005f);

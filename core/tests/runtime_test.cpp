@@ -217,6 +217,22 @@ TEST(CommsTask, ConsoleCommandsObeyTheArmedState) {
   EXPECT_TRUE(r.logged("camera OV5640, battery 8.00 V (2 cells)"));
 }
 
+TEST(CommsTask, SaysWhatWakesTheLoopAndAnnouncesAFallBack) {
+  CommsRig r;
+  FlightTelemetry t;
+  t.tick = 10;
+  t.loop.wake = WakeSource::kDataReady;
+  r.telemetry.write(t);
+  r.run_ms(30);
+  EXPECT_TRUE(r.logged("control loop woken by the IMU data-ready"));
+  EXPECT_FALSE(r.logged("stopped"));
+  t.tick = 20;
+  t.loop.wake = WakeSource::kTimer;
+  r.telemetry.write(t);
+  r.run_ms(30);
+  EXPECT_TRUE(r.logged("IMU data-ready stopped: the control loop runs on its timer"));
+}
+
 TEST(CommsTask, TheLedShowsAFailedImu) {
   CommsRig ok;
   ok.run_ms(10);

@@ -90,6 +90,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   const std::uint64_t period_ns = static_cast<std::uint64_t>(1e9 / static_cast<double>(sim.control_rate_hz()));
   const std::uint64_t end_ns = o.duration_s > 0.0 ? t0 + static_cast<std::uint64_t>(o.duration_s * 1e9) : ~0ull;
   JitterHistogram jitter;
+  JitterHistogram sample_age;  // ImuTiming other than kAtTick
   // The series per tick only on request, for a bounded run (the link bench).
   std::vector<std::uint32_t> series;
   const std::size_t series_cap = o.keep_jitter_series && o.duration_s > 0.0
@@ -145,6 +146,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     }
     last_tick = start;
     sim.tick();
+    if (o.sim.imu_clock.timing != ImuTiming::kAtTick) sample_age.add(sim.last_sample_age_us());
     publish_board();
     if (o.camera) camera.pose_input().write({sim.model().state().position, sim.model().state().attitude});
     if (o.on_tick) o.on_tick(sim.controller().telemetry().command_sequence, monotonic_ns());
@@ -156,6 +158,30 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     const std::uint64_t now = monotonic_ns();
     return now > deadline + 2 * period_ns ? now + period_ns : deadline + period_ns;
   };
+  // One wake-up of the control thread, as the S3's control task: on the timer, the next
+  // deadline; woken by the IMU's data-ready, its next sample instant plus the wake latency. A
+  // data-ready that does not come is a wait that times out, reported to the supervisor, which
+  // moves the loop to the timer (then the timer starts from now).
+  auto to_ns = [t0](std::uint64_t us) { return t0 + (us - 1'000'000ull) * 1000ull; };
+  const auto latency_ns = static_cast<std::uint64_t>(o.sim.imu_clock.wake_latency_us * 1e3);
+  auto wake_and_step = [&](std::uint64_t& deadline) {
+    if (sim.wake_source() != WakeSource::kDataReady) {
+      wait_until_ns(deadline, o.spin_us * 1000ull);
+      control_step(deadline);
+      deadline = next_deadline(deadline);
+      return;
+    }
+    const std::uint64_t now = now_us();
+    if (!sim.data_ready_present(now)) {
+      sleep_until_ns(to_ns(now + sim.wait_timeout_us()));
+      if (sim.on_wait(false)) deadline = monotonic_ns() + period_ns;
+      return;
+    }
+    deadline = to_ns(sim.imu_instant_after(now)) + latency_ns;
+    wait_until_ns(deadline, o.spin_us * 1000ull);
+    sim.on_wait(true);
+    control_step(deadline);
+  };
 
   if (o.dual_threads) {
     std::atomic<bool> done{false};
@@ -163,11 +189,7 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
       pin_to_cpu(1);
       make_realtime(80);
       std::uint64_t deadline = monotonic_ns() + period_ns;
-      while (!stop.load() && deadline < end_ns) {
-        wait_until_ns(deadline, o.spin_us * 1000ull);
-        control_step(deadline);
-        deadline = next_deadline(deadline);
-      }
+      while (!stop.load() && deadline < end_ns) wake_and_step(deadline);
       done.store(true);
     });
     pin_to_cpu(0);
@@ -180,10 +202,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     make_realtime(80);
     std::uint64_t deadline = monotonic_ns() + period_ns;
     while (!stop.load() && deadline < end_ns) {
-      wait_until_ns(deadline, o.spin_us * 1000ull);
-      control_step(deadline);
+      wake_and_step(deadline);
       comms_step();
-      deadline = next_deadline(deadline);
     }
   }
 
@@ -193,6 +213,10 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   summary.jitter_p50_us = jitter.percentile(0.50);
   summary.jitter_p99_us = jitter.percentile(0.99);
   summary.jitter_max_us = jitter.max();
+  summary.sample_age_known = sample_age.count() > 0;
+  summary.sample_age_p50_us = sample_age.percentile(0.50);
+  summary.sample_age_p99_us = sample_age.percentile(0.99);
+  summary.wake = sim.wake_source();
   summary.link = drone_link.stats();
   camera.stop();
   summary.video = streamer.stats();

@@ -30,7 +30,34 @@ float control_rate(const Vehicle& v) {
 int substeps_for(float control_hz, float physics_hz) {
   return std::max(1, static_cast<int>(std::ceil(physics_hz / control_hz - 1e-6f)));
 }
+
+double imu_period_us(float rate_hz, const ImuClockConfig& c) {
+  return 1e6 / static_cast<double>(rate_hz) * (1.0 + c.drift_ppm * 1e-6);
+}
+
+// The control period: a whole number of microseconds on the timer; woken by data-ready, the
+// IMU's period.
+double control_period_s(float rate_hz, const ImuClockConfig& c) {
+  if (c.timing == ImuTiming::kDataReady) return imu_period_us(rate_hz, c) * 1e-6;
+  return static_cast<double>(std::lround(1e6 / static_cast<double>(rate_hz))) * 1e-6;
+}
+
+float physics_dt(const Vehicle& v, const SimConfig& c) {
+  const float rate = control_rate(v);
+  const int n = substeps_for(rate, c.physics_hz);
+  if (c.imu_clock.timing == ImuTiming::kDataReady) return static_cast<float>(control_period_s(rate, c.imu_clock) / n);
+  return 1.0f / (rate * static_cast<float>(n));
+}
 }  // namespace
+
+const char* to_string(ImuTiming t) {
+  switch (t) {
+    case ImuTiming::kAtTick: return "at-tick";
+    case ImuTiming::kTimer: return "timer";
+    case ImuTiming::kDataReady: return "data-ready";
+  }
+  return "?";
+}
 
 void apply_vehicle_parameters(const Vehicle& v, ParameterTable& p) {
   for (const auto& [name, value] : v.parameters) {
@@ -43,16 +70,17 @@ void apply_vehicle_parameters(const Vehicle& v, ParameterTable& p) {
 
 Simulation::Simulation(const Vehicle& vehicle, const SimConfig& config)
     : config_(config),
-      model_(vehicle, 1.0f / (control_rate(vehicle) *
-                              static_cast<float>(substeps_for(control_rate(vehicle), config.physics_hz)))),
+      model_(vehicle, physics_dt(vehicle, config)),
       imu_model_(spec_for(vehicle, config.sensor_noise), model_.dt(), control_rate(vehicle), config.seed),
       control_(imu_, motors_, clock_, controller_, commands_, telemetry_, parameter_channel_),
       wind_rng_(config.seed, 0x3a7) {
   apply_vehicle_parameters(vehicle, controller_.parameters());
-  const float rate = control_.start();
+  const bool data_ready = config.imu_clock.timing == ImuTiming::kDataReady;
+  const float rate = control_.start(data_ready ? WakeSource::kDataReady : WakeSource::kTimer);
   substeps_ = substeps_for(rate, config.physics_hz);
-  control_period_us_ = static_cast<std::uint64_t>(std::lround(1e6 / static_cast<double>(rate)));
-  control_period_s_ = static_cast<double>(control_period_us_) * 1e-6;
+  imu_period_us_ = imu_period_us(rate, config.imu_clock);
+  control_period_s_ = control_period_s(rate, config.imu_clock);
+  control_period_us_ = static_cast<std::uint64_t>(std::llround(control_period_s_ * 1e6));
   model_.set_mount(config.mount, config.rig);
   // Let the sensor filters start from the resting state.
   imu_model_.observe(model_.state().rate, model_.specific_force_body(), model_.rotor_speed());
@@ -69,10 +97,52 @@ void Simulation::external_force(double t, Vec3& force, Vec3& point) const {
   }
 }
 
+std::uint64_t Simulation::imu_instant_at_or_before(std::uint64_t t_us) const {
+  const double first = static_cast<double>(kStartUs) + config_.imu_clock.phase_us;
+  const double k = std::floor((static_cast<double>(t_us) - first) / imu_period_us_);
+  return static_cast<std::uint64_t>(std::llround(first + k * imu_period_us_));
+}
+
+std::uint64_t Simulation::imu_instant_after(std::uint64_t t_us) const {
+  const double first = static_cast<double>(kStartUs) + config_.imu_clock.phase_us;
+  const double k = std::floor((static_cast<double>(t_us) - first) / imu_period_us_) + 1.0;
+  return static_cast<std::uint64_t>(std::llround(first + k * imu_period_us_));
+}
+
+bool Simulation::data_ready_present(std::uint64_t t_us) const {
+  const double lost = config_.imu_clock.data_ready_lost_s;
+  return lost < 0.0 || static_cast<double>(t_us) < static_cast<double>(kStartUs) + lost * 1e6;
+}
+
+// Lockstep: ticks every control period; woken by data-ready, at each IMU instant plus the wake
+// latency.
+std::uint64_t Simulation::now_us() const {
+  if (time_source_) return time_source_();
+  const ImuClockConfig& c = config_.imu_clock;
+  if (c.timing != ImuTiming::kDataReady) return kStartUs + tick_count_ * control_period_us_;
+  const double t = c.phase_us + c.wake_latency_us + static_cast<double>(tick_count_) * imu_period_us_;
+  return kStartUs + static_cast<std::uint64_t>(std::llround(t));
+}
+
 void Simulation::tick() {
-  const std::uint64_t now = time_source_ ? time_source_() : kStartUs + tick_count_ * control_period_us_;
+  const std::uint64_t now = now_us();
+  if (!time_source_ && wake_source() == WakeSource::kDataReady && !data_ready_present(now)) {
+    // Lockstep, data-ready gone: the platform's wait times out (two periods, no control step,
+    // the motors hold their command) until the supervisor moves the loop to the timer.
+    advance_physics();
+    advance_physics();
+    on_wait(false);
+    return;
+  }
   clock_.now = now;
-  imu_.current = imu_model_.sample(now, model_.state().attitude);
+  // The sample's instant: the tick itself, or the IMU clock's newest (its content is the state at
+  // the tick: the physics is stepped per tick; docs/simulator.md says what that leaves out).
+  const bool on_imu_clock = config_.imu_clock.timing != ImuTiming::kAtTick &&
+                            (wake_source() == WakeSource::kDataReady || config_.imu_clock.timing == ImuTiming::kTimer);
+  const std::uint64_t instant = on_imu_clock ? std::min(now, imu_instant_at_or_before(now)) : now;
+  imu_.current = imu_model_.sample(instant, model_.state().attitude);
+  imu_.current.measured = on_imu_clock;
+  last_sample_age_us_ = static_cast<std::uint32_t>(now - instant);
   if (link_up_) {
     PilotCommand c = pilot_;
     c.received_us = now;
@@ -80,7 +150,10 @@ void Simulation::tick() {
     commands_.write(c);
   }
   control_.step();
+  advance_physics();
+}
 
+void Simulation::advance_physics() {
   if (config_.wind.gust_sigma > 0.0f) {
     // Exact OU update over one control period: g <- g e^{-dt/tau} + sigma sqrt(1 - e^{-2dt/tau}) n.
     const float decay = std::exp(-static_cast<float>(control_period_s_) / config_.wind.gust_tau);

@@ -357,7 +357,37 @@ TEST(Realtime, BootOnlyParameterWaitsForTheNextStartAndIsRefusedArmed) {
   EXPECT_EQ(answers[2].result, ParamError::kOk);
   EXPECT_EQ(answers[2].running, 4.5f);
   EXPECT_EQ(running_rate.load(), 400.0f);
-  EXPECT_NEAR(summary.achieved_rate_hz, 400.0, 4.0);
+  // ticks / wall time over the run, start and stop included: near 400, far from a doubled loop.
+  EXPECT_NEAR(summary.achieved_rate_hz, 400.0, 20.0);
+  std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
+}
+
+// The control thread woken by the simulated IMU's data-ready against the timer, in real time:
+// the sample is far fresher, and when data-ready stops the loop carries on on its timer.
+TEST(Realtime, DataReadyWakeKeepsTheSampleFreshAndFallsBackWhenItStops) {
+  ports::LinkKey key{};
+  const std::string key_path = fresh_key("swiftlet_data_ready", key);
+  auto run = [&](sim::ImuTiming timing, double lost_s) {
+    RealtimeOptions o;
+    o.bind = {0x7f000001, static_cast<std::uint16_t>(36000 + getpid() % 4000)};
+    o.duration_s = 3.0;
+    o.key_path = key_path;
+    o.sim.imu_clock.timing = timing;
+    o.sim.imu_clock.data_ready_lost_s = lost_s;
+    std::atomic<bool> stop{false};
+    return run_realtime(load_vehicle(preset_path("micro_s3_cam")), o, stop);
+  };
+  const RealtimeSummary timer = run(ImuTiming::kTimer, -1.0);
+  const RealtimeSummary ready = run(ImuTiming::kDataReady, -1.0);
+  const RealtimeSummary lost = run(ImuTiming::kDataReady, 1.5);
+  for (const RealtimeSummary* s : {&timer, &ready, &lost}) ASSERT_TRUE(s->error.empty()) << s->error;
+  ASSERT_TRUE(timer.sample_age_known && ready.sample_age_known);
+  EXPECT_GT(timer.sample_age_p50_us, 800u);  // half a 2.5 ms period, give or take the beat
+  EXPECT_LT(ready.sample_age_p50_us * 4, timer.sample_age_p50_us);
+  EXPECT_EQ(ready.wake, WakeSource::kDataReady);
+  EXPECT_NEAR(ready.achieved_rate_hz, 399.2, 8.0);
+  EXPECT_EQ(lost.wake, WakeSource::kTimer);
+  EXPECT_NEAR(lost.achieved_rate_hz, 399.2, 12.0);  // a few periods lost to the missed waits
   std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
 }
 

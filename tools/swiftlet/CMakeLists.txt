@@ -6,6 +6,7 @@ add_executable(swiftlet
   experiment_command.cpp
   gcs_command.cpp
   pair_command.cpp
+  imu_sync_bench.cpp
   link_bench.cpp
   link_commands.cpp
   main.cpp

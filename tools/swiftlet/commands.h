@@ -26,6 +26,7 @@ void add_sim_commands(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_link_commands(CLI::App& app);
 void add_link_bench_command(CLI::App& app);
+void add_imu_sync_bench_command(CLI::App& app);
 void add_video_bench_command(CLI::App& app);
 void add_video_commands(CLI::App& app);
 void add_gcs_command(CLI::App& app);

@@ -55,7 +55,16 @@ struct SimOptions {
   int video_quality = 50;
   int video_parity = 0;
   float video_fps = 25.0f;
+  std::string imu_timing = "timer";
+  double imu_drift_ppm = 2000.0;
+  double data_ready_lost = -1.0;
 };
+
+sim::ImuTiming imu_timing_from(const std::string& name) {
+  if (name == "at-tick") return sim::ImuTiming::kAtTick;
+  if (name == "data-ready") return sim::ImuTiming::kDataReady;
+  return sim::ImuTiming::kTimer;
+}
 
 void run_sim(const SimOptions& o) {
   sim::RealtimeOptions r;
@@ -67,6 +76,9 @@ void run_sim(const SimOptions& o) {
   r.key_path = o.key;
   r.sim.seed = o.seed;
   r.sim.mount = o.mount == "rig" ? sim::Mount::kRig : sim::Mount::kFree;
+  r.sim.imu_clock.timing = imu_timing_from(o.imu_timing);
+  r.sim.imu_clock.drift_ppm = o.imu_drift_ppm;
+  r.sim.imu_clock.data_ready_lost_s = o.data_ready_lost;
   r.comms_load_bytes_per_s = o.load;
   r.camera = o.camera;
   r.camera_settings.quality = o.video_quality;
@@ -91,6 +103,10 @@ void run_sim(const SimOptions& o) {
                       {"jitter_max_us", s.jitter_max_us},
                       {"overruns", s.overruns},
                       {"threads", o.threads},
+                      {"imu_timing", o.imu_timing},
+                      {"woken_by_at_end", to_string(s.wake)},
+                      {"sample_age_p50_us", s.sample_age_known ? nlohmann::json(s.sample_age_p50_us) : nlohmann::json()},
+                      {"sample_age_p99_us", s.sample_age_known ? nlohmann::json(s.sample_age_p99_us) : nlohmann::json()},
                       {"received", s.link.received},
                       {"rejected", s.link.rejected},
                       {"telemetry_sent", s.link.telemetry_sent},
@@ -106,6 +122,10 @@ void run_sim(const SimOptions& o) {
                 "accepted, %u rejected, %u telemetry sent\n",
                 s.seconds, s.achieved_rate_hz, s.jitter_p50_us, s.jitter_p99_us, s.jitter_max_us,
                 s.overruns, s.link.received, s.link.rejected, s.link.telemetry_sent);
+    if (s.sample_age_known) {
+      std::printf("IMU %s: sample age p50 %u us, p99 %u us; loop woken by the %s at the end\n", o.imu_timing.c_str(),
+                  s.sample_age_p50_us, s.sample_age_p99_us, to_string(s.wake));
+    }
     if (o.camera) {
       std::printf("video: %u frames captured, %u sent (%u chunks), %u dropped; last frame %zu bytes\n",
                   s.camera.captured, s.video.frames_sent, s.video.chunks_sent,
@@ -366,6 +386,13 @@ void add_link_commands(CLI::App& app) {
   sim->add_option("--seed", so->seed, "sensor noise seed");
   sim->add_option("--rate", so->rate_hz, "control loop rate, Hz (default 400)")->check(CLI::Range(100.0f, 2000.0f));
   sim->add_flag("--json", so->json, "print the exit summary as JSON");
+  sim->add_option("--imu-timing", so->imu_timing,
+                  "what wakes the control loop: timer (the IMU samples on its own clock; default), data-ready "
+                  "(the IMU's interrupt), at-tick (sampled at the tick, age 0)")
+      ->check(CLI::IsMember({"timer", "data-ready", "at-tick"}));
+  sim->add_option("--imu-drift-ppm", so->imu_drift_ppm, "the IMU's clock against the timer")->check(CLI::Range(-20000.0, 20000.0));
+  sim->add_option("--data-ready-lost", so->data_ready_lost, "data-ready stops after S seconds (the loop falls back to its timer)")
+      ->check(CLI::Range(0.0, 1e7));
   sim->add_flag("--camera,!--no-camera", so->camera, "render and stream the camera (default on)");
   sim->add_option("--video-to", so->video_to, "send video here (ip[:port]; default: the ground station's address, port 14651)");
   sim->add_option("--video-quality", so->video_quality, "JPEG quality of the simulated camera")->check(CLI::Range(5, 95));

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   swiftlet::cli::add_experiment_command(app);
   swiftlet::cli::add_link_commands(app);
   swiftlet::cli::add_link_bench_command(app);
+  swiftlet::cli::add_imu_sync_bench_command(app);
   swiftlet::cli::add_video_bench_command(app);
   swiftlet::cli::add_video_commands(app);
   swiftlet::cli::add_gcs_command(app);

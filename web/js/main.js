@@ -173,6 +173,9 @@ function render() {
     $('motors').textContent = t.motors.map((m) => (100 * m).toFixed(0) + ' %').join('  ');
     $('loop').textContent = fixed(t.loop_rate_hz, 1, ' Hz');
     $('jitter').textContent = t.jitter_p99_us + ' µs';
+    $('wake').textContent = t.wake;
+    $('sample-age').textContent = t.sample_age_p50_us === null ? 'not measured' :
+      `${t.sample_age_p50_us} / ${t.sample_age_p99_us} µs`;
     $('link').textContent = `${fixed(t.gcs.link_rx_hz, 0, ' Hz')} telemetry, command age ` +
       (t.command_age_ms === 65535 ? '–' : t.command_age_ms + ' ms') + `, ${t.link_rejected} rejected`;
     const you = t.pilot.client !== 0 && t.pilot.client === connection.clientId;

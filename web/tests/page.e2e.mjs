@@ -28,6 +28,13 @@ try {
                                          document.getElementById('roll').textContent !== '–',
                              yaw1, { timeout: 5000 }).catch(() => fail('telemetry numbers never update'));
 
+  // What wakes the control loop (swiftlet sim's default: a timer, the IMU on its own clock) and
+  // how old the IMU sample is at the step.
+  const wake = await page.textContent('#wake');
+  if (wake !== 'timer') fail('wake source not shown: ' + wake);
+  await page.waitForFunction(() => /^[0-9]+ \/ [0-9]+ µs$/.test(document.getElementById('sample-age').textContent),
+                             null, { timeout: 5000 }).catch(() => fail('IMU sample age not shown'));
+
   // The page draws frames (the canvas is 640 x 480 once one is drawn), and they change.
   await page.waitForFunction(() => window.swiftlet.video.drawn > 0 && document.getElementById('video').width === 640,
                              null, { timeout: 10000 }).catch(() => fail('no video frame drawn'));

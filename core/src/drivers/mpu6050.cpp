@@ -37,6 +37,20 @@ std::uint8_t sample_rate_divider(GyroLowPass lp, float rate_hz, float& actual_hz
   return static_cast<std::uint8_t>(div);
 }
 
+bool sample_at_control_rate(Mpu6050Settings& s, float rate_hz) {
+  if (!(rate_hz > 0.0f)) return false;
+  for (GyroLowPass lp : {s.low_pass, GyroLowPass::k256Hz}) {
+    float actual = 0.0f;
+    sample_rate_divider(lp, rate_hz, actual);
+    if (std::fabs(actual - rate_hz) <= 0.005f * rate_hz) {
+      s.low_pass = lp;
+      s.sample_rate_hz = rate_hz;
+      return true;
+    }
+  }
+  return false;
+}
+
 RawInertial parse_mpu6050_burst(const std::uint8_t b[14]) {
   RawInertial r;
   for (int i = 0; i < 3; ++i) r.accel[i] = big_endian_word(b, 2 * i);
@@ -67,6 +81,7 @@ ImuStatus Mpu6050::init() {
       {reg::kSmplrtDiv, div},
       {reg::kGyroConfig, static_cast<std::uint8_t>(static_cast<std::uint8_t>(s_.gyro_range) << 3)},
       {reg::kAccelConfig, static_cast<std::uint8_t>(static_cast<std::uint8_t>(s_.accel_range) << 3)},
+      {reg::kIntPinCfg, reg::kIntPinPulseActiveHigh},
       {reg::kIntEnable, reg::kDataReadyEnable},
   };
   for (const auto& w : writes) {

@@ -21,8 +21,11 @@ bool RegisterImu::read(ImuSample& out) {
   out.healthy = false;
   out.has_mag = false;
   RawInertial raw;
+  const bool stamped = stamped_;
+  stamped_ = false;
   if (!ready_ || !read_counted(raw)) return false;
-  out.timestamp_us = clock_.now_us();
+  out.timestamp_us = stamped ? stamp_us_ : clock_.now_us();
+  out.measured = stamped;
   to_body(raw, gyro_scale_, accel_scale_, common_.remap, bias_rad_s_, out);
   out.healthy = true;
   return true;

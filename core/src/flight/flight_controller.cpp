@@ -74,6 +74,10 @@ MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& co
                                     std::uint64_t now_us) {
   if (params_.version() != applied_version_) apply_parameters();
   loop_stats_.on_tick(now_us);
+  if (imu.healthy && imu.measured) {
+    const std::uint64_t age = now_us > imu.timestamp_us ? now_us - imu.timestamp_us : 0;
+    loop_stats_.on_sample_age(age > 0xFFFFFFFFull ? 0xFFFFFFFFu : static_cast<std::uint32_t>(age));
+  }
   ++tick_;
 
   if (imu.healthy) {

@@ -380,7 +380,12 @@ LinkError decode(const std::uint8_t* p, std::size_t size, ParamValueMessage& m) 
 
 namespace {
 constexpr std::uint8_t kTlmLinkFresh = 0x01, kTlmImuHealthy = 0x02, kTlmEstimatorReady = 0x04,
-                       kTlmMixerSaturated = 0x08, kTlmAngleMode = 0x10;
+                       kTlmMixerSaturated = 0x08, kTlmAngleMode = 0x10, kTlmDataReady = 0x20;
+constexpr std::uint16_t kAgeUnknown = 0xFFFF;  // sample-age fields: the sample's time is not known
+std::uint16_t age_field(bool known, std::uint32_t us) {
+  if (!known) return kAgeUnknown;
+  return us >= kAgeUnknown ? static_cast<std::uint16_t>(kAgeUnknown - 1) : static_cast<std::uint16_t>(us);
+}
 constexpr std::int16_t kNoHeight = -32768;  // height field: the drone has no height sensor
 }
 
@@ -396,7 +401,8 @@ std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t cap
   w.u8(static_cast<std::uint8_t>((f.link_fresh ? kTlmLinkFresh : 0) | (f.imu_healthy ? kTlmImuHealthy : 0) |
                                  (f.estimator_ready ? kTlmEstimatorReady : 0) |
                                  (f.mixer_saturated ? kTlmMixerSaturated : 0) |
-                                 (f.target.angle_mode ? kTlmAngleMode : 0)));
+                                 (f.target.angle_mode ? kTlmAngleMode : 0) |
+                                 (f.loop.wake == WakeSource::kDataReady ? kTlmDataReady : 0)));
   w.i16(to_i16(f.attitude.w, 32767.0f));
   w.i16(to_i16(f.attitude.x, 32767.0f));
   w.i16(to_i16(f.attitude.y, 32767.0f));
@@ -420,6 +426,8 @@ std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t cap
   w.u16(clamp_u16(f.loop.jitter_max_us));
   w.u16(clamp_u16(f.loop.exec_max_us));
   w.u32(f.loop.overruns);
+  w.u16(age_field(f.loop.sample_age_known, f.loop.sample_age_p50_us));
+  w.u16(age_field(f.loop.sample_age_known, f.loop.sample_age_p99_us));
   w.u16(to_u16(f.hover_throttle, 65535.0f));
   w.u32(f.imu_errors);
   w.u32(f.param_version);
@@ -442,7 +450,7 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   f.tick = r.u32();
   const std::uint8_t state = r.u8(), phase = r.u8(), refusal = r.u8(), disarm = r.u8(),
                      mode = r.u8(), flags = r.u8();
-  if (state > 2 || phase > 2 || refusal > 7 || disarm > 4 || mode > 1 || (flags & ~0x1Fu) != 0) {
+  if (state > 2 || phase > 2 || refusal > 7 || disarm > 4 || mode > 1 || (flags & ~0x3Fu) != 0) {
     return LinkError::kOutOfRange;
   }
   f.state = static_cast<FlightState>(state);
@@ -455,6 +463,7 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   f.estimator_ready = (flags & kTlmEstimatorReady) != 0;
   f.mixer_saturated = (flags & kTlmMixerSaturated) != 0;
   f.target.angle_mode = (flags & kTlmAngleMode) != 0;
+  f.loop.wake = (flags & kTlmDataReady) != 0 ? WakeSource::kDataReady : WakeSource::kTimer;
   const float q = 1.0f / 32767.0f;
   f.attitude = {r.i16() * q, r.i16() * q, r.i16() * q, r.i16() * q};
   for (float& rate : f.rate_dps) rate = r.i16() * 0.1f;
@@ -476,6 +485,10 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   f.loop.jitter_max_us = r.u16();
   f.loop.exec_max_us = r.u16();
   f.loop.overruns = r.u32();
+  const std::uint16_t age_p50 = r.u16(), age_p99 = r.u16();
+  f.loop.sample_age_known = age_p50 != kAgeUnknown;
+  f.loop.sample_age_p50_us = f.loop.sample_age_known ? age_p50 : 0;
+  f.loop.sample_age_p99_us = f.loop.sample_age_known ? age_p99 : 0;
   f.hover_throttle = r.u16() * (1.0f / 65535.0f);
   f.imu_errors = r.u32();
   f.param_version = r.u32();

@@ -56,6 +56,25 @@ void CommsTask::follow_parameters(std::uint64_t now_us) {
   }
 }
 
+void CommsTask::follow_wake_source(std::uint64_t now_us) {
+  const FlightTelemetry& t = p_.link.latest_telemetry();
+  if (t.tick == 0) return;  // no snapshot from the control task yet
+  if (!wake_reported_) {
+    wake_reported_ = true;
+    wake_ = t.loop.wake;
+    char text[96];
+    TextWriter(text).put("control loop woken by the ").put(to_string(wake_));
+    p_.system.log(hal::LogLevel::kInfo, text);
+    return;
+  }
+  if (t.loop.wake == wake_) return;
+  wake_ = t.loop.wake;
+  const char* text = wake_ == WakeSource::kTimer ? "IMU data-ready stopped: the control loop runs on its timer"
+                                                 : "control loop woken by the IMU data-ready";
+  p_.link.announce(wake_ == WakeSource::kTimer ? 4 : 6, text, now_us);
+  p_.system.log(wake_ == WakeSource::kTimer ? hal::LogLevel::kWarning : hal::LogLevel::kInfo, text);
+}
+
 void CommsTask::report_status() {
   const FlightTelemetry& t = p_.link.latest_telemetry();
   const link::DroneLinkStats& l = p_.link.stats();
@@ -63,7 +82,11 @@ void CommsTask::report_status() {
   TextWriter w(text);
   w.put(to_string(t.state)).put(" (arming: ").put(to_string(t.arm_refusal)).put("), loop ");
   w.put_fixed(t.loop.rate_hz, 1).put(" Hz, jitter p99 ").put_uint(t.loop.jitter_p99_us).put(" us, overruns ");
-  w.put_uint(t.loop.overruns).put(", IMU ").put(s_.imu_ok ? "ok" : "FAILED").put(", camera ").put(s_.camera_name);
+  w.put_uint(t.loop.overruns).put(", woken by ").put(to_string(t.loop.wake));
+  if (t.loop.sample_age_known) {
+    w.put(", sample age p50 ").put_uint(t.loop.sample_age_p50_us).put(" p99 ").put_uint(t.loop.sample_age_p99_us).put(" us");
+  }
+  w.put(", IMU ").put(s_.imu_ok ? "ok" : "FAILED").put(", camera ").put(s_.camera_name);
   w.put(", battery ").put_fixed(battery_.volts(), 2).put(" V (").put_uint(static_cast<std::uint32_t>(battery_.cells()));
   w.put(" cells), link received ").put_uint(l.received).put(" rejected ").put_uint(l.rejected);
   w.put(", video frames sent ").put_uint(p_.video != nullptr ? p_.video->stats().frames_sent : 0);
@@ -109,6 +132,7 @@ void CommsTask::step(std::uint64_t now_us) {
   port.height_m = height;
   p_.link.poll(now_us, port);
   p_.parameters.poll();
+  follow_wake_source(now_us);
   stream_video(now_us);
   p_.light.show(status_pattern(p_.link.latest_telemetry(), s_.imu_ok, battery_.low()),
                 static_cast<std::uint32_t>(now_us / 1000));

@@ -2,6 +2,14 @@
 
 namespace swiftlet {
 
+const char* to_string(WakeSource s) {
+  switch (s) {
+    case WakeSource::kTimer: return "timer";
+    case WakeSource::kDataReady: return "IMU data-ready";
+  }
+  return "?";
+}
+
 void LoopStats::configure(float nominal_rate_hz, std::uint32_t window_ticks) {
   nominal_rate_hz_ = nominal_rate_hz > 0.0f ? nominal_rate_hz : 400.0f;
   nominal_period_us_ = static_cast<std::uint32_t>(1.0e6f / nominal_rate_hz_ + 0.5f);
@@ -14,12 +22,13 @@ void LoopStats::configure(float nominal_rate_hz, std::uint32_t window_ticks) {
 void LoopStats::reset() {
   started_ = false;
   periods_in_window_ = 0;
-  jitter_min_ = 0;
-  jitter_max_ = 0;
   exec_max_ = 0;
   overruns_ = 0;
-  for (std::uint16_t& bin : histogram_) bin = 0;
+  jitter_.clear();
+  age_.clear();
+  const WakeSource wake = published_.wake;
   published_ = {};
+  published_.wake = wake;
 }
 
 void LoopStats::on_tick(std::uint64_t now_us) {
@@ -38,9 +47,7 @@ void LoopStats::on_tick(std::uint64_t now_us) {
       period > nominal_period_us_ ? period - nominal_period_us_ : nominal_period_us_ - period;
   if (period > late_period_us_) ++overruns_;
 
-  if (periods_in_window_ == 0 || jitter < jitter_min_) jitter_min_ = jitter;
-  if (jitter > jitter_max_) jitter_max_ = jitter;
-  ++histogram_[jitter < kJitterBins ? jitter : kJitterBins - 1];
+  jitter_.add(jitter);
   if (++periods_in_window_ >= window_ticks_) close_window(now_us);
 }
 
@@ -50,13 +57,8 @@ void LoopStats::on_execution(std::uint32_t busy_us) {
   published_.overruns = overruns_;
 }
 
-std::uint32_t LoopStats::percentile(std::uint32_t rank) const {
-  std::uint32_t seen = 0;
-  for (int bin = 0; bin < kJitterBins - 1; ++bin) {
-    seen += histogram_[bin];
-    if (seen >= rank) return static_cast<std::uint32_t>(bin);
-  }
-  return jitter_max_;  // the rank falls in the overflow bin: its best bound is the maximum
+void LoopStats::on_sample_age(std::uint32_t age_us) {
+  if (age_.count() < 65535) age_.add(age_us);  // at most one per tick: bounded by the window
 }
 
 void LoopStats::close_window(std::uint64_t now_us) {
@@ -64,18 +66,21 @@ void LoopStats::close_window(std::uint64_t now_us) {
   published_.rate_hz =
       elapsed > 0 ? static_cast<float>(periods_in_window_) * 1.0e6f / static_cast<float>(elapsed)
                   : 0.0f;
-  published_.jitter_min_us = jitter_min_;
-  published_.jitter_max_us = jitter_max_;
+  published_.jitter_min_us = jitter_.min();
+  published_.jitter_max_us = jitter_.max();
   // Nearest-rank percentiles: the smallest value with at least p % of samples at or below it.
-  published_.jitter_p50_us = percentile((periods_in_window_ * 50 + 99) / 100);
-  published_.jitter_p99_us = percentile((periods_in_window_ * 99 + 99) / 100);
+  published_.jitter_p50_us = jitter_.percentile(50);
+  published_.jitter_p99_us = jitter_.percentile(99);
+  published_.sample_age_known = age_.count() > 0;
+  published_.sample_age_p50_us = age_.percentile(50);
+  published_.sample_age_p99_us = age_.percentile(99);
   published_.exec_max_us = exec_max_;
   published_.overruns = overruns_;
   ++published_.windows;
 
-  for (std::uint16_t& bin : histogram_) bin = 0;
+  jitter_.clear();
+  age_.clear();
   periods_in_window_ = 0;
-  jitter_max_ = 0;
   exec_max_ = 0;
   window_start_us_ = now_us;
 }

@@ -67,6 +67,19 @@ void start_imu(Drone& d) {
     init_and_calibrate(d, d.icm, "ICM-42688-P");
     return;
   }
+  if (b.imu_int >= 0) {  // data-ready wakes the loop only if the chip can sample at its rate
+    const float rate = d.controller.parameters().get(ParamId::kCtlRateHz);
+    Mpu6050Settings s = d.mpu.settings();
+    d.data_ready = sample_at_control_rate(s, rate);
+    if (d.data_ready) {
+      d.mpu.reconfigure(s);
+      ESP_LOGI(kTag, "MPU-6050 data-ready on GPIO %d at %.0f Hz (gyro low-pass %s)", b.imu_int,
+               static_cast<double>(rate), s.low_pass == GyroLowPass::k256Hz ? "256 Hz, 8 kHz / n" : "as set, 1 kHz / n");
+    } else {
+      ESP_LOGW(kTag, "ctl.rate_hz %.0f is not 1 kHz / n or 8 kHz / n: the MPU-6050 cannot sample at it, the loop "
+                     "runs on its timer", static_cast<double>(rate));
+    }
+  }
   if (d.i2c.open(b.imu_sda, b.imu_scl, b.imu_address, b.imu_i2c_hz) != ESP_OK) {
     ESP_LOGE(kTag, "I2C bus on SDA %d / SCL %d would not open", b.imu_sda, b.imu_scl);
     return;
@@ -132,7 +145,7 @@ void boot() {
 
   // The run starts with the table as it is now: ctl.rate_hz and the other boot-only
   // parameters are fixed until the next start.
-  d.control.start();
+  d.control.start(d.data_ready && d.imu_ok ? WakeSource::kDataReady : WakeSource::kTimer);
   CommsTaskSettings cs;
   cs.battery.divider = board.battery_divider;
   cs.imu_ok = d.imu_ok;

@@ -24,6 +24,7 @@ BoardConfig board_config() {
   b.imu_sda = CONFIG_SWIFTLET_IMU_SDA;
   b.imu_scl = CONFIG_SWIFTLET_IMU_SCL;
   b.imu_i2c_hz = CONFIG_SWIFTLET_IMU_I2C_HZ;
+  b.imu_int = CONFIG_SWIFTLET_IMU_INT_GPIO;
 #if CONFIG_SWIFTLET_IMU_AD0_HIGH
   b.imu_address = 0x69;
 #else

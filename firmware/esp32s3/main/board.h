@@ -19,6 +19,7 @@ struct BoardConfig {
   unsigned imu_i2c_hz;
   std::uint8_t imu_address;
   AxisRemap imu_mount;
+  int imu_int;  // data-ready GPIO; -1: not wired
   MotorOutput motor_output;
   unsigned brushed_pwm_hz;
   std::array<int, 4> motors;

@@ -28,6 +28,7 @@
 #include "status_led.h"
 #include "swiftlet/drivers/icm42688.h"
 #include "swiftlet/drivers/mpu6050.h"
+#include <atomic>
 #include <optional>
 
 #include "swiftlet/exchange/triple_buffer.h"
@@ -81,6 +82,12 @@ struct Drone {
   EspSystem system;
   ConsoleQueue console;
   std::optional<CommsTask> comms;  // built in boot() once the board's parts are probed
+  // The IMU's data-ready (control_task.cpp): chosen at boot, then the ISR's 32-bit sample time,
+  // its edge count, and whether an edge wakes the control task (false once on the timer).
+  bool data_ready = false;
+  std::atomic<std::uint32_t> data_ready_us{0};
+  std::atomic<std::uint32_t> data_ready_edges{0};
+  std::atomic<bool> wake_on_data_ready{false};
 };
 
 void control_task(void* drone);  // core 1

@@ -38,10 +38,21 @@ struct Mpu6050Settings : RegisterImuSettings {
   // exceeds its ±20 deg/s specification.
 };
 
+// For a loop woken by data-ready the chip must sample at the control rate itself: with the set
+// low-pass when 1 kHz / n gives the rate, else with the low-pass at 256 Hz, whose 8 kHz gyro rate
+// / n does (400 Hz: 8 kHz / 20), else not at all. Within
+// 0.5 %. Sets s.low_pass and s.sample_rate_hz and returns true, or leaves s and returns false
+// (the loop stays on its timer).
+bool sample_at_control_rate(Mpu6050Settings& s, float rate_hz);
+
 class Mpu6050 final : public RegisterImu {
  public:
   Mpu6050(hal::RegisterBus& bus, const hal::Clock& clock, const Mpu6050Settings& settings = {});
 
+  // New settings for the next init() (the sample rate and low-pass chosen once the control
+  // rate is known: sample_at_control_rate).
+  void reconfigure(const Mpu6050Settings& settings) { s_ = settings; }
+  const Mpu6050Settings& settings() const { return s_; }
   // Identity, reset, wake on the PLL clock, configure, verify. Blocks ~200 ms (delays on the bus).
   ImuStatus init();
   float sample_rate_hz() const { return actual_rate_hz_; }

@@ -32,6 +32,9 @@ inline constexpr std::uint8_t kClockPllGyroX = 0x01;   // CLKSEL = 1: PLL on the
                                                        // recommended clock [4.28]
 inline constexpr std::uint8_t kSignalPathResetAll = 0x07;  // gyro, accel, temperature
 inline constexpr std::uint8_t kDataReadyEnable = 0x01;
+// INT_PIN_CFG [4.15] = 0: INT active high (INT_LEVEL 0), push-pull (INT_OPEN 0), a 50 us pulse per
+// sample (LATCH_INT_EN 0): a rising edge for the S3's GPIO interrupt, nothing to clear.
+inline constexpr std::uint8_t kIntPinPulseActiveHigh = 0x00;
 
 // Waits: 100 ms after DEVICE_RESET and after SIGNAL_PATH_RESET (the register map's reset
 // procedure, [4.28] note), and the gyro start-up of 30 ms typical, 100 ms max [PS 6.1].

@@ -26,6 +26,12 @@ class RegisterImu : public hal::Imu {
   // the clock. False and out.healthy = false on a bus error, before init succeeded, or when
   // the chip has no sample yet.
   bool read(ImuSample& out) final;
+  // The next read() carries this measurement time (the data-ready interrupt's, on the clock)
+  // and ImuSample::measured; without it a read is stamped with the time it was made.
+  void stamp_next_read(std::uint64_t measured_us) {
+    stamp_us_ = measured_us;
+    stamped_ = true;
+  }
 
   std::uint8_t identity() const { return identity_; }
   float temperature_c() const { return temperature_c_; }
@@ -57,6 +63,8 @@ class RegisterImu : public hal::Imu {
   Vec3 bias_rad_s_;
   std::uint32_t read_errors_ = 0;
   bool ready_ = false;
+  std::uint64_t stamp_us_ = 0;
+  bool stamped_ = false;
 };
 
 }  // namespace swiftlet

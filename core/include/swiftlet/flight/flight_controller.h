@@ -43,6 +43,8 @@ class FlightController {
 
   // Reports how long the last tick's work took (the caller owns the clock).
   void record_execution(std::uint32_t busy_us) { loop_stats_.on_execution(busy_us); }
+  // What wakes the loop (the control task's WakeSupervisor), for the loop statistics.
+  void set_wake_source(WakeSource s) { loop_stats_.set_wake_source(s); }
 
   ParameterTable& parameters() { return params_; }
   const ParameterTable& parameters() const { return params_; }

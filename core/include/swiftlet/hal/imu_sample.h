@@ -8,7 +8,10 @@
 namespace swiftlet {
 
 struct ImuSample {
-  std::uint64_t timestamp_us = 0;  // monotonic time of the measurement
+  // Monotonic time of the measurement when `measured` (the data-ready interrupt's time, or the
+  // simulated IMU's sample instant); otherwise the time it was read.
+  std::uint64_t timestamp_us = 0;
+  bool measured = false;
   Vec3 gyro_rad_s;                 // angular rate, rad/s
   // Specific force, m/s^2: what an accelerometer reads. Level and at rest it is (0, 0, -g):
   // the support pushes up (-z in FRD).

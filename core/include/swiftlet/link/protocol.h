@@ -22,7 +22,7 @@
 namespace swiftlet::link {
 
 inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
-inline constexpr std::uint8_t kVersion = 5;  // 5: boot-only parameters; 4: specific force; 3: sender, session, direction; 2: height
+inline constexpr std::uint8_t kVersion = 5;  // 5: boot-only parameters, wake source and sample age; 4: specific force; 3: sender, session, direction; 2: height
 inline constexpr std::size_t kHeaderSize = 24;
 inline constexpr std::size_t kAuthSize = 16;    // 64-bit counter + 8-byte truncated HMAC
 inline constexpr std::size_t kTagSize = 8;
@@ -197,7 +197,7 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, ParamValueMessag
 LinkError decode(const std::uint8_t* payload, std::size_t size, TelemetryMessage& m);
 
 inline constexpr std::size_t kCommandPayloadSize = 10;
-inline constexpr std::size_t kTelemetryPayloadSize = 165;
+inline constexpr std::size_t kTelemetryPayloadSize = 169;
 
 // Frames a payload under `h` (type, flags, sequence, timestamp, sender, session; the length is
 // payload_size), leaving room for the auth block when h is signed (sign() fills it). Returns

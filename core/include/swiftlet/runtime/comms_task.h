@@ -10,6 +10,8 @@
 //   storage     changed parameters saved once the drone is disarmed and they have been still
 //               for kSaveAfterUs (flash writes stall the cache: never while armed)
 //   console     `key`, `status`, `reboot` lines from the serial console
+//   wake-up     says which clock wakes the control loop, and announces a fall-back from the
+//               IMU's data-ready to the timer (timing/wake_supervisor.h)
 #pragma once
 
 #include <cstdint>
@@ -66,6 +68,7 @@ class CommsTask {
   void follow_parameters(std::uint64_t now_us);
   void handle(const link::ConsoleLine& line);
   void report_status();
+  void follow_wake_source(std::uint64_t now_us);
   bool disarmed() const;
 
   CommsTaskPorts p_;
@@ -77,6 +80,8 @@ class CommsTask {
   bool unsaved_ = false;
   std::uint64_t changed_at_us_ = 0;
   std::uint32_t saves_ = 0;
+  bool wake_reported_ = false;
+  WakeSource wake_ = WakeSource::kTimer;
 };
 
 }  // namespace swiftlet

@@ -5,6 +5,8 @@
 //
 // One step: a FlightLoop tick (IMU -> FlightController -> motors, telemetry hand-over), then the
 // parameter changes the comms side has queued, applied by id between two control steps.
+// What wakes it -- the IMU's data-ready or a timer -- is the WakeSupervisor's (timing/
+// wake_supervisor.h): the platform reports each wait and starts its timer when told.
 #pragma once
 
 #include "swiftlet/exchange/triple_buffer.h"
@@ -12,6 +14,7 @@
 #include "swiftlet/flight/flight_loop.h"
 #include "swiftlet/hal/hal.h"
 #include "swiftlet/params/parameter_service.h"
+#include "swiftlet/timing/wake_supervisor.h"
 
 namespace swiftlet {
 
@@ -23,8 +26,15 @@ class ControlTask {
 
   // Once, after this run's parameter values are in (defaults, vehicle or stored values): fixes
   // the boot-only parameters (ParameterTable::start), sets the loop up from the table and
-  // publishes the table to the comms side. Returns the rate the platform must wake it at.
-  float start();
+  // publishes the table to the comms side. `wanted`: data-ready when the IMU's interrupt line is
+  // wired (and the IMU set to sample at the control rate), else the timer. Returns the rate the
+  // platform must wake it at.
+  float start(WakeSource wanted = WakeSource::kTimer);
+  // A wait for the wake-up ended (woken, or timed out after wait_timeout_us()). True once, when
+  // data-ready has stopped: the platform starts its timer and wakes the task from it from now on.
+  bool on_wait(bool woken);
+  std::uint64_t wait_timeout_us() const { return wake_.timeout_us(); }
+  WakeSource wake_source() const { return wake_.source(); }
   // One wake-up.
   void step();
 
@@ -36,6 +46,7 @@ class ControlTask {
   FlightController& controller_;
   FlightLoop loop_;
   ParameterUpdates parameters_;
+  WakeSupervisor wake_;
   float rate_hz_ = 0.0f;
 };
 

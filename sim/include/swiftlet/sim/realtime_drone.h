@@ -62,6 +62,10 @@ struct RealtimeSummary {
   double achieved_rate_hz = 0.0;
   std::uint32_t jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;  // whole run
   std::uint32_t overruns = 0;
+  // How old each tick's IMU sample was (SimConfig::imu_clock other than kAtTick), whole run.
+  bool sample_age_known = false;
+  std::uint32_t sample_age_p50_us = 0, sample_age_p99_us = 0;
+  WakeSource wake = WakeSource::kTimer;  // at the end (data-ready lost: the timer)
   link::DroneLinkStats link;
   video::VideoStreamerStats video;
   SimCameraStats camera;

@@ -36,6 +36,25 @@ struct Wind {
   float gust_tau = 2.0f;    // s
 };
 
+// When the IMU samples and what wakes the control loop (docs/simulator.md, "IMU clock").
+enum class ImuTiming : std::uint8_t {
+  kAtTick,     // sampled at the tick itself (age 0): the idealisation, and the default
+  kTimer,      // the IMU samples on its own clock, a timer wakes the loop: the sample ages by a
+               // beat between the two clocks (the S3 without the IMU's INT line wired)
+  kDataReady,  // the IMU's data-ready wakes the loop (the INT line wired)
+};
+const char* to_string(ImuTiming t);
+
+struct ImuClockConfig {
+  ImuTiming timing = ImuTiming::kAtTick;
+  // The IMU's clock against the timer's. The MPU-6050's gyro MEMS oscillators vary by +-1 % over
+  // temperature (PS-MPU-6000A rev 3.4, 7.15); 0.2 % is a mild case, a beat of 0.8 Hz at 400 Hz.
+  double drift_ppm = 2000.0;
+  double phase_us = 730.0;        // the first sample this long after start
+  double wake_latency_us = 15.0;  // data-ready edge to the control step (ISR and task switch)
+  double data_ready_lost_s = -1.0;  // from this time on no data-ready edge comes; < 0: never
+};
+
 struct SimConfig {
   float physics_hz = 1000.0f;  // minimum physics rate; sub-steps divide the control period evenly
   std::uint64_t seed = 1;
@@ -44,6 +63,7 @@ struct SimConfig {
   std::vector<Impulse> impulses;
   bool sensor_noise = true;  // false: ideal IMU (no noise, bias, vibration or quantisation)
   Wind wind;
+  ImuClockConfig imu_clock;
 };
 
 class Simulation {
@@ -80,6 +100,17 @@ class Simulation {
   int substeps() const { return substeps_; }
   float control_rate_hz() const { return static_cast<float>(1.0 / control_period_s_); }
 
+  // The IMU clock (SimConfig::imu_clock), on the flight core's clock (microseconds from 1 s at
+  // start, lockstep or real time). The control task's wake-up: see WakeSupervisor.
+  std::uint64_t imu_instant_at_or_before(std::uint64_t t_us) const;
+  std::uint64_t imu_instant_after(std::uint64_t t_us) const;
+  bool data_ready_present(std::uint64_t t_us) const;
+  bool on_wait(bool woken) { return control_.on_wait(woken); }
+  std::uint64_t wait_timeout_us() const { return control_.wait_timeout_us(); }
+  WakeSource wake_source() const { return control_.wake_source(); }
+  // How old the last tick's IMU sample was when the tick used it (0 with ImuTiming::kAtTick).
+  std::uint32_t last_sample_age_us() const { return last_sample_age_us_; }
+
  private:
   struct Imu final : hal::Imu {
     ImuSample current;
@@ -98,6 +129,8 @@ class Simulation {
   };
 
   void external_force(double t, Vec3& force, Vec3& point) const;
+  void advance_physics();
+  std::uint64_t now_us() const;
 
   SimConfig config_;
   QuadModel model_;
@@ -116,6 +149,8 @@ class Simulation {
   std::uint64_t control_period_us_ = 2500;
   int substeps_ = 3;
   std::uint64_t tick_count_ = 0;
+  double imu_period_us_ = 2500.0;
+  std::uint32_t last_sample_age_us_ = 0;
   Random wind_rng_;
   Vec3 gust_;
   std::function<std::uint64_t()> time_source_;
