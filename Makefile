@@ -1,7 +1,8 @@
 # Swiftlet's front door. `make` builds into build/ (CLI at build/bin/swiftlet), `make test`
 # runs every test (unit, cross builds, QEMU self-test), `make bench` the benchmarks.
 # PRESET=asan|tsan picks a sanitizer build; SWIFTLET_WERROR=1 turns warnings into errors (CI).
-# `make fuzz SECONDS=n` runs every fuzz harness for n seconds.
+# `make fuzz SECONDS=n` runs every fuzz harness for n seconds; `make firmware` builds the
+# ESP32-S3 firmware when an ESP-IDF environment is active.
 
 PRESET ?= dev
 CMAKE_FLAGS := $(if $(SWIFTLET_WERROR),-DSWIFTLET_WERROR=ON,)
@@ -11,7 +12,7 @@ PORT ?= 8080
 DRONE_PORT ?= 14650
 VIDEO_PORT ?= 14651
 
-.PHONY: all build test bench demo deps clean fuzz
+.PHONY: all build test bench demo deps clean fuzz firmware
 
 all: build
 
@@ -43,6 +44,11 @@ demo: deps
 	@cmake --preset $(PRESET) $(CMAKE_FLAGS) >/dev/null
 	@cmake --build --preset $(PRESET) --target swiftlet
 	@PORT=$(PORT) DRONE_PORT=$(DRONE_PORT) VIDEO_PORT=$(VIDEO_PORT) scripts/demo.sh build/bin/swiftlet
+
+# The ESP32-S3 firmware with ESP-IDF's own build, when an ESP-IDF environment is active (says so
+# and does nothing otherwise); prints the image, IRAM and DRAM sizes.
+firmware:
+	@scripts/build-firmware.sh
 
 clean:
 	rm -rf build build-release build-asan build-tsan

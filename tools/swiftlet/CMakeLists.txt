@@ -91,3 +91,7 @@ if(SWIFTLET_BUILD_TESTS)
   add_test(NAME cli.pair_writes_the_key_line
            COMMAND sh -c "d=$(mktemp -d) && (umask 077; printf '%064d' 7 > $d/key) && : > $d/tty && $<TARGET_FILE:swiftlet> pair --key $d/key --port $d/tty 2>/dev/null && grep -qx 'key 0000000000000000000000000000000000000000000000000000000000000007' $d/tty; r=$?; rm -rf $d; exit $r")
 endif()
+
+# `make firmware` without ESP-IDF: a clear message and exit 0, whichever part is missing.
+add_test(NAME firmware.build_without_idf
+         COMMAND sh -c "out=$(env -u IDF_PATH sh ${CMAKE_SOURCE_DIR}/scripts/build-firmware.sh) && echo \"$out\" | grep -q 'no ESP-IDF environment (IDF_PATH is not set)' && out=$(IDF_PATH=/nonexistent PATH=/usr/bin:/bin sh ${CMAKE_SOURCE_DIR}/scripts/build-firmware.sh) && echo \"$out\" | grep -q 'idf.py is not on PATH'")
