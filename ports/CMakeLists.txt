@@ -3,7 +3,7 @@
 find_path(MBEDTLS_INCLUDE_DIR mbedtls/md.h REQUIRED)
 find_library(MBEDCRYPTO_LIBRARY mbedcrypto REQUIRED)
 
-add_library(swiftlet_ports_mbedtls STATIC mbedtls/hmac_authenticator.cpp mbedtls/sha256.cpp)
+add_library(swiftlet_ports_mbedtls STATIC mbedtls/hmac_authenticator.cpp mbedtls/hmac_sha256.cpp mbedtls/sha256.cpp)
 target_include_directories(swiftlet_ports_mbedtls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/mbedtls
                                                  PRIVATE ${MBEDTLS_INCLUDE_DIR})
 target_link_libraries(swiftlet_ports_mbedtls PUBLIC swiftlet_core PRIVATE ${MBEDCRYPTO_LIBRARY})

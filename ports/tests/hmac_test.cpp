@@ -40,6 +40,44 @@ TEST(Hmac, MatchesRfc4231TestCase2) {
   EXPECT_EQ(std::memcmp(tag, expected, link::kTagSize), 0);  // truncation keeps the first bytes
 }
 
+// Both library paths (hmac_sha256.h) on the same vectors: RFC 4231 case 2, and case 6 whose
+// 131-byte key is longer than a block (hashed first).
+TEST(Hmac, BothLibraryApisGiveTheRfc4231Results) {
+  const char* data2 = "what do ya want for nothing?";
+  const std::uint8_t expected2[32] = {0x5b, 0xdc, 0xc1, 0x46, 0xbf, 0x60, 0x75, 0x4e, 0x6a, 0x04, 0x24,
+                                      0x26, 0x08, 0x95, 0x75, 0xc7, 0x5a, 0x00, 0x3f, 0x08, 0x9d, 0x27,
+                                      0x39, 0x83, 0x9d, 0xec, 0x58, 0xb9, 0x64, 0xec, 0x38, 0x43};
+  std::vector<std::uint8_t> key6(131, 0xaa);
+  const char* data6 = "Test Using Larger Than Block-Size Key - Hash Key First";
+  const std::uint8_t expected6[32] = {0x60, 0xe4, 0x31, 0x59, 0x1e, 0xe0, 0xb6, 0x7f, 0x0d, 0x8a, 0x26,
+                                      0xaa, 0xcb, 0xf5, 0xb7, 0x7f, 0x8e, 0x0b, 0xc6, 0x21, 0x37, 0x28,
+                                      0xc5, 0x14, 0x05, 0x46, 0x04, 0x0f, 0x0e, 0xe3, 0x7f, 0x54};
+  const auto* jefe = reinterpret_cast<const std::uint8_t*>("Jefe");
+  std::uint8_t out[32];
+  int paths = 0;
+#if SWIFTLET_HMAC_MD
+  ASSERT_TRUE(hmac_sha256_md(jefe, 4, reinterpret_cast<const std::uint8_t*>(data2), std::strlen(data2), out));
+  EXPECT_EQ(std::memcmp(out, expected2, 32), 0);
+  ASSERT_TRUE(hmac_sha256_md(key6.data(), key6.size(), reinterpret_cast<const std::uint8_t*>(data6), std::strlen(data6), out));
+  EXPECT_EQ(std::memcmp(out, expected6, 32), 0);
+  ++paths;
+#endif
+#if SWIFTLET_HMAC_PSA
+  const PsaHmacKey k2(jefe, 4);
+  ASSERT_TRUE(k2.ok());
+  ASSERT_TRUE(k2.compute(reinterpret_cast<const std::uint8_t*>(data2), std::strlen(data2), out));
+  EXPECT_EQ(std::memcmp(out, expected2, 32), 0);
+  const PsaHmacKey k6(key6.data(), key6.size());
+  ASSERT_TRUE(k6.compute(reinterpret_cast<const std::uint8_t*>(data6), std::strlen(data6), out));
+  EXPECT_EQ(std::memcmp(out, expected6, 32), 0);
+  ++paths;
+#endif
+  HmacAuthenticator long_key(key6.data(), key6.size());  // the authenticator itself, past a block
+  long_key.full(reinterpret_cast<const std::uint8_t*>(data6), std::strlen(data6), out);
+  EXPECT_EQ(std::memcmp(out, expected6, 32), 0);
+  if (paths < 2) GTEST_SKIP() << "this host's Mbed TLS offers only one of the two HMAC APIs (" << paths << " tested)";
+}
+
 TEST(Hmac, SignedCommandVerifiesOnlyWithTheRightKey) {
   std::array<std::uint8_t, 32> key{}, wrong{};
   for (std::size_t i = 0; i < 32; ++i) {

@@ -3,7 +3,7 @@
 set(root ${CMAKE_CURRENT_LIST_DIR}/../../../..)
 file(GLOB_RECURSE core_sources ${root}/core/src/*.cpp)
 idf_component_register(
-  SRCS ${core_sources} ${root}/ports/mbedtls/hmac_authenticator.cpp
+  SRCS ${core_sources} ${root}/ports/mbedtls/hmac_authenticator.cpp ${root}/ports/mbedtls/hmac_sha256.cpp
   INCLUDE_DIRS ${root}/core/include ${root}/ports/mbedtls
   PRIV_REQUIRES mbedtls)
 target_compile_features(${COMPONENT_LIB} PUBLIC cxx_std_20)
