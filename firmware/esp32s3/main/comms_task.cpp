@@ -9,7 +9,7 @@ namespace swiftlet::firmware {
 void comms_task(void* arg) {
   Drone& d = *static_cast<Drone*>(arg);
   for (;;) {
-    d.comms.step(d.clock.now_us());
+    d.comms->step(d.clock.now_us());
     vTaskDelay(1);
   }
 }
