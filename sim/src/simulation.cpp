@@ -129,20 +129,30 @@ void Simulation::tick() {
   if (!time_source_ && wake_source() == WakeSource::kDataReady && !data_ready_present(now)) {
     // Lockstep, data-ready gone: the platform's wait times out (two periods, no control step,
     // the motors hold their command) until the supervisor moves the loop to the timer.
-    advance_physics();
-    advance_physics();
+    advance_physics(0);
+    advance_physics(0);
     on_wait(false);
     return;
   }
   clock_.now = now;
-  // The sample's instant: the tick itself, or the IMU clock's newest (its content is the state at
-  // the tick: the physics is stepped per tick; docs/simulator.md says what that leaves out).
-  const bool on_imu_clock = config_.imu_clock.timing != ImuTiming::kAtTick &&
-                            (wake_source() == WakeSource::kDataReady || config_.imu_clock.timing == ImuTiming::kTimer);
-  const std::uint64_t instant = on_imu_clock ? std::min(now, imu_instant_at_or_before(now)) : now;
-  imu_.current = imu_model_.sample(instant, model_.state().attitude);
-  imu_.current.measured = on_imu_clock;
-  last_sample_age_us_ = static_cast<std::uint32_t>(now - instant);
+  if (captures_samples()) {
+    // Lockstep on the timer: the newest sample advance_physics() took at its instant (the first
+    // tick takes one at the instant before it).
+    if (next_capture_us_ == 0) {
+      imu_.current = imu_model_.sample(std::min(now, imu_instant_at_or_before(now)), model_.state().attitude);
+      imu_.current.measured = true;
+      next_capture_us_ = imu_instant_after(now);
+    }
+  } else {
+    // The tick itself, or the IMU clock's newest instant: woken by data-ready that is the tick
+    // less the wake latency; in real time on the timer the content is the state at the tick.
+    const bool on_imu_clock = config_.imu_clock.timing != ImuTiming::kAtTick &&
+                              (wake_source() == WakeSource::kDataReady || config_.imu_clock.timing == ImuTiming::kTimer);
+    const std::uint64_t instant = on_imu_clock ? std::min(now, imu_instant_at_or_before(now)) : now;
+    imu_.current = imu_model_.sample(instant, model_.state().attitude);
+    imu_.current.measured = on_imu_clock;
+  }
+  last_sample_age_us_ = static_cast<std::uint32_t>(now - imu_.current.timestamp_us);
   if (link_up_) {
     PilotCommand c = pilot_;
     c.received_us = now;
@@ -150,10 +160,12 @@ void Simulation::tick() {
     commands_.write(c);
   }
   control_.step();
-  advance_physics();
+  advance_physics(now);
 }
 
-void Simulation::advance_physics() {
+bool Simulation::captures_samples() const { return !time_source_ && config_.imu_clock.timing == ImuTiming::kTimer; }
+
+void Simulation::advance_physics(std::uint64_t tick_us) {
   if (config_.wind.gust_sigma > 0.0f) {
     // Exact OU update over one control period: g <- g e^{-dt/tau} + sigma sqrt(1 - e^{-2dt/tau}) n.
     const float decay = std::exp(-static_cast<float>(control_period_s_) / config_.wind.gust_tau);
@@ -169,6 +181,15 @@ void Simulation::advance_physics() {
     external_force(t, force, point);
     model_.step(motors_.last, force, point);
     imu_model_.observe(model_.state().rate, model_.specific_force_body(), model_.rotor_speed());
+    // On the timer the IMU samples at its own instants: taken at the first sub-step that reaches
+    // one (at most 1 / physics_hz after it), stamped with the instant.
+    if (!captures_samples() || tick_us == 0) continue;
+    const auto step_end = tick_us + static_cast<std::uint64_t>(std::llround(static_cast<double>(i + 1) * static_cast<double>(h) * 1e6));
+    while (next_capture_us_ != 0 && next_capture_us_ <= step_end) {
+      imu_.current = imu_model_.sample(next_capture_us_, model_.state().attitude);
+      imu_.current.measured = true;
+      next_capture_us_ = imu_instant_after(next_capture_us_);
+    }
   }
   ++tick_count_;
 }

@@ -3,6 +3,7 @@
 // same command: lockstep (exact, the simulated clocks only) and real time (the host's wake-up
 // latency on top, as on a loaded S3). Figures are whole-run nearest-rank percentiles, plus the
 // flight core's own loop statistics (LoopStats, one-second windows) from the last window.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -14,7 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "swiftlet/math/angle.h"
+#include "swiftlet/math/euler.h"
 #include "swiftlet/sim/jitter_histogram.h"
+#include "swiftlet/sim/scripted_pilot.h"
 #include "swiftlet/sim/realtime_drone.h"
 #include "swiftlet/sim/simulation.h"
 
@@ -36,6 +40,7 @@ struct Row {
   std::uint32_t loop_age_p50_us = 0, loop_age_p99_us = 0;  // the flight core's LoopStats
   std::uint32_t jitter_p99_us = 0;
   double rate_hz = 0.0;
+  double hover_rms_deg = -1.0;  // lockstep: roll/pitch RMS in a noisy hover (< 0: not flown)
 };
 
 sim::SimConfig config_for(sim::ImuTiming timing, const Options& o) {
@@ -45,13 +50,27 @@ sim::SimConfig config_for(sim::ImuTiming timing, const Options& o) {
   return c;
 }
 
+// Lockstep: takes off and hovers with sensor noise for the run (the sample's content is taken at
+// its instant here, so the age reaches the control loop); the truth's roll/pitch RMS is kept.
 Row lockstep(const sim::Vehicle& v, sim::ImuTiming timing, const Options& o) {
   sim::Simulation s(v, config_for(timing, o));
+  sim::ScriptedPilot pilot(s);
+  pilot.arm();
+  pilot.fly(3.0);
   sim::JitterHistogram age;
-  s.run(o.seconds, [&](const sim::Simulation& sim) { age.add(sim.last_sample_age_us()); });
+  double sum_sq = 0.0;
+  long n = 0;
+  pilot.fly(o.seconds, [&] {
+    age.add(s.last_sample_age_us());
+    const EulerZyx e = euler_from_quaternion(s.model().state().attitude);
+    sum_sq += static_cast<double>(e.roll * e.roll + e.pitch * e.pitch);
+    ++n;
+  });
   const LoopTiming& loop = s.controller().telemetry().loop;
-  return {"lockstep", sim::to_string(timing), age.percentile(0.5), age.percentile(0.99), age.max(),
-          loop.sample_age_p50_us, loop.sample_age_p99_us, loop.jitter_p99_us, s.control_rate_hz()};
+  Row r{"lockstep", sim::to_string(timing), age.percentile(0.5), age.percentile(0.99), age.max(),
+        loop.sample_age_p50_us, loop.sample_age_p99_us, loop.jitter_p99_us, s.control_rate_hz()};
+  r.hover_rms_deg = n > 0 ? static_cast<double>(rad_to_deg(static_cast<float>(std::sqrt(sum_sq / static_cast<double>(n))))) : -1.0;
+  return r;
 }
 
 Row realtime(const sim::Vehicle& v, sim::ImuTiming timing, const Options& o, const std::string& key_path) {
@@ -87,18 +106,21 @@ void run(const Options& o) {
       j.push_back({{"clock", r.clock}, {"wake", r.mode}, {"sample_age_p50_us", r.age_p50_us},
                    {"sample_age_p99_us", r.age_p99_us}, {"loop_stats_age_p50_us", r.loop_age_p50_us},
                    {"loop_stats_age_p99_us", r.loop_age_p99_us}, {"jitter_p99_us", r.jitter_p99_us},
-                   {"rate_hz", r.rate_hz}});
+                   {"rate_hz", r.rate_hz},
+                   {"hover_attitude_rms_deg", r.hover_rms_deg >= 0.0 ? nlohmann::json(r.hover_rms_deg) : nlohmann::json()}});
     }
     std::cout << nlohmann::json{{"seconds", o.seconds}, {"drift_ppm", o.drift_ppm}, {"runs", j}}.dump() << "\n";
     return;
   }
   std::printf("IMU sample age at the control step, %.0f s per run, IMU clock %+.0f ppm against the timer\n\n",
               o.seconds, o.drift_ppm);
-  std::printf("| clock | woken by | age p50 us | age p99 us | LoopStats p50/p99 us | jitter p99 us | rate Hz |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("| clock | woken by | age p50 us | age p99 us | LoopStats p50/p99 us | jitter p99 us | rate Hz | hover roll/pitch RMS |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %s | %u | %u | %u / %u | %u | %.1f |\n", r.clock.c_str(), r.mode.c_str(), r.age_p50_us,
-                r.age_p99_us, r.loop_age_p50_us, r.loop_age_p99_us, r.jitter_p99_us, r.rate_hz);
+    char rms[32] = "-";
+    if (r.hover_rms_deg >= 0.0) std::snprintf(rms, sizeof rms, "%.3f deg", r.hover_rms_deg);
+    std::printf("| %s | %s | %u | %u | %u / %u | %u | %.1f | %s |\n", r.clock.c_str(), r.mode.c_str(), r.age_p50_us,
+                r.age_p99_us, r.loop_age_p50_us, r.loop_age_p99_us, r.jitter_p99_us, r.rate_hz, rms);
   }
 }
 

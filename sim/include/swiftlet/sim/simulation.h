@@ -129,7 +129,8 @@ class Simulation {
   };
 
   void external_force(double t, Vec3& force, Vec3& point) const;
-  void advance_physics();
+  void advance_physics(std::uint64_t tick_us);  // tick_us: the tick's time (0: a missed wait)
+  bool captures_samples() const;
   std::uint64_t now_us() const;
 
   SimConfig config_;
@@ -151,6 +152,7 @@ class Simulation {
   std::uint64_t tick_count_ = 0;
   double imu_period_us_ = 2500.0;
   std::uint32_t last_sample_age_us_ = 0;
+  std::uint64_t next_capture_us_ = 0;  // lockstep on the timer: the next IMU instant to sample
   Random wind_rng_;
   Vec3 gust_;
   std::function<std::uint64_t()> time_source_;
