@@ -79,6 +79,7 @@ Row realtime(const sim::Vehicle& v, sim::ImuTiming timing, const Options& o, con
   r.duration_s = o.seconds;
   r.key_path = key_path;
   r.sim = config_for(timing, o);
+  r.log = [](hal::LogLevel, const char*) {};  // the drone's log lines are not the benchmark's output
   LoopTiming loop;
   r.observe = [&](const sim::Simulation& s) { loop = s.controller().telemetry().loop; };
   std::atomic<bool> stop{false};
