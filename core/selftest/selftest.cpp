@@ -13,6 +13,8 @@
 #include "swiftlet/link/pairing.h"
 #include "swiftlet/math/euler.h"
 #include "swiftlet/params/parameter_blob.h"
+#include "swiftlet/params/parameter_service.h"
+#include "swiftlet/runtime/control_task.h"
 #include "swiftlet/testing/fake_icm42688.h"
 #include "swiftlet/testing/fake_mpu6050.h"
 #include "swiftlet/testing/toy_rotor_plant.h"
@@ -208,6 +210,53 @@ void check_drivers() {
   check(r.valid && r.restored == kParamCount && back.get(ParamId::kRateRollKp) == 0.004f, "parameter blob round trip");
 }
 
+// The drone's control task body on the target, as the firmware runs it: the MPU-6050 driver
+// against its register fake as the IMU, and the parameter service's two halves around it (a
+// gain changed between steps; ctl.rate_hz, boot-only, stored for the next start).
+void check_control_task_body() {
+  struct NullMotors final : hal::Motors {
+    MotorOutputs last;
+    void write(const MotorOutputs& o) override { last = o; }
+  };
+  static testing::FakeMpu6050 chip;
+  testing::FakeMpu6050Clock clock;
+  clock.chip = &chip;
+  static Mpu6050 imu(chip, clock);
+  check(imu.init() == ImuStatus::kOk, "control task: the IMU starts");
+  static NullMotors motors;
+  static FlightController controller;
+  static TripleBuffer<PilotCommand> commands;
+  static TripleBuffer<FlightTelemetry> telemetry;
+  static ParameterChannel channel;
+  static link::ParamRequestQueue requests;
+  static link::ParamReplyQueue replies;
+  static ControlTask task(imu, motors, clock, controller, commands, telemetry, channel);
+  static ParameterService service(channel, requests, replies);
+  check(task.start() == 400.0f, "control task: starts at 400 Hz");
+  link::ParamRequest set;
+  set.kind = link::ParamRequest::Kind::kSet;
+  link::copy_name(set.name, "ang.roll.kp");
+  set.value = 4.5f;
+  requests.push(set);
+  link::copy_name(set.name, "ctl.rate_hz");
+  set.value = 800.0f;
+  requests.push(set);
+  for (int i = 0; i < 40; ++i) {
+    service.poll();
+    chip.now_ms += 3;  // the fake's clock counts milliseconds
+    task.step();
+  }
+  service.poll();
+  link::ParamValueMessage a, b;
+  check(replies.pop(a) && a.result == ParamError::kOk && a.value == 4.5f, "control task: a gain changes between steps");
+  check(replies.pop(b) && b.result == ParamError::kOk && b.value == 800.0f && b.running == 400.0f,
+        "control task: ctl.rate_hz waits for the next start");
+  static FlightTelemetry snapshot;
+  check(controller.parameters().get(ParamId::kAngRollKp) == 4.5f && task.ticks() == 40u && telemetry.read(snapshot) &&
+            snapshot.imu_healthy,
+        "control task: ticks, applies, publishes telemetry");
+}
+
 void check_state_refusal() {
   testing::TruthEstimator estimator;
   estimator.set_attitude(quaternion_from_euler({deg_to_rad(40.0f), 0.0f, 0.0f}));
@@ -233,6 +282,7 @@ Result run() {
   control_hash_and_fixed_agreement();
   check_state_refusal();
   check_drivers();
+  check_control_task_body();
   closed_loop_flight();
   return g_result;
 }
