@@ -33,6 +33,28 @@ TEST(Icm42688, StartUpResetsAndConfiguresBothSensors) {
   EXPECT_GE(r.chip.now_ms, reg::kStartupWaitMs);
 }
 
+// Data-ready on INT1 (pulsed, push-pull, active high, INT_ASYNC_RESET cleared) and a sample rate
+// that is one of the chip's: 500 Hz yes, 400 Hz no.
+TEST(Icm42688, DataReadyOnInt1AtAnOutputDataRate) {
+  Icm42688Settings s;
+  ASSERT_TRUE(sample_at_control_rate(s, 500.0f));
+  EXPECT_EQ(s.sample_rate_hz, 500.0f);
+  Rig r(s);
+  ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
+  EXPECT_EQ(r.chip.reg(reg::kGyroConfig0) & 0x0F, 15);  // the 500 Hz code
+  EXPECT_EQ(r.chip.reg(reg::kAccelConfig0) & 0x0F, 15);
+  EXPECT_EQ(r.chip.reg(reg::kIntConfig), 0x03);
+  EXPECT_EQ(r.chip.reg(reg::kIntConfig1), 0x00);
+  EXPECT_EQ(r.chip.reg(reg::kIntSource0), 0x08);
+  Icm42688Settings t;
+  EXPECT_FALSE(sample_at_control_rate(t, 400.0f));
+  EXPECT_EQ(t.sample_rate_hz, 1000.0f);  // untouched
+  EXPECT_TRUE(sample_at_control_rate(t, 2000.0f));
+  t.sample_rate_hz = 400.0f;  // not a rate of the chip: refused at start-up, not rounded
+  Rig bad(t);
+  EXPECT_EQ(bad.imu.init(), ImuStatus::kConfigMismatch);
+}
+
 class Icm42688Ranges : public ::testing::TestWithParam<int> {};
 
 TEST_P(Icm42688Ranges, ScalesToSiUnits) {

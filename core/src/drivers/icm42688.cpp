@@ -1,5 +1,7 @@
 #include "swiftlet/drivers/icm42688.h"
 
+#include <cmath>
+
 #include "swiftlet/drivers/icm42688_registers.h"
 #include "swiftlet/math/angle.h"
 
@@ -38,6 +40,22 @@ RawInertial parse_icm42688_burst(const std::uint8_t b[14]) {
 Icm42688::Icm42688(hal::RegisterBus& bus, const hal::Clock& clock, const Icm42688Settings& settings)
     : RegisterImu(bus, clock, settings), s_(settings) {}
 
+namespace {
+// The ODR code for `hz` (within 0.5 %), 0 when the chip has no such rate.
+std::uint8_t odr_code(float hz) {
+  for (const reg::OdrCode& o : reg::kOdrCodes) {
+    if (std::fabs(o.hz - hz) <= 0.005f * o.hz) return o.code;
+  }
+  return 0;
+}
+}  // namespace
+
+bool sample_at_control_rate(Icm42688Settings& s, float rate_hz) {
+  if (odr_code(rate_hz) == 0) return false;
+  s.sample_rate_hz = rate_hz;
+  return true;
+}
+
 ImuStatus Icm42688::init() {
   set_ready(false);
   if (!is_valid(s_.remap)) return ImuStatus::kConfigMismatch;
@@ -48,20 +66,24 @@ ImuStatus Icm42688::init() {
   if (!bus_.write_register(reg::kRegBankSel, 0)) return ImuStatus::kNoAnswer;
   if (!bus_.write_register(reg::kPwrMgmt0, reg::kGyroAccelLowNoise)) return ImuStatus::kNoAnswer;
   bus_.delay_ms(reg::kModeWaitMs);
+  const std::uint8_t odr = odr_code(s_.sample_rate_hz);
+  if (odr == 0) return ImuStatus::kConfigMismatch;  // not one of the chip's rates
   const struct { std::uint8_t reg, value; } writes[] = {
-      {reg::kGyroConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.gyro_range) << 5) | reg::kOdr1kHz)},
-      {reg::kAccelConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.accel_range) << 5) | reg::kOdr1kHz)},
+      {reg::kGyroConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.gyro_range) << 5) | odr)},
+      {reg::kAccelConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.accel_range) << 5) | odr)},
+      {reg::kIntConfig, reg::kInt1PulsedPushPullActiveHigh},
+      {reg::kIntConfig1, reg::kIntConfig1ForPins},
+      {reg::kIntSource0, reg::kUiDataReadyInt1},
   };
   for (const auto& w : writes) {
     if (!bus_.write_register(w.reg, w.value)) return ImuStatus::kNoAnswer;
   }
-  const std::uint8_t expect[3][2] = {{reg::kPwrMgmt0, reg::kGyroAccelLowNoise},
-                                     {writes[0].reg, writes[0].value},
-                                     {writes[1].reg, writes[1].value}};
-  for (const auto& e : expect) {
-    std::uint8_t back = 0;
-    if (!bus_.read_registers(e[0], &back, 1)) return ImuStatus::kNoAnswer;
-    if (back != e[1]) return ImuStatus::kConfigMismatch;
+  std::uint8_t back = 0;
+  if (!bus_.read_registers(reg::kPwrMgmt0, &back, 1)) return ImuStatus::kNoAnswer;
+  if (back != reg::kGyroAccelLowNoise) return ImuStatus::kConfigMismatch;
+  for (const auto& w : writes) {
+    if (!bus_.read_registers(w.reg, &back, 1)) return ImuStatus::kNoAnswer;
+    if (back != w.value) return ImuStatus::kConfigMismatch;
   }
   bus_.delay_ms(reg::kStartupWaitMs);
   set_ready(true, gyro_lsb_per_dps(s_.gyro_range), accel_lsb_per_g(s_.accel_range));

@@ -64,6 +64,18 @@ void start_imu(Drone& d) {
       ESP_LOGE(kTag, "SPI bus would not open");
       return;
     }
+    if (b.imu_int >= 0) {  // data-ready wakes the loop only if the chip can sample at its rate
+      const float rate = d.controller.parameters().get(ParamId::kCtlRateHz);
+      Icm42688Settings s = d.icm.settings();
+      d.data_ready = sample_at_control_rate(s, rate);
+      if (d.data_ready) {
+        d.icm.reconfigure(s);
+        ESP_LOGI(kTag, "ICM-42688-P data-ready on GPIO %d at %.0f Hz", b.imu_int, static_cast<double>(rate));
+      } else {
+        ESP_LOGW(kTag, "ctl.rate_hz %.0f is not an ICM-42688-P output data rate (500 Hz, 1, 2, 4 kHz ...): the loop "
+                       "runs on its timer", static_cast<double>(rate));
+      }
+    }
     init_and_calibrate(d, d.icm, "ICM-42688-P");
     return;
   }

@@ -1,6 +1,6 @@
 // The control task, pinned to core 1 at the highest application priority. What wakes it is the
 // core's WakeSupervisor's (timing/wake_supervisor.h): the IMU's data-ready interrupt when its INT
-// pin is wired (CONFIG_SWIFTLET_IMU_INT_GPIO, the MPU-6050 set to sample at ctl.rate_hz), else a
+// pin is wired (CONFIG_SWIFTLET_IMU_INT_GPIO, the chip set to sample at ctl.rate_hz), else a
 // GPTimer alarm every control period; when data-ready stops, the timer from then on. Both
 // interrupts are allocated on the core that registers them (GPTimer: the caller's core; GPIO:
 // the core of the first gpio_install_isr_service, esp_driver_gpio/src/gpio.c), so they are set
@@ -37,7 +37,7 @@ bool IRAM_ATTR on_alarm(gptimer_handle_t, const gptimer_alarm_event_data_t*, voi
   return woken == pdTRUE;
 }
 
-// The MPU-6050's INT edge: the sample's time (esp_timer_get_time is in IRAM: esp_timer's
+// The IMU's INT edge: the sample's time (esp_timer_get_time is in IRAM: esp_timer's
 // IRAM_ATTR in 5.4 and 5.5, ESP_TIMER_IN_IRAM in 6.0) and, while data-ready wakes the loop, the
 // wake-up. 32-bit stores only: lock-free on the S3, where a 64-bit one is not.
 void IRAM_ATTR on_data_ready(void* arg) {
@@ -121,9 +121,11 @@ void control_task(void* arg) {
     // The sample's own time when an edge came since the last step (also on the timer, with the
     // pin wired: the loop statistics then show the beat between the two clocks).
     const std::uint32_t edges = d.data_ready_edges.load(std::memory_order_acquire);
-    if (edges != edges_seen && d.board.imu_chip == ImuChip::kMpu6050) {
+    if (edges != edges_seen) {
       edges_seen = edges;
-      d.mpu.stamp_next_read(widen_us(d.clock.now_us(), d.data_ready_us.load(std::memory_order_relaxed)));
+      const std::uint64_t t = widen_us(d.clock.now_us(), d.data_ready_us.load(std::memory_order_relaxed));
+      if (d.board.imu_chip == ImuChip::kIcm42688) d.icm.stamp_next_read(t);
+      else d.mpu.stamp_next_read(t);
     }
     d.control.step();
     esp_task_wdt_reset();

@@ -23,13 +23,23 @@ struct Icm42688Settings : RegisterImuSettings {
   Icm42688Settings() { rest = {0.3f, 20.0f}; }
   Icm42688GyroRange gyro_range = Icm42688GyroRange::k2000dps;
   Icm42688AccelRange accel_range = Icm42688AccelRange::k8g;
+  float sample_rate_hz = 1000.0f;  // one of the chip's output data rates (icm42688_registers.h)
 };
+
+// For a loop woken by data-ready the chip must sample at the control rate: true (and
+// s.sample_rate_hz set) when the rate is one of its output data rates within 0.5 % -- 500 Hz,
+// 1, 2, 4 kHz ... -- false, s untouched, otherwise (400 Hz is not one: the loop stays on its timer).
+bool sample_at_control_rate(Icm42688Settings& s, float rate_hz);
 
 class Icm42688 final : public RegisterImu {
  public:
   Icm42688(hal::RegisterBus& bus, const hal::Clock& clock, const Icm42688Settings& settings = {});
 
-  // Identity, soft reset, low-noise mode, ranges and rate, verify. Blocks ~50 ms.
+  // New settings for the next init() (the rate chosen once the control rate is known).
+  void reconfigure(const Icm42688Settings& settings) { s_ = settings; }
+  const Icm42688Settings& settings() const { return s_; }
+  // Identity, soft reset, low-noise mode, ranges and rate, data-ready on INT1, verify. Blocks
+  // ~50 ms.
   ImuStatus init();
 
  private:
