@@ -53,6 +53,23 @@ void init_and_calibrate(Drone& d, Chip& chip, const char* name) {
   }
 }
 
+// Data-ready wakes the loop only with the INT pin wired and the chip able to sample at the
+// control rate itself (sample_at_control_rate, per chip); otherwise the timer, and the log says why.
+template <typename Chip>
+void choose_data_ready(Drone& d, Chip& chip, const char* name, const char* rates) {
+  if (d.board.imu_int < 0) return;
+  const float rate = d.controller.parameters().get(ParamId::kCtlRateHz);
+  auto s = chip.settings();
+  d.data_ready = sample_at_control_rate(s, rate);
+  if (!d.data_ready) {
+    ESP_LOGW(kTag, "%s cannot sample at ctl.rate_hz %.0f (its rates: %s): the loop runs on its timer", name,
+             static_cast<double>(rate), rates);
+    return;
+  }
+  chip.reconfigure(s);
+  ESP_LOGI(kTag, "%s data-ready on GPIO %d at %.0f Hz", name, d.board.imu_int, static_cast<double>(rate));
+}
+
 void start_imu(Drone& d) {
   const BoardConfig& b = d.board;
   if (b.imu_chip == ImuChip::kIcm42688) {
@@ -64,34 +81,11 @@ void start_imu(Drone& d) {
       ESP_LOGE(kTag, "SPI bus would not open");
       return;
     }
-    if (b.imu_int >= 0) {  // data-ready wakes the loop only if the chip can sample at its rate
-      const float rate = d.controller.parameters().get(ParamId::kCtlRateHz);
-      Icm42688Settings s = d.icm.settings();
-      d.data_ready = sample_at_control_rate(s, rate);
-      if (d.data_ready) {
-        d.icm.reconfigure(s);
-        ESP_LOGI(kTag, "ICM-42688-P data-ready on GPIO %d at %.0f Hz", b.imu_int, static_cast<double>(rate));
-      } else {
-        ESP_LOGW(kTag, "ctl.rate_hz %.0f is not an ICM-42688-P output data rate (500 Hz, 1, 2, 4 kHz ...): the loop "
-                       "runs on its timer", static_cast<double>(rate));
-      }
-    }
+    choose_data_ready(d, d.icm, "ICM-42688-P", "500 Hz, 1, 2, 4 kHz ...");
     init_and_calibrate(d, d.icm, "ICM-42688-P");
     return;
   }
-  if (b.imu_int >= 0) {  // data-ready wakes the loop only if the chip can sample at its rate
-    const float rate = d.controller.parameters().get(ParamId::kCtlRateHz);
-    Mpu6050Settings s = d.mpu.settings();
-    d.data_ready = sample_at_control_rate(s, rate);
-    if (d.data_ready) {
-      d.mpu.reconfigure(s);
-      ESP_LOGI(kTag, "MPU-6050 data-ready on GPIO %d at %.0f Hz (gyro low-pass %s)", b.imu_int,
-               static_cast<double>(rate), s.low_pass == GyroLowPass::k256Hz ? "256 Hz, 8 kHz / n" : "as set, 1 kHz / n");
-    } else {
-      ESP_LOGW(kTag, "ctl.rate_hz %.0f is not 1 kHz / n or 8 kHz / n: the MPU-6050 cannot sample at it, the loop "
-                     "runs on its timer", static_cast<double>(rate));
-    }
-  }
+  choose_data_ready(d, d.mpu, "MPU-6050", "1 kHz / n, or 8 kHz / n with the 256 Hz low-pass");
   if (d.i2c.open(b.imu_sda, b.imu_scl, b.imu_address, b.imu_i2c_hz) != ESP_OK) {
     ESP_LOGE(kTag, "I2C bus on SDA %d / SCL %d would not open", b.imu_sda, b.imu_scl);
     return;
