@@ -136,8 +136,28 @@ TEST(ParameterService, ReadsNeedNoControlStepButWaitForTheWritesBeforeThem) {
   EXPECT_STREQ(a[2].name, "no.such");
 }
 
-// A slow control side (one change per step) and a full reply queue lose nothing and keep order.
-TEST(ParameterService, NothingIsLostThroughFullQueues) {
+TEST(SpscQueue, WritableCountsTheFreeSlots) {
+  SpscQueue<int, 4> q;  // 3 usable
+  EXPECT_EQ(q.writable(), 3u);
+  ASSERT_TRUE(q.push(1));
+  ASSERT_TRUE(q.push(2));
+  EXPECT_EQ(q.writable(), 1u);
+  ASSERT_TRUE(q.push(3));
+  EXPECT_EQ(q.writable(), 0u);
+  EXPECT_FALSE(q.push(4));
+  int v = 0;
+  ASSERT_TRUE(q.pop(v));
+  EXPECT_EQ(q.writable(), 1u);  // across the wrap
+  ASSERT_TRUE(q.push(5));
+  EXPECT_EQ(q.writable(), 0u);
+}
+
+// A slow control side (one or four changes per step) and a full reply queue lose nothing and
+// keep order.
+class NothingIsLost : public ::testing::TestWithParam<int> {};
+
+TEST_P(NothingIsLost, ThroughFullQueues) {
+  const int budget = GetParam();
   Service s;
   std::vector<float> sent;
   int answered = 0;
@@ -150,7 +170,7 @@ TEST(ParameterService, NothingIsLostThroughFullQueues) {
       sent.push_back(v);
     }
     s.comms.poll();
-    s.control.apply(s.table, true, /*budget=*/1);
+    s.control.apply(s.table, true, budget);
     if (round % 3 == 0) {  // the link drains the replies only now and then
       for (const auto& a : s.answers()) {
         in_order = in_order && a.value > last;
@@ -172,6 +192,8 @@ TEST(ParameterService, NothingIsLostThroughFullQueues) {
   EXPECT_TRUE(in_order);
   EXPECT_FLOAT_EQ(s.table.get(ParamId::kAngRollKp), 1.5f);
 }
+
+INSTANTIATE_TEST_SUITE_P(ParameterService, NothingIsLost, ::testing::Values(1, 4));
 
 TEST(ParameterService, DescribesTheDronesOwnDefinition) {
   ParameterTable t;

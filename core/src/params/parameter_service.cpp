@@ -18,29 +18,34 @@ void ParameterUpdates::publish(const ParameterTable& table) {
 }
 
 void ParameterUpdates::apply(ParameterTable& table, bool disarmed, int budget) {
+  constexpr int kMaxBudget = 8;
+  ParamChangeResult results[kMaxBudget];
+  int n = 0;
+  // A change is taken only when its result has room: none is ever lost.
+  const std::size_t room = channel_.results.writable();
+  const int limit = static_cast<int>(room < static_cast<std::size_t>(kMaxBudget) ? room : kMaxBudget);
   ParamChange c;
-  for (int i = 0; i < budget && channel_.results.can_push() && channel_.changes.pop(c); ++i) {
-    ParamChangeResult r;
-    r.id = c.id;
+  while (n < budget && n < limit && channel_.changes.pop(c)) {
     const bool refused = param_def(c.id).boot_only && !disarmed && c.value != table.stored(c.id);
-    r.result = refused ? ParamError::kBootOnlyArmed : table.set(c.id, c.value);
-    // Published before the result is pushed: the comms side, seeing the result, reads a table
-    // that already holds the change.
-    if (table.version() != published_version_) publish(table);
-    channel_.results.push(r);
+    const ParamError e = refused ? ParamError::kBootOnlyArmed : table.set(c.id, c.value);
+    results[n++] = {c.id, e, table.stored(c.id), table.get(c.id)};
   }
-  if (table.version() != published_version_) publish(table);  // a change made by the platform
+  // One copy of the table per step at most, published before the results, so a read answered
+  // after a result sees the change. (Changes made by the platform are published too.)
+  if (table.version() != published_version_) publish(table);
+  for (int i = 0; i < n; ++i) channel_.results.push(results[i]);
 }
 
-link::ParamValueMessage describe_parameter(const ParameterTable& table, int index, ParamError result) {
+namespace {
+link::ParamValueMessage describe(int index, float stored, float running, ParamError result) {
   const auto id = static_cast<ParamId>(index);
   const ParamDef& d = param_def(id);
   link::ParamValueMessage v;
   v.count = static_cast<std::uint16_t>(kParamCount);
   v.index = static_cast<std::uint16_t>(index);
   link::copy_name(v.name, d.name);
-  v.value = table.stored(id);
-  v.running = table.get(id);
+  v.value = stored;
+  v.running = running;
   v.boot_only = d.boot_only;
   v.type = d.type;
   v.result = result;
@@ -50,6 +55,16 @@ link::ParamValueMessage describe_parameter(const ParameterTable& table, int inde
   copy_text(v.unit, d.unit);
   copy_text(v.description, d.description);
   return v;
+}
+}  // namespace
+
+link::ParamValueMessage describe_parameter(const ParameterTable& table, int index, ParamError result) {
+  const auto id = static_cast<ParamId>(index);
+  return describe(index, table.stored(id), table.get(id), result);
+}
+
+link::ParamValueMessage describe_parameter(const ParamChangeResult& change) {
+  return describe(static_cast<int>(change.id), change.stored, change.running, change.result);
 }
 
 void ParameterService::refresh() {
@@ -87,8 +102,7 @@ void ParameterService::poll() {
   ParamChangeResult result;
   while (replies_.can_push() && channel_.results.pop(result)) {
     --in_flight_;
-    refresh();  // published before the result: holds the change
-    answer(static_cast<int>(result.id), result.result);
+    replies_.push(describe_parameter(result));  // the values this change left
   }
   refresh();
   for (;;) {

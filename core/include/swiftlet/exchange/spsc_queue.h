@@ -27,6 +27,11 @@ class SpscQueue {
     const std::size_t next = (head_.load(std::memory_order_relaxed) + 1) & (N - 1);
     return next != tail_.load(std::memory_order_acquire);
   }
+  std::size_t writable() const {  // producer only: pushes that would succeed now (at least)
+    const std::size_t head = head_.load(std::memory_order_relaxed);
+    const std::size_t tail = tail_.load(std::memory_order_acquire);
+    return (tail + N - 1 - head) & (N - 1);
+  }
   bool pop(T& out) {  // consumer only
     const std::size_t tail = tail_.load(std::memory_order_relaxed);
     if (tail == head_.load(std::memory_order_acquire)) return false;  // empty

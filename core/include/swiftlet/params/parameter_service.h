@@ -28,6 +28,7 @@ struct ParamChange {
 struct ParamChangeResult {
   ParamId id = ParamId::kCount;
   ParamError result = ParamError::kOk;
+  float stored = 0.0f, running = 0.0f;  // right after this change (ParameterTable::stored, get)
 };
 
 struct ParameterChannel {
@@ -86,5 +87,7 @@ class ParameterService {
 // The ParamValue that describes parameter `index` of `table` (value for the next start, the
 // running value, definition), with `result`.
 link::ParamValueMessage describe_parameter(const ParameterTable& table, int index, ParamError result);
+// The same from the values a change left.
+link::ParamValueMessage describe_parameter(const ParamChangeResult& change);
 
 }  // namespace swiftlet
