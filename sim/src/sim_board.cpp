@@ -33,13 +33,7 @@ bool SimBoard::read_m(float& height_m) {
   return true;
 }
 
-bool SimBoard::save_parameters(const ParameterTable&) {
-  ++saves_;  // the simulator starts from its vehicle file each run: nothing outlives the process
-  return true;
-}
-
 void SimBoard::reboot() {
-  ++reboots_;
   log_(hal::LogLevel::kWarning, "reboot requested: the simulator keeps running (restart `swiftlet sim`)");
 }
 

@@ -49,7 +49,6 @@ void CommsTask::follow_parameters(std::uint64_t now_us) {
   }
   if (unsaved_ && disarmed() && now_us - changed_at_us_ > kSaveAfterUs) {
     unsaved_ = !p_.storage.save_parameters(table);
-    if (!unsaved_) ++saves_;
     p_.system.log(unsaved_ ? hal::LogLevel::kError : hal::LogLevel::kInfo,
                   unsaved_ ? "parameters NOT saved" : "parameters saved");
     changed_at_us_ = now_us;  // a failed save is retried after kSaveAfterUs, not every step

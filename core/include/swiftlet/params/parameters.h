@@ -71,7 +71,6 @@ class ParameterTable {
 
   // The run starts with the values held now: boot-only parameters are fixed from here on.
   void start() { started_ = true; }
-  bool started() const { return started_; }
   // The value the next start uses: get() except for a boot-only parameter changed since start().
   float stored(ParamId id) const { return stored_[static_cast<int>(id)]; }
   bool pending(ParamId id) const { return stored(id) != get(id); }

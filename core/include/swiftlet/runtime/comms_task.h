@@ -60,7 +60,6 @@ class CommsTask {
 
   const BatteryMonitor& battery() const { return battery_; }
   bool parameters_unsaved() const { return unsaved_; }
-  std::uint32_t parameter_saves() const { return saves_; }
 
  private:
   void read_battery(std::uint64_t now_us);
@@ -79,7 +78,6 @@ class CommsTask {
   std::uint32_t table_version_ = 0;
   bool unsaved_ = false;
   std::uint64_t changed_at_us_ = 0;
-  std::uint32_t saves_ = 0;
   bool wake_reported_ = false;
   WakeSource wake_ = WakeSource::kTimer;
 };

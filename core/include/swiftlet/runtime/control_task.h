@@ -39,7 +39,6 @@ class ControlTask {
   void step();
 
   float rate_hz() const { return rate_hz_; }
-  bool started() const { return rate_hz_ > 0.0f; }
   std::uint64_t ticks() const { return loop_.ticks(); }
 
  private:

@@ -1,10 +1,9 @@
 // SimBoard: the comms side's HAL (hal/comms_hal.h) for `swiftlet sim`. The battery pin and the
 // height sensor read the model through a triple buffer the control thread fills each tick (the
-// model belongs to the control thread); the LED, storage and system are kept in memory and
-// the log goes to a callback (stderr by default), so tests can read what the drone did.
+// model belongs to the control thread); the LED shows nothing, storage keeps nothing (each run
+// starts from its vehicle file), and the log goes to a callback (stderr by default).
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -32,15 +31,11 @@ class SimBoard final : public hal::BatterySensor,
 
   bool read_mv(float& pin_mv) override;  // the pin sees the battery 1:1 (BatteryMonitor divider 1)
   bool read_m(float& height_m) override;
-  void show(StatusPattern pattern, std::uint32_t) override { pattern_.store(pattern); }
+  void show(StatusPattern, std::uint32_t) override {}
   bool save_key(const link::PairingKey&) override { return false; }  // the key file is the host's
-  bool save_parameters(const ParameterTable& table) override;
+  bool save_parameters(const ParameterTable&) override { return true; }
   void log(hal::LogLevel level, const char* text) override { log_(level, text); }
   void reboot() override;
-
-  StatusPattern pattern() const { return pattern_.load(); }
-  std::uint32_t parameter_saves() const { return saves_.load(); }
-  std::uint32_t reboot_requests() const { return reboots_.load(); }
 
  private:
   void refresh();
@@ -48,9 +43,6 @@ class SimBoard final : public hal::BatterySensor,
   LogSink log_;
   TripleBuffer<BoardReadings> readings_;
   BoardReadings latest_;
-  std::atomic<StatusPattern> pattern_{StatusPattern::kNoLink};
-  std::atomic<std::uint32_t> saves_{0};
-  std::atomic<std::uint32_t> reboots_{0};
 };
 
 }  // namespace swiftlet::sim
