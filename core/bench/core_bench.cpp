@@ -14,7 +14,11 @@ void BM_ControlStep(benchmark::State& state) {
   if (!w.armed()) state.SkipWithError("workload failed to arm");
   for (auto _ : state) benchmark::DoNotOptimize(w.step());
 }
-BENCHMARK(BM_ControlStep)->Args({0, 1})->Args({1, 1})->Args({0, 0})->ArgNames({"fixed_point", "real_estimator"});
+BENCHMARK(BM_ControlStep)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 0})
+    ->ArgNames({"fixed_point", "real_estimator"});
 
 template <typename Filter, bool kMag>
 void BM_Estimator(benchmark::State& state) {

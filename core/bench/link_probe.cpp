@@ -19,7 +19,8 @@ namespace swiftlet::bench {
 constexpr std::uint32_t kSession = 0x5E55A001u;
 
 // What DroneLink does per datagram before the payload: admit, and record a valid counter.
-__attribute__((noinline)) link::LinkError measure_admit(const std::uint8_t* packet, std::size_t size,
+__attribute__((noinline)) link::LinkError measure_admit(const std::uint8_t* packet,
+                                                        std::size_t size,
                                                         const link::MessageAuthenticator& mac,
                                                         link::SenderTable& senders) {
   link::Header h;
@@ -35,7 +36,8 @@ __attribute__((noinline)) link::LinkError measure_admit(const std::uint8_t* pack
 int main(int argc, char** argv) {
   using namespace swiftlet;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: link_probe accept|bad-tag|replayed|garbage|reflected|old-session [N]\n");
+    std::fprintf(stderr,
+                 "usage: link_probe accept|bad-tag|replayed|garbage|reflected|old-session [N]\n");
     return 2;
   }
   const char* mode = argv[1];
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
   for (long i = 0; i < n; ++i) {
     link::Header h;
     h.type = link::MessageType::kCommand;
-    h.flags = static_cast<std::uint8_t>(link::kFlagSigned | (is("reflected") ? link::kFlagFromDrone : 0));
+    h.flags =
+        static_cast<std::uint8_t>(link::kFlagSigned | (is("reflected") ? link::kFlagFromDrone : 0));
     h.sequence = static_cast<std::uint32_t>(i);
     h.sender = 0x6A0D0001u;
     h.session = is("old-session") ? bench::kSession + 1 : bench::kSession;
@@ -65,7 +68,8 @@ int main(int argc, char** argv) {
     if (is("bad-tag")) packet[size - 1] ^= 0x5a;
     if (is("garbage")) packet[0] ^= 0xff;
     if (i == 0 && is("replayed")) senders.accept(h.sender, 1);
-    refused += bench::measure_admit(packet.data(), size, mac, senders) != link::LinkError::kOk ? 1 : 0;
+    refused +=
+        bench::measure_admit(packet.data(), size, mac, senders) != link::LinkError::kOk ? 1 : 0;
   }
   std::printf("%s: %ld of %ld refused\n", mode, refused, n);
   return 0;

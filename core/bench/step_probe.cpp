@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   }
   float sink = 0.0f;
   if (std::strncmp(mode, "step", 4) == 0) {
-    ControlStepWorkload w(std::strcmp(mode, "step-fixed") == 0, std::strcmp(mode, "step-stub") != 0);
+    ControlStepWorkload w(std::strcmp(mode, "step-fixed") == 0,
+                          std::strcmp(mode, "step-stub") != 0);
     if (!w.armed()) return 1;
     for (long i = 0; i < n; ++i) sink += measure_control_step(w);
   } else if (std::strcmp(mode, "pid-float") == 0 || std::strcmp(mode, "pid-fixed") == 0) {

@@ -62,7 +62,7 @@ class ControlStepWorkload {
     Quaternion attitude;
   };
   testing::TruthEstimator estimator_;
-  FlightController own_;                  // flies its EstimatorBank
+  FlightController own_;                   // flies its EstimatorBank
   FlightController injected_{estimator_};  // flies the truth stub
   FlightController& fc_;
   std::vector<Tick> recorded_;

@@ -2,13 +2,13 @@
 // fuzzing process (mode 0600, as the key file wants) and returns its path, empty on failure.
 #pragma once
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace swiftlet::fuzz {
 

@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   size -= 1;
   static JpegHeader header;
   std::vector<ResyncPoint> points((size + chunk - 1) / chunk);
-  const ResyncIndexResult r = build_resync_index(data, size, chunk, header, points.data(), points.size());
+  const ResyncIndexResult r =
+      build_resync_index(data, size, chunk, header, points.data(), points.size());
   if (r.header != JpegError::kOk) return 0;
   static CoefficientBlock blocks[kMaxBlocksPerMcu];
   ScanDecoder full(header, data, size);

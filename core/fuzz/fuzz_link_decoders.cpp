@@ -5,8 +5,8 @@
 #include <cstdint>
 
 #include "swiftlet/link/authenticator.h"
-#include "swiftlet/link/sender_table.h"
 #include "swiftlet/link/protocol.h"
+#include "swiftlet/link/sender_table.h"
 
 namespace {
 using namespace swiftlet::link;
@@ -21,14 +21,43 @@ struct FixedMac final : MessageAuthenticator {
 
 void decode_as(MessageType type, const std::uint8_t* p, std::size_t n) {
   switch (type) {
-    case MessageType::kCommand: { CommandMessage m; decode(p, n, m); break; }
-    case MessageType::kTelemetry: { TelemetryMessage m; decode(p, n, m); break; }
-    case MessageType::kParamGet: { ParamGetMessage m; decode(p, n, m); break; }
-    case MessageType::kParamSet: { ParamSetMessage m; decode(p, n, m); break; }
-    case MessageType::kParamValue: { ParamValueMessage m; decode(p, n, m); break; }
-    case MessageType::kHeartbeat: { HeartbeatMessage m; decode(p, n, m); break; }
-    case MessageType::kStatusText: { StatusTextMessage m; decode(p, n, m); break; }
-    default: break;
+    case MessageType::kCommand: {
+      CommandMessage m;
+      decode(p, n, m);
+      break;
+    }
+    case MessageType::kTelemetry: {
+      TelemetryMessage m;
+      decode(p, n, m);
+      break;
+    }
+    case MessageType::kParamGet: {
+      ParamGetMessage m;
+      decode(p, n, m);
+      break;
+    }
+    case MessageType::kParamSet: {
+      ParamSetMessage m;
+      decode(p, n, m);
+      break;
+    }
+    case MessageType::kParamValue: {
+      ParamValueMessage m;
+      decode(p, n, m);
+      break;
+    }
+    case MessageType::kHeartbeat: {
+      HeartbeatMessage m;
+      decode(p, n, m);
+      break;
+    }
+    case MessageType::kStatusText: {
+      StatusTextMessage m;
+      decode(p, n, m);
+      break;
+    }
+    default:
+      break;
   }
 }
 }  // namespace

@@ -6,8 +6,8 @@
 #include "swiftlet/control/mixer.h"
 #include "swiftlet/control/pid.h"
 #include "swiftlet/drivers/battery_monitor.h"
-#include "swiftlet/drivers/motor_protocol.h"
 #include "swiftlet/drivers/icm42688.h"
+#include "swiftlet/drivers/motor_protocol.h"
 #include "swiftlet/drivers/mpu6050.h"
 #include "swiftlet/flight/flight_controller.h"
 #include "swiftlet/link/pairing.h"
@@ -182,7 +182,8 @@ void check_drivers() {
   check(imu.init() == ImuStatus::kOk, "MPU-6050 starts against the register fake");
   chip.gyro_dps[0] = 100.0f;
   ImuSample s;
-  check(imu.read(s) && near(s.gyro_rad_s.x, 1.7453f, 0.002f) && near(s.accel_m_s2.z, -kGravity, 0.01f),
+  check(imu.read(s) && near(s.gyro_rad_s.x, 1.7453f, 0.002f) &&
+            near(s.accel_m_s2.z, -kGravity, 0.01f),
         "MPU-6050 scales and remaps a burst");
   static testing::FakeIcm42688 icm_chip;
   testing::FakeIcm42688Clock icm_clock;
@@ -193,12 +194,14 @@ void check_drivers() {
   check(icm.init() == ImuStatus::kOk && icm.read(si) && near(si.gyro_rad_s.y, 0.8727f, 0.002f),
         "ICM-42688-P starts, scales and remaps against its register fake");
   check(motor_protocol::dshot_frame(1046, false) == 0x82C6, "DShot frame and CRC");
-  check(motor_protocol::dshot_timing(motor_protocol::DshotSpeed::kDshot600, 40000000).one.high == 50,
-        "DShot600 bit timing at 40 MHz");
+  check(
+      motor_protocol::dshot_timing(motor_protocol::DshotSpeed::kDshot600, 40000000).one.high == 50,
+      "DShot600 bit timing at 40 MHz");
   BatteryMonitor b;
   b.update(2100.0f, 0.01f);
   check(b.cells() == 1 && near(b.volts(), 4.2f, 1e-3f), "battery: one cell at 4.2 V");
-  static const char kLine[] = "key 0102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f20";
+  static const char kLine[] =
+      "key 0102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f20";
   const link::ConsoleLine line = link::parse_console_line(kLine, sizeof kLine - 1);
   check(line.command == link::ConsoleCommand::kKey && line.key[31] == 0x20, "console key line");
   static ParameterTable table;
@@ -207,7 +210,8 @@ void check_drivers() {
   const std::size_t n = encode_parameters(table, blob, sizeof blob);
   static ParameterTable back;
   const ParameterRestore r = decode_parameters(blob, n, back);
-  check(r.valid && r.restored == kParamCount && back.get(ParamId::kRateRollKp) == 0.004f, "parameter blob round trip");
+  check(r.valid && r.restored == kParamCount && back.get(ParamId::kRateRollKp) == 0.004f,
+        "parameter blob round trip");
 }
 
 // The drone's control task body on the target, as the firmware runs it: the MPU-6050 driver
@@ -248,12 +252,13 @@ void check_control_task_body() {
   }
   service.poll();
   link::ParamValueMessage a, b;
-  check(replies.pop(a) && a.result == ParamError::kOk && a.value == 4.5f, "control task: a gain changes between steps");
+  check(replies.pop(a) && a.result == ParamError::kOk && a.value == 4.5f,
+        "control task: a gain changes between steps");
   check(replies.pop(b) && b.result == ParamError::kOk && b.value == 800.0f && b.running == 400.0f,
         "control task: ctl.rate_hz waits for the next start");
   static FlightTelemetry snapshot;
-  check(controller.parameters().get(ParamId::kAngRollKp) == 4.5f && task.ticks() == 40u && telemetry.read(snapshot) &&
-            snapshot.imu_healthy,
+  check(controller.parameters().get(ParamId::kAngRollKp) == 4.5f && task.ticks() == 40u &&
+            telemetry.read(snapshot) && snapshot.imu_healthy,
         "control task: ticks, applies, publishes telemetry");
 }
 

@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
+#include "swiftlet/control/attitude_controller.h"
 
 #include <cmath>
 
-#include "swiftlet/control/attitude_controller.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/flight/controller_settings.h"
 
 namespace swiftlet {
@@ -23,7 +24,7 @@ TEST(AttitudeController, CascadeTurnsAngleErrorIntoRateSetpointThenTorque) {
   // Angle loop: rate set-point = kp * error (+ I, D terms small on the first tick).
   EXPECT_NEAR(c.terms(kRoll).rate_setpoint, 6.0f * 10.0f, 1.0f);
   EXPECT_NEAR(c.terms(kPitch).rate_setpoint, 6.0f * -5.0f, 1.0f);
-  EXPECT_GT(t.roll, 0.0f);   // roll right wanted: positive roll torque
+  EXPECT_GT(t.roll, 0.0f);  // roll right wanted: positive roll torque
   EXPECT_LT(t.pitch, 0.0f);
   EXPECT_FLOAT_EQ(t.yaw, 0.0f);
 }
@@ -66,8 +67,8 @@ TEST(AttitudeController, HybridLawScalesAngleLoopDerivative) {
   classical.update({true, 25.0f, 0.0f, 0.0f}, m, {});
   EXPECT_NEAR(hybrid.terms(kRoll).selective_factor, 50.0f / (22.0f * 28.0f * 0.2f + 1.0f), 1e-5f);
   EXPECT_FLOAT_EQ(classical.terms(kRoll).selective_factor, 1.0f);
-  EXPECT_NEAR(hybrid.terms(kRoll).angle_d, hybrid.terms(kRoll).selective_factor *
-                                               classical.terms(kRoll).angle_d, 1e-4f);
+  EXPECT_NEAR(hybrid.terms(kRoll).angle_d,
+              hybrid.terms(kRoll).selective_factor * classical.terms(kRoll).angle_d, 1e-4f);
 }
 
 TEST(AttitudeController, FixedPointBankTracksFloatBank) {

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "swiftlet/control/betaflight_style_pid.h"
 
 #include <cmath>
 
-#include "swiftlet/control/betaflight_style_pid.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {
@@ -81,7 +81,8 @@ TEST(BetaflightStyle, DMaxBoostsDampingDuringFastMotionOnly) {
   run(pid, 0.0f, 0.0f, 50);
   EXPECT_FLOAT_EQ(pid.terms().d_boost, 0.0f);
   float gyro = 0.0f;
-  for (int i = 0; i < 100; ++i) pid.update({0.0f, gyro += 10.0f, 0.5f, true, false});  // 4000 deg/s^2
+  for (int i = 0; i < 100; ++i)
+    pid.update({0.0f, gyro += 10.0f, 0.5f, true, false});  // 4000 deg/s^2
   EXPECT_GT(pid.terms().d_boost, 0.9f);
   EXPECT_LT(pid.terms().d, -0.00004f * 4000.0f * 1.5f);  // more than base D
 }

@@ -1,17 +1,18 @@
 // CameraRateMonitor: a camera at its rate says nothing; one that slows below 80 % is reported
 // once, with the figures, and once more when it is back.
-#include <gtest/gtest.h>
+#include "swiftlet/video/camera_rate.h"
 
 #include <string>
 
-#include "swiftlet/video/camera_rate.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::video {
 namespace {
 
 // Feeds `seconds` of a camera at `fps` (frame count and clock continue from `frames`/`now`);
 // returns the texts said.
-std::vector<std::string> run(CameraRateMonitor& m, float fps, double seconds, std::uint32_t& frames, std::uint32_t& now) {
+std::vector<std::string> run(CameraRateMonitor& m, float fps, double seconds, std::uint32_t& frames,
+                             std::uint32_t& now) {
   std::vector<std::string> said;
   const auto steps = static_cast<int>(seconds * 100);
   double owed = 0.0;
@@ -58,10 +59,12 @@ TEST(CameraRateMonitor, ReportsASlowCameraOnceAndItsRecovery) {
 TEST(CameraRateMonitor, TheTextsWordsAndFigures) {
   CameraRateMonitor m(25.0f);
   char text[link::kMaxStatusText + 1] = {};
-  EXPECT_FALSE(m.update(1, 1000, text));              // the first frame starts the window
-  EXPECT_FALSE(m.update(40, 4'000'000, text));        // not a whole window yet
-  ASSERT_TRUE(m.update(61, 5'001'000, text));         // 60 frames in 5 s
-  EXPECT_STREQ(text, "camera: 12.0 FPS, fewer than the 25.0 expected (exposure, sensor clock or PSRAM bus?)");
+  EXPECT_FALSE(m.update(1, 1000, text));        // the first frame starts the window
+  EXPECT_FALSE(m.update(40, 4'000'000, text));  // not a whole window yet
+  ASSERT_TRUE(m.update(61, 5'001'000, text));   // 60 frames in 5 s
+  EXPECT_STREQ(
+      text,
+      "camera: 12.0 FPS, fewer than the 25.0 expected (exposure, sensor clock or PSRAM bus?)");
   ASSERT_TRUE(m.update(61 + 125, 10'001'000, text));  // 125 in 5 s
   EXPECT_STREQ(text, "camera: 25.0 FPS, back to the 25.0 expected");
 }

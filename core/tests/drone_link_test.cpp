@@ -1,10 +1,11 @@
-#include <gtest/gtest.h>
+#include "swiftlet/link/drone_link.h"
 
 #include <algorithm>
 #include <cstring>
 #include <string>
 
-#include "swiftlet/link/drone_link.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/link/sender_table.h"
 #include "swiftlet/testing/drone_parameters.h"
 #include "swiftlet/testing/test_link.h"
@@ -85,7 +86,8 @@ std::vector<std::string> texts_to(const std::vector<Datagram>& sent, const hal::
   std::vector<std::string> out;
   for (const Datagram& d : sent) {
     Header h;
-    if (!(d.peer == to) || parse_header(d.bytes.data(), d.bytes.size(), h) != LinkError::kOk) continue;
+    if (!(d.peer == to) || parse_header(d.bytes.data(), d.bytes.size(), h) != LinkError::kOk)
+      continue;
     if (h.type != MessageType::kStatusText) continue;
     StatusTextMessage m;
     EXPECT_EQ(decode(d.bytes.data() + kHeaderSize, h.payload_length, m), LinkError::kOk);
@@ -106,7 +108,8 @@ struct Rig {
   DroneLink link;
   Ground ground{mac};
 
-  explicit Rig(DroneLinkSettings s = with_session()) : link(udp, mac, commands, telemetry, requests, replies, s) {}
+  explicit Rig(DroneLinkSettings s = with_session())
+      : link(udp, mac, commands, telemetry, requests, replies, s) {}
   void deliver(const std::vector<std::uint8_t>& bytes, hal::Endpoint from = kGround) {
     udp.inbox.push_back({from, bytes});
   }
@@ -161,8 +164,8 @@ TEST(DroneLink, EveryBadPacketIsDroppedAndCountedByReason) {
   auto flipped = r.ground.command(CommandMessage{});
   flipped[kHeaderSize + 2] ^= 0x01;
   r.deliver(flipped);
-  r.deliver(r.ground.command(CommandMessage{}, false));  // unsigned
-  r.deliver({0x53, 0x57, 1});                             // truncated
+  r.deliver(r.ground.command(CommandMessage{}, false));         // unsigned
+  r.deliver({0x53, 0x57, 1});                                   // truncated
   r.deliver(std::vector<std::uint8_t>(kMaxPacket + 50, 0xAA));  // oversized
   const ToyMac other_key(10);
   Ground intruder{other_key};
@@ -263,7 +266,8 @@ TEST(DroneLink, NoTelemetryBeforeAnAuthenticatedPeerUnlessAGroundIsConfigured) {
   Rig r2(fixed);
   for (std::uint64_t t = 0; t < 200'000; t += 1000) r2.link.poll(t);
   std::size_t telemetry = 0;
-  for (const Datagram& d : r2.udp.sent) telemetry += d.bytes[3] == static_cast<std::uint8_t>(MessageType::kTelemetry);
+  for (const Datagram& d : r2.udp.sent)
+    telemetry += d.bytes[3] == static_cast<std::uint8_t>(MessageType::kTelemetry);
   EXPECT_EQ(telemetry, 10u);
 }
 
@@ -371,9 +375,12 @@ TEST(DroneLink, OnlyThePilotFliesAnotherIsToldWhyAndTakesOverAfterTheTimeout) {
   EXPECT_EQ(r.link.stats().commands_not_pilot, 21u);
   EXPECT_EQ(r.link.stats().pilot_changes, 1u);
   const auto told = texts_to(r.udp.sent, other_at);
-  auto refusal = [](const std::string& t) { return t.rfind("not the pilot: ground 0a0a0a0a is flying", 0) == 0; };
-  EXPECT_EQ(std::count_if(told.begin(), told.end(), refusal), 1);  // once per second, not per command
-  EXPECT_TRUE(texts_to(r.udp.sent, kGround).size() >= 1);           // the pilot hears its own texts
+  auto refusal = [](const std::string& t) {
+    return t.rfind("not the pilot: ground 0a0a0a0a is flying", 0) == 0;
+  };
+  EXPECT_EQ(std::count_if(told.begin(), told.end(), refusal),
+            1);                                            // once per second, not per command
+  EXPECT_TRUE(texts_to(r.udp.sent, kGround).size() >= 1);  // the pilot hears its own texts
   for (const std::string& t : texts_to(r.udp.sent, kGround)) EXPECT_FALSE(refusal(t)) << t;
   // The pilot stops (deadman released): after fs.timeout (0.5 s) the other program flies.
   std::uint64_t t = 420'000;
@@ -429,7 +436,8 @@ TEST(DroneLink, ReflectedDroneDatagramsAreRefusedAndMoveNothing) {
   const std::vector<Datagram> own = r.udp.sent;
   for (const Datagram& d : own) r.deliver(d.bytes);
   r.link.poll(1000);
-  EXPECT_EQ(r.link.stats().by_reason[static_cast<std::size_t>(LinkError::kWrongDirection)], own.size());
+  EXPECT_EQ(r.link.stats().by_reason[static_cast<std::size_t>(LinkError::kWrongDirection)],
+            own.size());
   EXPECT_EQ(r.link.stats().rejected, own.size());
   r.deliver(r.ground.command(CommandMessage{}));
   r.link.poll(2000);
@@ -463,7 +471,8 @@ TEST(DroneLink, CommandsRecordedBeforeARebootAreRefusedAfterIt) {
   EXPECT_EQ(after.link.stats().session_answers, 4u);
   ASSERT_EQ(after.udp.sent.size(), 4u);
   Header h;
-  ASSERT_EQ(parse_header(after.udp.sent[0].bytes.data(), after.udp.sent[0].bytes.size(), h), LinkError::kOk);
+  ASSERT_EQ(parse_header(after.udp.sent[0].bytes.data(), after.udp.sent[0].bytes.size(), h),
+            LinkError::kOk);
   EXPECT_EQ(h.type, MessageType::kHeartbeat);
   EXPECT_EQ(h.session, kSession + 1);
 }
@@ -488,9 +497,11 @@ TEST(DroneLink, AHelloBeforeTheSessionIsKnownIsAnsweredWithTheSession) {
 TEST(DroneLink, ANinthGroundProgramEvictsTheLeastRecentlyHeard) {
   Rig r;
   std::vector<Ground> programs;
-  for (std::uint32_t i = 0; i < 9; ++i) programs.push_back(Ground{r.mac, 0x100u + i, 1000u * (i + 1)});
+  for (std::uint32_t i = 0; i < 9; ++i)
+    programs.push_back(Ground{r.mac, 0x100u + i, 1000u * (i + 1)});
   for (std::uint32_t i = 0; i < 9; ++i) {
-    r.deliver(programs[i].heartbeat(), hal::Endpoint{0x7f000001, static_cast<std::uint16_t>(41000 + i)});
+    r.deliver(programs[i].heartbeat(),
+              hal::Endpoint{0x7f000001, static_cast<std::uint16_t>(41000 + i)});
     r.link.poll(1000 + i);
   }
   EXPECT_EQ(r.link.stats().sender_evictions, 1u);

@@ -1,13 +1,13 @@
 // Synthetic-motion tests of both attitude estimators (exact ground truth).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include <gtest/gtest.h>
+
 #include "swiftlet/estimation/estimator_bank.h"
-#include "swiftlet/estimation/initial_attitude.h"
 #include "swiftlet/estimation/inertial_lowpass_ahrs.h"
+#include "swiftlet/estimation/initial_attitude.h"
 #include "swiftlet/estimation/madgwick.h"
 #include "swiftlet/math/euler.h"
 #include "swiftlet/testing/synthetic_imu.h"
@@ -55,7 +55,9 @@ std::unique_ptr<Subject> make(EstimatorKind kind, bool mag) {
   return std::make_unique<Subject>(kind, m, i);
 }
 
-const char* name(EstimatorKind k) { return k == EstimatorKind::kMadgwick ? "Madgwick" : "Inertial"; }
+const char* name(EstimatorKind k) {
+  return k == EstimatorKind::kMadgwick ? "Madgwick" : "Inertial";
+}
 
 // Runs `seconds` of motion; returns the worst inclination error over the last `score_last` s.
 template <typename Motion>
@@ -95,7 +97,7 @@ TEST_P(BothEstimators, StaticTiltConvergesFromAWrongStart) {
   auto e = make(GetParam(), false);
   SyntheticImu imu(kRate);
   imu.truth = quaternion_from_euler({deg_to_rad(15), deg_to_rad(-10), 0});
-  e->update(imu.step({}), imu.dt());  // initialise...
+  e->update(imu.step({}), imu.dt());      // initialise...
   e->start_from(Quaternion::identity());  // ...then start 18 deg off
   EXPECT_LT(run(*e, imu, 10.0f, 2.0f, still), 0.2f) << name(GetParam());
 }

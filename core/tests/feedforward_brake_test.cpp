@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "swiftlet/control/feedforward_brake.h"
 
 #include <vector>
 
-#include "swiftlet/control/feedforward_brake.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {
@@ -22,7 +22,8 @@ std::vector<float> run(FeedforwardBrake<float>& b, const std::vector<float>& err
 
 std::vector<float> ramp(float from, float to, int steps) {
   std::vector<float> v;
-  for (int i = 0; i <= steps; ++i) v.push_back(from + (to - from) * static_cast<float>(i) / static_cast<float>(steps));
+  for (int i = 0; i <= steps; ++i)
+    v.push_back(from + (to - from) * static_cast<float>(i) / static_cast<float>(steps));
   return v;
 }
 
@@ -66,7 +67,7 @@ TEST(FeedforwardBrake, PulseLengthIsAParameter) {
 
 TEST(FeedforwardBrake, ReArmsWhenTheErrorGrowsAgain) {
   auto b = brake(0.1f);
-  std::vector<float> e = ramp(10.0f, 5.0f, 20);        // converge: fires
+  std::vector<float> e = ramp(10.0f, 5.0f, 20);         // converge: fires
   for (float v : ramp(5.0f, 8.0f, 10)) e.push_back(v);  // grows: re-arm
   for (float v : ramp(8.0f, 1.0f, 20)) e.push_back(v);  // converges again: fires again
   EXPECT_EQ(pulses(run(b, e)), 2);
@@ -87,15 +88,15 @@ TEST(FeedforwardBrake, ReArmsWhenTheErrorChangesSign) {
 TEST(FeedforwardBrake, HoldingStillDoesNotReArm) {
   auto b = brake(0.1f);
   std::vector<float> e = ramp(10.0f, 5.0f, 10);
-  for (int i = 0; i < 20; ++i) e.push_back(5.0f);      // stalls: no growth, no sign change
+  for (int i = 0; i < 20; ++i) e.push_back(5.0f);       // stalls: no growth, no sign change
   for (float v : ramp(5.0f, 1.0f, 10)) e.push_back(v);  // closing again is the same event
   EXPECT_EQ(pulses(run(b, e)), 1);
 }
 
 TEST(FeedforwardBrake, PulseIsCutShortWhenConvergenceEnds) {
   auto b = brake(0.1f, 10);
-  std::vector<float> e = ramp(10.0f, 9.0f, 3);       // 3 converging ticks
-  for (int i = 0; i < 20; ++i) e.push_back(9.0f);     // then still
+  std::vector<float> e = ramp(10.0f, 9.0f, 3);     // 3 converging ticks
+  for (int i = 0; i < 20; ++i) e.push_back(9.0f);  // then still
   EXPECT_EQ(pulses(run(b, e)), 3);
 }
 

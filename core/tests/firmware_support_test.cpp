@@ -1,10 +1,10 @@
 // The portable parts of the firmware's support code: battery monitor, status LED pattern, and
 // pairing (console key line, Wi-Fi name and password).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/drivers/battery_monitor.h"
 #include "swiftlet/flight/status_pattern.h"
@@ -15,7 +15,7 @@ namespace swiftlet {
 namespace {
 
 TEST(BatteryMonitor, CountsCellsAndFilters) {
-  BatteryMonitor b;  // divider 2
+  BatteryMonitor b;          // divider 2
   b.update(2100.0f, 0.01f);  // 4.2 V: a full 1S
   EXPECT_EQ(b.cells(), 1);
   EXPECT_NEAR(b.volts(), 4.2f, 1e-4f);
@@ -82,13 +82,15 @@ TEST(StatusPattern, EachPatternIsDistinct) {
   EXPECT_EQ(duty_and_flashes(StatusPattern::kNoLink).second, 1);     // 0.5 Hz
   EXPECT_EQ(duty_and_flashes(StatusPattern::kCannotArm).second, 2);  // 1 Hz, half on
   EXPECT_NEAR(duty_and_flashes(StatusPattern::kCannotArm).first, 0.5f, 1e-3f);
-  EXPECT_EQ(duty_and_flashes(StatusPattern::kReady).second, 2);      // short flashes
+  EXPECT_EQ(duty_and_flashes(StatusPattern::kReady).second, 2);  // short flashes
   EXPECT_LT(duty_and_flashes(StatusPattern::kReady).first, 0.1f);
   EXPECT_GT(duty_and_flashes(StatusPattern::kArmedLowBattery).first, 0.85f);
   EXPECT_EQ(duty_and_flashes(StatusPattern::kArmedLowBattery).second, 2);
 }
 
-link::ConsoleLine parse(const std::string& s) { return link::parse_console_line(s.data(), s.size()); }
+link::ConsoleLine parse(const std::string& s) {
+  return link::parse_console_line(s.data(), s.size());
+}
 
 TEST(Pairing, ConsoleLines) {
   const std::string hex = "00112233445566778899aabbccddeeff00112233445566778899AABBCCDDEEFF";

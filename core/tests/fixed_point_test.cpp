@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
+#include "swiftlet/math/fixed_point.h"
 
 #include <limits>
 
-#include "swiftlet/math/fixed_point.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/math/scalar.h"
 
 namespace swiftlet {
@@ -11,7 +12,7 @@ namespace {
 TEST(Fixed, ConvertsAndRoundsToNearest) {
   EXPECT_EQ(Q16(1.0f).raw(), 65536);
   EXPECT_EQ(Q16(-2.5f).raw(), -163840);
-  EXPECT_EQ(Q16(1.0f / 65536.0f * 0.6f).raw(), 1);   // 0.6 lsb rounds up
+  EXPECT_EQ(Q16(1.0f / 65536.0f * 0.6f).raw(), 1);  // 0.6 lsb rounds up
   EXPECT_EQ(Q16(-1.0f / 65536.0f * 0.6f).raw(), -1);
   EXPECT_FLOAT_EQ(Q16(3.25f).to_float(), 3.25f);
 }

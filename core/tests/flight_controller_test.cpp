@@ -1,12 +1,13 @@
-#include <gtest/gtest.h>
+#include "swiftlet/flight/flight_controller.h"
 
 #include <cmath>
 
-#include "test_printers.h"
-#include "swiftlet/flight/flight_controller.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/math/euler.h"
 #include "swiftlet/testing/toy_rotor_plant.h"
 #include "swiftlet/testing/truth_estimator.h"
+#include "test_printers.h"
 
 namespace swiftlet {
 namespace {
@@ -68,7 +69,7 @@ TEST(FlightController, MotorTestSpinsOneMotorWhileDisarmedThenStops) {
   f.seconds(0.9f);
   EXPECT_FLOAT_EQ(f.out.command[1], 0.1f);
   f.seconds(0.2f);
-  EXPECT_EQ(f.out, MotorOutputs::stopped());  // mot.test_time over
+  EXPECT_EQ(f.out, MotorOutputs::stopped());        // mot.test_time over
   EXPECT_EQ(p.get_int(ParamId::kMotTestMotor), 0);  // and the request cleared
   // Above the cap the command is clamped; a stale link stops the spin at once.
   ASSERT_EQ(p.set("mot.test_motor", 4.0f), ParamError::kOk);

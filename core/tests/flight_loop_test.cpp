@@ -1,9 +1,10 @@
+#include "swiftlet/flight/flight_loop.h"
+
 #include <gtest/gtest.h>
 
-#include "test_printers.h"
-#include "swiftlet/flight/flight_loop.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/testing/truth_estimator.h"
+#include "test_printers.h"
 
 namespace swiftlet {
 namespace {

@@ -1,7 +1,8 @@
+#include "swiftlet/flight/flight_state.h"
+
 #include <gtest/gtest.h>
 
 #include "test_printers.h"
-#include "swiftlet/flight/flight_state.h"
 
 namespace swiftlet {
 namespace {
@@ -95,8 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
         RefusalCase{"throttle", [](Harness& h) { h.in.command.throttle = 0.2f; },
                     ArmRefusal::kThrottleNotLow},
         RefusalCase{"tilt", [](Harness& h) { h.in.tilt_deg = 25.0f; }, ArmRefusal::kTiltTooHigh},
-        RefusalCase{"imu", [](Harness& h) { h.in.imu_healthy = false; },
-                    ArmRefusal::kImuUnhealthy},
+        RefusalCase{"imu", [](Harness& h) { h.in.imu_healthy = false; }, ArmRefusal::kImuUnhealthy},
         RefusalCase{"estimator", [](Harness& h) { h.in.estimator_ready = false; },
                     ArmRefusal::kEstimatorNotReady},
         RefusalCase{"loop", [](Harness& h) { h.in.loop_rate_ok = false; },
@@ -202,7 +202,7 @@ TEST(FlightState, TouchdownDuringTheHoldDoesNotCountLater) {
   h.in.accel_g = 1.8f;  // a gust while the throttle is still at hover: not a touchdown
   h.tick(8);
   h.in.accel_g = 1.0f;
-  h.seconds(4.0f);      // descending at terminal speed
+  h.seconds(4.0f);  // descending at terminal speed
   EXPECT_EQ(h.fsm.state(), FlightState::kFailsafe);
 }
 

@@ -1,7 +1,8 @@
 // The ICM-42688-P driver against a register-level fake of the chip.
+#include "swiftlet/drivers/icm42688.h"
+
 #include <gtest/gtest.h>
 
-#include "swiftlet/drivers/icm42688.h"
 #include "swiftlet/drivers/icm42688_registers.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/testing/fake_icm42688.h"
@@ -27,9 +28,9 @@ TEST(Icm42688, StartUpResetsAndConfiguresBothSensors) {
   ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
   EXPECT_EQ(r.imu.identity(), 0x47);
   EXPECT_EQ(r.chip.resets, 1);
-  EXPECT_EQ(r.chip.reg(reg::kPwrMgmt0), 0x0F);                      // gyro and accel low-noise
-  EXPECT_EQ(r.chip.reg(reg::kGyroConfig0), (1 << 5) | 0x06);        // ±1000 deg/s, 1 kHz
-  EXPECT_EQ(r.chip.reg(reg::kAccelConfig0), (2 << 5) | 0x06);       // ±4 g, 1 kHz
+  EXPECT_EQ(r.chip.reg(reg::kPwrMgmt0), 0x0F);                 // gyro and accel low-noise
+  EXPECT_EQ(r.chip.reg(reg::kGyroConfig0), (1 << 5) | 0x06);   // ±1000 deg/s, 1 kHz
+  EXPECT_EQ(r.chip.reg(reg::kAccelConfig0), (2 << 5) | 0x06);  // ±4 g, 1 kHz
   EXPECT_GE(r.chip.now_ms, reg::kStartupWaitMs);
 }
 

@@ -1,6 +1,7 @@
+#include "swiftlet/timing/loop_stats.h"
+
 #include <gtest/gtest.h>
 
-#include "swiftlet/timing/loop_stats.h"
 #include "swiftlet/timing/us_histogram.h"
 #include "swiftlet/timing/wake_supervisor.h"
 
@@ -57,7 +58,7 @@ TEST(LoopStats, P99SeparatesRareFromCommonJitter) {
   s.on_tick(t);
   for (int i = 0; i < 400; ++i) {
     t += i % 2 == 0 ? 2503u : 2497u;  // +-3 us everywhere
-    if (i == 100) t += 900;          // one late tick
+    if (i == 100) t += 900;           // one late tick
     s.on_tick(t);
   }
   EXPECT_EQ(s.timing().jitter_p50_us, 3u);
@@ -128,13 +129,13 @@ TEST(LoopStats, SampleAgeOverTheWindow) {
 }
 
 TEST(UsHistogram, BinsPercentilesAndOverflow) {
-  UsHistogram<8, 4> h;  // 0-3, 4-7, ..., 24-27, overflow from 28
+  UsHistogram<8, 4> h;              // 0-3, 4-7, ..., 24-27, overflow from 28
   EXPECT_EQ(h.percentile(50), 0u);  // empty
   for (std::uint32_t v : {1u, 2u, 5u, 9u, 13u, 100u}) h.add(v);
   EXPECT_EQ(h.count(), 6u);
   EXPECT_EQ(h.min(), 1u);
   EXPECT_EQ(h.max(), 100u);
-  EXPECT_EQ(h.percentile(50), 7u);    // rank 3 (5) falls in bin 4-7: its upper edge
+  EXPECT_EQ(h.percentile(50), 7u);     // rank 3 (5) falls in bin 4-7: its upper edge
   EXPECT_EQ(h.percentile(100), 100u);  // the overflow bin: the exact maximum
   h.clear();
   EXPECT_EQ(h.count(), 0u);

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"

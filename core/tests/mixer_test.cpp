@@ -1,9 +1,9 @@
-#include <gtest/gtest.h>
+#include "swiftlet/control/mixer.h"
 
 #include <algorithm>
 #include <random>
 
-#include "swiftlet/control/mixer.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {
@@ -36,16 +36,16 @@ void expect_factors_match_layout(MixerGeometry g, const MotorPlacement (&layout)
 }
 
 TEST(Mixer, QuadXFactorsFollowTheDiagram) {
-  expect_factors_match_layout(MixerGeometry::kQuadX, {{1, 1, true},     // M1 front right CCW
-                                                      {-1, 1, false},   // M2 rear right CW
-                                                      {-1, -1, true},   // M3 rear left CCW
+  expect_factors_match_layout(MixerGeometry::kQuadX, {{1, 1, true},      // M1 front right CCW
+                                                      {-1, 1, false},    // M2 rear right CW
+                                                      {-1, -1, true},    // M3 rear left CCW
                                                       {1, -1, false}});  // M4 front left CW
 }
 
 TEST(Mixer, QuadPlusFactorsFollowTheDiagram) {
-  expect_factors_match_layout(MixerGeometry::kQuadPlus, {{1, 0, true},     // M1 front
-                                                         {0, 1, false},    // M2 right
-                                                         {-1, 0, true},    // M3 rear
+  expect_factors_match_layout(MixerGeometry::kQuadPlus, {{1, 0, true},      // M1 front
+                                                         {0, 1, false},     // M2 right
+                                                         {-1, 0, true},     // M3 rear
                                                          {0, -1, false}});  // M4 left
 }
 

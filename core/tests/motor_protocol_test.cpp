@@ -1,9 +1,9 @@
 // Motor outputs on the wire: PWM duties and pulses, DShot values, frames and bit timings.
-#include <gtest/gtest.h>
+#include "swiftlet/drivers/motor_protocol.h"
 
 #include <cmath>
 
-#include "swiftlet/drivers/motor_protocol.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::motor_protocol {
 namespace {
@@ -53,7 +53,8 @@ TEST(MotorProtocol, DshotFrameAndCrc) {
   // Every single-bit error in the value or telemetry bit is caught by the CRC.
   for (std::uint16_t v = 0; v <= 2047; v += 89) {
     const std::uint16_t f = dshot_frame(v, v & 1);
-    for (int bit = 4; bit < 16; ++bit) EXPECT_FALSE(dshot_crc_ok(static_cast<std::uint16_t>(f ^ (1u << bit))));
+    for (int bit = 4; bit < 16; ++bit)
+      EXPECT_FALSE(dshot_crc_ok(static_cast<std::uint16_t>(f ^ (1u << bit))));
   }
 }
 
@@ -70,7 +71,7 @@ TEST(MotorProtocol, DshotTimingAtTheRmtClock) {
   EXPECT_EQ(t300.one.high, 100);    // 2.5 us
   PulseTicks p[16];
   dshot_pulses(0x82C6, t600, p);
-  EXPECT_EQ(p[0].high, t600.one.high);   // MSB first
+  EXPECT_EQ(p[0].high, t600.one.high);  // MSB first
   EXPECT_EQ(p[1].high, t600.zero.high);
   EXPECT_EQ(p[15].high, t600.zero.high);  // ...0110
   EXPECT_EQ(p[14].high, t600.one.high);

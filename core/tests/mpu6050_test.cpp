@@ -2,12 +2,13 @@
 // it leaves in the registers, scaling at every range, the axis remap, the failures a builder
 // meets (no chip, a clone, a register that will not take a value, a read error), and the gyro
 // calibration at rest and refused in motion.
-#include <gtest/gtest.h>
+#include "swiftlet/drivers/mpu6050.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "swiftlet/drivers/mpu6050.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/drivers/mpu6050_registers.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/testing/fake_mpu6050.h"
@@ -77,7 +78,7 @@ TEST(Mpu6050, SamplesAtTheControlRateForDataReady) {
   EXPECT_FLOAT_EQ(r.imu.sample_rate_hz(), 400.0f);
   Mpu6050Settings u;
   EXPECT_FALSE(sample_at_control_rate(u, 450.0f));  // neither 1 kHz / n nor 8 kHz / n
-  EXPECT_EQ(u.sample_rate_hz, 1000.0f);              // untouched
+  EXPECT_EQ(u.sample_rate_hz, 1000.0f);             // untouched
   EXPECT_FALSE(sample_at_control_rate(u, 0.0f));
 }
 
@@ -96,7 +97,8 @@ TEST(Mpu6050, ReadIsStampedWithTheDataReadyTime) {
 }
 
 TEST(Mpu6050, ParsesTheBigEndianBurst) {
-  const std::uint8_t b[14] = {0x12, 0x34, 0xFF, 0xFE, 0x80, 0x00, 0x01, 0x00, 0x7F, 0xFF, 0x00, 0x01, 0xC0, 0x00};
+  const std::uint8_t b[14] = {0x12, 0x34, 0xFF, 0xFE, 0x80, 0x00, 0x01,
+                              0x00, 0x7F, 0xFF, 0x00, 0x01, 0xC0, 0x00};
   const RawInertial r = parse_mpu6050_burst(b);
   EXPECT_EQ(r.accel[0], 0x1234);
   EXPECT_EQ(r.accel[1], -2);
@@ -142,9 +144,9 @@ INSTANTIATE_TEST_SUITE_P(GyroAndAccelRanges, EveryRange, ::testing::Range(0, 4))
 TEST(Mpu6050, DefaultMountReadsLevelAndRotatesIntoTheBodyFrame) {
   Rig r;  // chip flat, component side up, X forward: body = (x, -y, -z)
   ASSERT_EQ(r.imu.init(), ImuStatus::kOk);
-  r.chip.gyro_dps[0] = 10.0f;   // rolling right about the chip's X (forward)
-  r.chip.gyro_dps[1] = 20.0f;   // about the chip's Y (left): body -y
-  r.chip.gyro_dps[2] = 30.0f;   // about the chip's Z (up): yawing left, body -z
+  r.chip.gyro_dps[0] = 10.0f;  // rolling right about the chip's X (forward)
+  r.chip.gyro_dps[1] = 20.0f;  // about the chip's Y (left): body -y
+  r.chip.gyro_dps[2] = 30.0f;  // about the chip's Z (up): yawing left, body -z
   ImuSample out;
   ASSERT_TRUE(r.imu.read(out));
   EXPECT_NEAR(out.accel_m_s2.z, -kGravity, 0.01f);  // level, at rest: (0, 0, -g) in FRD

@@ -1,10 +1,10 @@
 // The parameter table's storage blob: round trip, changed firmware, and every kind of damage.
-#include <gtest/gtest.h>
+#include "swiftlet/params/parameter_blob.h"
 
 #include <cstring>
 #include <vector>
 
-#include "swiftlet/params/parameter_blob.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {
@@ -26,8 +26,10 @@ TEST(ParameterBlob, RoundTrip) {
   EXPECT_TRUE(r.valid);
   EXPECT_EQ(r.restored, kParamCount);
   EXPECT_EQ(r.unknown + r.refused, 0);
-  for (int i = 0; i < kParamCount; ++i) EXPECT_EQ(back.get(static_cast<ParamId>(i)), t.get(static_cast<ParamId>(i)));
-  EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>("123456789"), 9), 0xCBF43926u);  // the check value
+  for (int i = 0; i < kParamCount; ++i)
+    EXPECT_EQ(back.get(static_cast<ParamId>(i)), t.get(static_cast<ParamId>(i)));
+  EXPECT_EQ(crc32(reinterpret_cast<const std::uint8_t*>("123456789"), 9),
+            0xCBF43926u);  // the check value
 }
 
 TEST(ParameterBlob, DamageIsRefusedWhole) {
@@ -42,7 +44,8 @@ TEST(ParameterBlob, DamageIsRefusedWhole) {
   }
   EXPECT_FALSE(decode_parameters(b.data(), b.size() - 1, fresh).valid);
   EXPECT_FALSE(decode_parameters(b.data(), 3, fresh).valid);
-  EXPECT_EQ(fresh.get(static_cast<ParamId>(find_param("rate.roll.kp"))), ParameterTable{}.get(static_cast<ParamId>(find_param("rate.roll.kp"))));
+  EXPECT_EQ(fresh.get(static_cast<ParamId>(find_param("rate.roll.kp"))),
+            ParameterTable{}.get(static_cast<ParamId>(find_param("rate.roll.kp"))));
   std::vector<std::uint8_t> small(10);
   EXPECT_EQ(encode_parameters(t, small.data(), small.size()), 0u);
 }
@@ -56,7 +59,8 @@ TEST(ParameterBlob, KeepsWhatItKnowsFromAnotherFirmware) {
   const float huge = 1e9f;
   std::memcpy(&b[second + 25], &huge, 4);
   const std::uint32_t crc = crc32(b.data(), b.size() - 4);
-  for (std::size_t i = 0; i < 4; ++i) b[b.size() - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+  for (std::size_t i = 0; i < 4; ++i)
+    b[b.size() - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
   ParameterTable back;
   const ParameterRestore r = decode_parameters(b.data(), b.size(), back);
   EXPECT_TRUE(r.valid);

@@ -1,10 +1,11 @@
 // The parameter service across the two sides of the drone, and boot-only parameters.
-#include <gtest/gtest.h>
+#include "swiftlet/params/parameter_service.h"
 
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "swiftlet/params/parameter_blob.h"
-#include "swiftlet/params/parameter_service.h"
 
 namespace swiftlet {
 namespace {
@@ -197,7 +198,8 @@ INSTANTIATE_TEST_SUITE_P(ParameterService, NothingIsLost, ::testing::Values(1, 4
 
 TEST(ParameterService, DescribesTheDronesOwnDefinition) {
   ParameterTable t;
-  const link::ParamValueMessage v = describe_parameter(t, static_cast<int>(ParamId::kCtlRateHz), ParamError::kOk);
+  const link::ParamValueMessage v =
+      describe_parameter(t, static_cast<int>(ParamId::kCtlRateHz), ParamError::kOk);
   EXPECT_STREQ(v.name, "ctl.rate_hz");
   EXPECT_STREQ(v.unit, "Hz");
   EXPECT_EQ(v.min, 100.0f);

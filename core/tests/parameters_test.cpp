@@ -1,11 +1,11 @@
-#include <gtest/gtest.h>
+#include "swiftlet/params/parameters.h"
 
 #include <cmath>
 #include <limits>
 #include <set>
 #include <string>
 
-#include "swiftlet/params/parameters.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {
@@ -59,10 +59,8 @@ TEST(Parameters, SetValidatesAndCountsVersions) {
   EXPECT_EQ(t.version(), v0 + 1);  // unchanged value: no reconfiguration
   EXPECT_EQ(t.set("no.such", 1.0f), ParamError::kUnknownName);
   EXPECT_EQ(t.set(nullptr, 1.0f), ParamError::kUnknownName);
-  EXPECT_EQ(t.set("ang.roll.kp", std::numeric_limits<float>::quiet_NaN()),
-            ParamError::kNotANumber);
-  EXPECT_EQ(t.set("ang.roll.kp", std::numeric_limits<float>::infinity()),
-            ParamError::kNotANumber);
+  EXPECT_EQ(t.set("ang.roll.kp", std::numeric_limits<float>::quiet_NaN()), ParamError::kNotANumber);
+  EXPECT_EQ(t.set("ang.roll.kp", std::numeric_limits<float>::infinity()), ParamError::kNotANumber);
   EXPECT_EQ(t.set("ang.roll.kp", -1.0f), ParamError::kOutOfRange);
   EXPECT_EQ(t.set("ctl.law", 1.5f), ParamError::kNotWhole);
   EXPECT_EQ(t.set("ctl.law", 3.0f), ParamError::kOutOfRange);

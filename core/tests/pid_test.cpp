@@ -1,9 +1,9 @@
-#include <gtest/gtest.h>
+#include "swiftlet/control/pid.h"
 
 #include <cmath>
 #include <vector>
 
-#include "swiftlet/control/pid.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {

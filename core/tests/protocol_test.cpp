@@ -1,12 +1,13 @@
-#include <gtest/gtest.h>
+#include "swiftlet/link/protocol.h"
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "swiftlet/link/authenticator.h"
-#include "swiftlet/link/protocol.h"
 #include "swiftlet/link/sender_table.h"
 #include "swiftlet/testing/test_link.h"
 
@@ -65,7 +66,8 @@ TEST(Protocol, EveryMalformedHeaderHasItsError) {
   EXPECT_EQ(parse_header(huge.data(), huge.size(), h), LinkError::kTooLong);
   EXPECT_EQ(with(0, 'X'), LinkError::kBadMagic);
   EXPECT_EQ(with(2, kVersion + 1), LinkError::kBadVersion);
-  EXPECT_EQ(with(2, 1), LinkError::kBadVersion);  // version 1 telemetry had no height: refused, not misread
+  EXPECT_EQ(with(2, 1),
+            LinkError::kBadVersion);  // version 1 telemetry had no height: refused, not misread
   EXPECT_EQ(with(2, 2), LinkError::kBadVersion);  // version 2 had no sender or session
   EXPECT_EQ(with(3, 0), LinkError::kUnknownType);
   EXPECT_EQ(with(3, 200), LinkError::kUnknownType);
@@ -313,7 +315,8 @@ TEST(Protocol, EveryParametersTextsFitAParamValue) {
     const ParamDef& d = param_def(i);
     EXPECT_LE(std::strlen(d.unit), kMaxParamUnit) << d.name;
     EXPECT_LE(std::strlen(d.description), kMaxParamDescription) << d.name;
-    for (const char* c = d.description; *c != '\0'; ++c) EXPECT_TRUE(*c >= 0x20 && *c <= 0x7e) << d.name;
+    for (const char* c = d.description; *c != '\0'; ++c)
+      EXPECT_TRUE(*c >= 0x20 && *c <= 0x7e) << d.name;
     for (const char* c = d.unit; *c != '\0'; ++c) EXPECT_TRUE(*c >= 0x20 && *c <= 0x7e) << d.name;
   }
 }
@@ -324,7 +327,8 @@ constexpr std::uint32_t kSender = 0x11111111u;
 constexpr std::uint32_t kSession = 0x5e551011u;
 
 std::vector<std::uint8_t> signed_command(std::uint64_t counter, const MessageAuthenticator& mac,
-                                         std::uint32_t sender = kSender, std::uint32_t session = kSession) {
+                                         std::uint32_t sender = kSender,
+                                         std::uint32_t session = kSession) {
   std::uint8_t payload[kCommandPayloadSize];
   encode(CommandMessage{}, payload, sizeof payload);
   return testing::datagram(testing::ground_header(MessageType::kCommand, sender, session), payload,
@@ -425,8 +429,8 @@ TEST(Authentication, ReflectionsAreRefusedBeforeAnyWindowOrMac) {
   Header bogus = testing::ground_header(MessageType::kCommand, kDroneSender, kSession);
   bogus.flags |= kFlagFromDrone;
   std::uint8_t payload[kCommandPayloadSize] = {};
-  EXPECT_EQ(admit_and_accept(testing::datagram(bogus, payload, sizeof payload, 6, mac.inner), mac, ground_side,
-                             at_ground),
+  EXPECT_EQ(admit_and_accept(testing::datagram(bogus, payload, sizeof payload, 6, mac.inner), mac,
+                             ground_side, at_ground),
             LinkError::kUnknownType);
   // The drone's datagram is fine where it belongs.
   EXPECT_EQ(admit_and_accept(from_drone, mac, ground_side, at_ground), LinkError::kOk);
@@ -439,7 +443,8 @@ TEST(Authentication, ADatagramForAnotherSessionIsRefusedAfterTheMac) {
   EXPECT_EQ(admit_and_accept(signed_command(10, mac, kSender, kSession + 1), mac, senders),
             LinkError::kWrongSession);
   EXPECT_EQ(senders.find(kSender), -1);
-  EXPECT_EQ(admit_and_accept(signed_command(10, mac, kSender, 0), mac, senders), LinkError::kWrongSession);
+  EXPECT_EQ(admit_and_accept(signed_command(10, mac, kSender, 0), mac, senders),
+            LinkError::kWrongSession);
   EXPECT_EQ(admit_and_accept(signed_command(10, mac), mac, senders), LinkError::kOk);
 }
 
@@ -494,7 +499,7 @@ TEST(Authentication, ReplayWindowAcceptsReorderingButNotRepeatsOrOldPackets) {
   EXPECT_EQ(w.check(36), LinkError::kStale);  // 64 behind the newest
   EXPECT_EQ(w.check(37), LinkError::kOk);
   EXPECT_EQ(w.check(0), LinkError::kReplayed);  // counters start at 1
-  w.accept(1000000);  // a jump clears the bitmap
+  w.accept(1000000);                            // a jump clears the bitmap
   EXPECT_EQ(w.check(999999), LinkError::kOk);
 }
 

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "swiftlet/timing/rate_scheduler.h"
+
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {

@@ -1,8 +1,8 @@
 // The drone's task bodies (runtime/), as the firmware's tasks and `swiftlet sim` run them.
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/math/angle.h"
 #include "swiftlet/runtime/comms_task.h"
@@ -52,7 +52,8 @@ struct ControlRig {
 
 TEST(ControlTask, StartFixesTheRateAndPublishesTheTable) {
   ControlRig r;
-  ASSERT_EQ(r.controller.parameters().set(ParamId::kCtlRateHz, 800.0f), ParamError::kOk);  // e.g. stored
+  ASSERT_EQ(r.controller.parameters().set(ParamId::kCtlRateHz, 800.0f),
+            ParamError::kOk);  // e.g. stored
   EXPECT_EQ(r.task.start(), 800.0f);
   ParameterTable published;
   ASSERT_TRUE(r.channel.published.read(published));
@@ -118,7 +119,8 @@ struct CommsRig {
   std::uint64_t now = 1'000'000;
 
   explicit CommsRig(bool imu_ok = true)
-      : task(CommsTaskPorts{link, service, nullptr, &board, nullptr, board, board, board, console}, settings(imu_ok)) {
+      : task(CommsTaskPorts{link, service, nullptr, &board, nullptr, board, board, board, console},
+             settings(imu_ok)) {
     table.start();
     control.publish(table);
     set_state(FlightState::kDisarmed);
@@ -244,7 +246,15 @@ TEST(CommsTask, TheLedShowsAFailedImu) {
 
 TEST(TextWriter, NumbersAndCutting) {
   char buf[32];
-  TextWriter(buf).put("v ").put_fixed(7.625f, 2).put(" ").put_uint(0).put(" ").put_uint(4294967295u).put(" ").put_fixed(3.05f, 1);
+  TextWriter(buf)
+      .put("v ")
+      .put_fixed(7.625f, 2)
+      .put(" ")
+      .put_uint(0)
+      .put(" ")
+      .put_uint(4294967295u)
+      .put(" ")
+      .put_fixed(3.05f, 1);
   EXPECT_STREQ(buf, "v 7.63 0 4294967295 3.1");
   char small[6];
   TextWriter w(small);

@@ -4,9 +4,9 @@
 //                                 e = 0, 3, 10: X + 1 = 2.8, 1, 19.2 <= 50 -> S = 1
 //   pitch (c = 5, sigma = 0.067): e = 30: X = 25*35*0.067 = 58.625, S = 50/59.625 = 0.838574
 //                                 e = 0, 3, 10, 20: X + 1 = 2.675, 2.072, 6.025, 26.125 -> S = 1
-#include <gtest/gtest.h>
-
 #include "swiftlet/control/selective_derivative.h"
+
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {
@@ -31,13 +31,12 @@ void expect_cases(const SelectiveDerivativeSettings& s, std::initializer_list<Ca
 }
 
 TEST(SelectiveDerivative, RollPaperValues) {
-  expect_cases<float>(roll_paper(),
-                      {{0, 1}, {3, 1}, {10, 1}, {20, 0.631313f}, {30, 0.279018f}}, 1e-5f);
+  expect_cases<float>(roll_paper(), {{0, 1}, {3, 1}, {10, 1}, {20, 0.631313f}, {30, 0.279018f}},
+                      1e-5f);
 }
 
 TEST(SelectiveDerivative, PitchPaperValues) {
-  expect_cases<float>(pitch_paper(), {{0, 1}, {3, 1}, {10, 1}, {20, 1}, {30, 0.838574f}},
-                      1e-5f);
+  expect_cases<float>(pitch_paper(), {{0, 1}, {3, 1}, {10, 1}, {20, 1}, {30, 0.838574f}}, 1e-5f);
 }
 
 TEST(SelectiveDerivative, FixedPointAgrees) {

@@ -1,11 +1,11 @@
 // Also built alone under ThreadSanitizer (core_tsan_tests).
-#include <gtest/gtest.h>
+#include "swiftlet/exchange/triple_buffer.h"
 
 #include <atomic>
 #include <cstdint>
 #include <thread>
 
-#include "swiftlet/exchange/triple_buffer.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet {
 namespace {
@@ -97,7 +97,7 @@ TEST(TripleBuffer, TwoThreadsHammeringSeeNoTornOrStaleValues) {
   }
   writer.join();
   EXPECT_EQ(torn, 0u);
-  EXPECT_EQ(backwards, 0u);  // each fresh read is strictly newer
+  EXPECT_EQ(backwards, 0u);                // each fresh read is strictly newer
   EXPECT_EQ(last, final_sequence.load());  // the final value always arrives
   EXPECT_GE(fresh_reads.load(), kMinFreshReads);
 }

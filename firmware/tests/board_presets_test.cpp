@@ -1,7 +1,7 @@
 // The firmware's board presets on the host: every preset's pins are distinct, usable on the S3
 // module (not flash / octal PSRAM / USB), the battery is on ADC1, the camera matches the
 // published pinouts, and Kconfig.projbuild's defaults are the presets' pins.
-#include <gtest/gtest.h>
+#include "board_presets.h"
 
 #include <fstream>
 #include <regex>
@@ -9,14 +9,15 @@
 #include <sstream>
 #include <string>
 
-#include "board_presets.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::firmware {
 namespace {
 
 std::vector<int> all_pins(const BoardPreset& b) {
-  std::vector<int> pins = {b.camera.xclk, b.camera.sccb_sda, b.camera.sccb_scl, b.camera.vsync, b.camera.href,
-                           b.camera.pclk, b.imu_sda, b.imu_scl, b.battery_adc, b.led};
+  std::vector<int> pins = {
+      b.camera.xclk, b.camera.sccb_sda, b.camera.sccb_scl, b.camera.vsync, b.camera.href,
+      b.camera.pclk, b.imu_sda,         b.imu_scl,         b.battery_adc,  b.led};
   pins.insert(pins.end(), b.camera.data.begin(), b.camera.data.end());
   pins.insert(pins.end(), b.motors.begin(), b.motors.end());
   for (int p : {b.camera.pwdn, b.camera.reset}) {
@@ -51,7 +52,8 @@ TEST(BoardPresets, CameraPinsAreThePublishedOnes) {
 }
 
 // The `default N if <board>` lines of one Kconfig symbol.
-int kconfig_default(const std::string& kconfig, const std::string& symbol, const std::string& board) {
+int kconfig_default(const std::string& kconfig, const std::string& symbol,
+                    const std::string& board) {
   const std::size_t at = kconfig.find("config " + symbol + "\n");
   if (at == std::string::npos) return -1000;
   const std::size_t end = kconfig.find("config ", at + 7);
@@ -72,7 +74,9 @@ TEST(BoardPresets, KconfigDefaultsMatch) {
     EXPECT_EQ(kconfig_default(k, "SWIFTLET_IMU_SDA", board), b->imu_sda) << board;
     EXPECT_EQ(kconfig_default(k, "SWIFTLET_IMU_SCL", board), b->imu_scl) << board;
     for (std::size_t i = 0; i < 4; ++i) {
-      EXPECT_EQ(kconfig_default(k, "SWIFTLET_MOTOR" + std::to_string(i + 1) + "_GPIO", board), b->motors[i]) << board;
+      EXPECT_EQ(kconfig_default(k, "SWIFTLET_MOTOR" + std::to_string(i + 1) + "_GPIO", board),
+                b->motors[i])
+          << board;
     }
     EXPECT_EQ(kconfig_default(k, "SWIFTLET_BATTERY_GPIO", board), b->battery_adc) << board;
     EXPECT_EQ(kconfig_default(k, "SWIFTLET_LED_GPIO", board), b->led) << board;

@@ -22,7 +22,8 @@ std::string_view next_line(std::string_view& rest) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace swiftlet::ground;
   std::string_view rest(reinterpret_cast<const char*>(data), size);
-  const std::string_view target = next_line(rest), host = next_line(rest), origin = next_line(rest), cookie = rest;
+  const std::string_view target = next_line(rest), host = next_line(rest), origin = next_line(rest),
+                         cookie = rest;
   const Resolution r = resolve_static_target(target);
   if (r.file) {
     // Never a way out of the web root, whatever the escapes.

@@ -31,7 +31,8 @@ std::string_view find_item(std::string_view list, std::string_view name, char se
     const std::size_t end = list.find(separator);
     std::string_view item = list.substr(0, end);
     while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
-    if (item.size() > name.size() && item.substr(0, name.size()) == name && item[name.size()] == '=') {
+    if (item.size() > name.size() && item.substr(0, name.size()) == name &&
+        item[name.size()] == '=') {
       return item.substr(name.size() + 1);
     }
     if (end == std::string_view::npos) break;

@@ -4,7 +4,8 @@ namespace swiftlet::ground {
 
 std::optional<ArmOutcome> ArmRequest::request(bool arm, std::uint64_t now_us) {
   std::optional<ArmOutcome> superseded;
-  if (pending_) superseded = ArmOutcome{false, pending_->arming, "superseded by another arm or disarm request"};
+  if (pending_)
+    superseded = ArmOutcome{false, pending_->arming, "superseded by another arm or disarm request"};
   switch_ = arm;
   if (arm) armed_seen_ = false;
   pending_ = Pending{arm, now_us};
@@ -27,7 +28,8 @@ std::optional<ArmOutcome> ArmRequest::update(const FlightTelemetry& f, std::uint
     if (pending_->arming) {
       if (f.state == FlightState::kArmed) {
         out = ArmOutcome{true, true, "ARMED"};
-      } else if (age > kRefusalSettleUs && f.state == FlightState::kDisarmed && f.arm_refusal != ArmRefusal::kNone) {
+      } else if (age > kRefusalSettleUs && f.state == FlightState::kDisarmed &&
+                 f.arm_refusal != ArmRefusal::kNone) {
         switch_ = false;
         out = ArmOutcome{false, true, std::string("arming refused: ") + to_string(f.arm_refusal)};
       } else if (age > kAnswerUs) {
@@ -37,8 +39,9 @@ std::optional<ArmOutcome> ArmRequest::update(const FlightTelemetry& f, std::uint
     } else if (f.state == FlightState::kDisarmed) {
       out = ArmOutcome{true, false, "DISARMED"};
     } else if (age > kAnswerUs) {
-      out = ArmOutcome{false, false, std::string("still ") + to_string(f.state) + " (disarming needs " + hint_ +
-                                         ", or a kill)"};
+      out = ArmOutcome{false, false,
+                       std::string("still ") + to_string(f.state) + " (disarming needs " + hint_ +
+                           ", or a kill)"};
     }
     if (out) pending_.reset();
   }

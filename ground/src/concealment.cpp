@@ -9,9 +9,12 @@ namespace swiftlet::ground {
 
 const char* to_string(Concealment c) {
   switch (c) {
-    case Concealment::kPaper: return "paper";
-    case Concealment::kPrevious: return "previous";
-    case Concealment::kMotion: return "motion";
+    case Concealment::kPaper:
+      return "paper";
+    case Concealment::kPrevious:
+      return "previous";
+    case Concealment::kMotion:
+      return "motion";
   }
   return "?";
 }
@@ -44,7 +47,8 @@ struct Planes {
   int at(const std::vector<std::uint8_t>& p, int x, int y) const {
     x = std::clamp(x, 0, w - 1);
     y = std::clamp(y, 0, h - 1);
-    return p[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+    return p[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+             static_cast<std::size_t>(x)];
   }
 };
 
@@ -63,8 +67,10 @@ int block_sad(const Planes& p, int x0, int y0, int bw, int bh, int dx, int dy, i
   }
   const auto w = static_cast<std::size_t>(p.w);
   for (int y = 0; y < bh && sad <= limit; y += step) {
-    const std::uint8_t* c = p.cur.data() + static_cast<std::size_t>(y0 + y) * w + static_cast<std::size_t>(x0);
-    const std::uint8_t* q = p.prev.data() + static_cast<std::size_t>(y0 + y + dy) * w + static_cast<std::size_t>(x0 + dx);
+    const std::uint8_t* c =
+        p.cur.data() + static_cast<std::size_t>(y0 + y) * w + static_cast<std::size_t>(x0);
+    const std::uint8_t* q = p.prev.data() + static_cast<std::size_t>(y0 + y + dy) * w +
+                            static_cast<std::size_t>(x0 + dx);
     for (int x = 0; x < bw; x += step) sad += std::abs(int{c[x]} - int{q[x]});
   }
   return sad;
@@ -91,14 +97,19 @@ bool same_size(const jpeg::Image& a, const jpeg::Image& b) {
   return a.width == b.width && a.height == b.height && a.rgb.size() == b.rgb.size() && !b.empty();
 }
 
-void copy_block(jpeg::Image& dst, const jpeg::Image& src, int x0, int y0, int bw, int bh, MotionVector v) {
+void copy_block(jpeg::Image& dst, const jpeg::Image& src, int x0, int y0, int bw, int bh,
+                MotionVector v) {
   const int x1 = std::min(x0 + bw, dst.width), y1 = std::min(y0 + bh, dst.height);
   for (int y = y0; y < y1; ++y) {
     const int sy = std::clamp(y + v.dy, 0, src.height - 1);
     for (int x = x0; x < x1; ++x) {
       const int sx = std::clamp(x + v.dx, 0, src.width - 1);
-      const std::size_t d = (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x)) * 3;
-      const std::size_t s = (static_cast<std::size_t>(sy) * static_cast<std::size_t>(src.width) + static_cast<std::size_t>(sx)) * 3;
+      const std::size_t d = (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) +
+                             static_cast<std::size_t>(x)) *
+                            3;
+      const std::size_t s = (static_cast<std::size_t>(sy) * static_cast<std::size_t>(src.width) +
+                             static_cast<std::size_t>(sx)) *
+                            3;
       std::memcpy(&dst.rgb[d], &src.rgb[s], 3);
     }
   }
@@ -128,7 +139,10 @@ void Concealer::fill_paper(DecodedFrame& f) const {
     const int x0 = static_cast<int>(m % f.mcus_x) * bw, y0 = static_cast<int>(m / f.mcus_x) * bh;
     for (int y = y0; y < std::min(y0 + bh, im.height); ++y)
       for (int x = x0; x < std::min(x0 + bw, im.width); ++x)
-        std::memset(&im.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 3], 128, 3);
+        std::memset(&im.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) +
+                             static_cast<std::size_t>(x)) *
+                            3],
+                    128, 3);
   }
   // Gaussian blur (5-tap binomial 1 4 6 4 1, separable) over each lost MCU and a 4-pixel margin,
   // reading from a copy, so the grey patch fades into its surroundings.
@@ -137,7 +151,9 @@ void Concealer::fill_paper(DecodedFrame& f) const {
   constexpr int kTaps[5] = {1, 4, 6, 4, 1};
   const int w = im.width, h = im.height;
   auto index = [w](int x, int y, int c) {
-    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3 +
+    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+            static_cast<std::size_t>(x)) *
+               3 +
            static_cast<std::size_t>(c);
   };
   std::vector<int> rows;  // the horizontal pass over the region plus 2 rows each side
@@ -154,7 +170,8 @@ void Concealer::fill_paper(DecodedFrame& f) const {
       for (int i = 0; i < rw; ++i)
         for (int c = 0; c < 3; ++c) {
           int sum = 0;
-          for (int t = 0; t < 5; ++t) sum += kTaps[t] * src.rgb[index(std::clamp(x0 + i + t - 2, 0, w - 1), y, c)];
+          for (int t = 0; t < 5; ++t)
+            sum += kTaps[t] * src.rgb[index(std::clamp(x0 + i + t - 2, 0, w - 1), y, c)];
           rows[static_cast<std::size_t>((j * rw + i) * 3 + c)] = sum;
         }
     }
@@ -162,7 +179,8 @@ void Concealer::fill_paper(DecodedFrame& f) const {
       for (int i = 0; i < rw; ++i)
         for (int c = 0; c < 3; ++c) {
           int sum = 0;
-          for (int t = 0; t < 5; ++t) sum += kTaps[t] * rows[static_cast<std::size_t>(((j + t) * rw + i) * 3 + c)];
+          for (int t = 0; t < 5; ++t)
+            sum += kTaps[t] * rows[static_cast<std::size_t>(((j + t) * rw + i) * 3 + c)];
           im.rgb[index(x0 + i, y0 + j, c)] = static_cast<std::uint8_t>((sum + 128) / 256);
         }
   }
@@ -195,7 +213,8 @@ void Concealer::fill_motion(DecodedFrame& f, const jpeg::Image& previous) {
   const int step_x = std::max(1, f.mcus_x / kGrid), step_y = std::max(1, f.mcus_y / kGrid);
   for (int my = step_y / 2; my < f.mcus_y; my += step_y) {
     for (int mx = step_x / 2; mx < f.mcus_x; mx += step_x) {
-      const std::uint32_t m = static_cast<std::uint32_t>(my) * f.mcus_x + static_cast<std::uint32_t>(mx);
+      const std::uint32_t m =
+          static_cast<std::uint32_t>(my) * f.mcus_x + static_cast<std::uint32_t>(mx);
       if (!f.mcu_ok[m]) continue;
       const int x0 = origin_x(m), y0 = origin_y(m);
       int lo = 255, hi = 0;
@@ -232,16 +251,23 @@ void Concealer::fill_motion(DecodedFrame& f, const jpeg::Image& previous) {
     }
     return local[m];
   };
-  auto boundary_cost = [&](std::uint32_t m, MotionVector v, bool up, bool down, bool left, bool right) {
+  auto boundary_cost = [&](std::uint32_t m, MotionVector v, bool up, bool down, bool left,
+                           bool right) {
     const int x0 = origin_x(m), y0 = origin_y(m);
     int cost = 0;
     for (int x = 0; x < bw; ++x) {
-      if (up) cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + v.dy) - p.at(p.cur, x0 + x, y0 - 1));
-      if (down) cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + bh - 1 + v.dy) - p.at(p.cur, x0 + x, y0 + bh));
+      if (up)
+        cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + v.dy) - p.at(p.cur, x0 + x, y0 - 1));
+      if (down)
+        cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + bh - 1 + v.dy) -
+                         p.at(p.cur, x0 + x, y0 + bh));
     }
     for (int y = 0; y < bh; ++y) {
-      if (left) cost += std::abs(p.at(p.prev, x0 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 - 1, y0 + y));
-      if (right) cost += std::abs(p.at(p.prev, x0 + bw - 1 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 + bw, y0 + y));
+      if (left)
+        cost += std::abs(p.at(p.prev, x0 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 - 1, y0 + y));
+      if (right)
+        cost += std::abs(p.at(p.prev, x0 + bw - 1 + v.dx, y0 + y + v.dy) -
+                         p.at(p.cur, x0 + bw, y0 + y));
     }
     return cost;
   };

@@ -42,9 +42,10 @@ std::string flight_log_fields(const link::TelemetryMessage& t) {
   put(out, to_string(f.failsafe_phase));
   put(out, to_string(f.arm_refusal));
   put(out, f.mode == FlightMode::kAngle ? "angle" : "rate");
-  for (float v : {rad_to_deg(e.roll), rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.rate_dps[0], f.rate_dps[1],
-                  f.rate_dps[2], f.target.roll, f.target.pitch, f.target.yaw_rate, f.throttle,
-                  f.motors.command[0], f.motors.command[1], f.motors.command[2], f.motors.command[3]}) {
+  for (float v :
+       {rad_to_deg(e.roll), rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.rate_dps[0], f.rate_dps[1],
+        f.rate_dps[2], f.target.roll, f.target.pitch, f.target.yaw_rate, f.throttle,
+        f.motors.command[0], f.motors.command[1], f.motors.command[2], f.motors.command[3]}) {
     put(out, static_cast<double>(v));
   }
   put(out, t.has_height() ? static_cast<double>(t.port.height_m) : NAN);

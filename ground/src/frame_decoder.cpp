@@ -37,7 +37,8 @@ std::size_t header_bytes(const AssembledFrame& frame) {
 bool FrameDecoder::header_for(const AssembledFrame& frame, const JpegHeader*& header) {
   // The header chunks are present: parse them (and remember them for frames that lose them).
   const std::size_t header_end = header_bytes(frame);
-  if (header_end > 0 && video::parse_jpeg_header(frame.bytes.data(), header_end, frame_header_) == video::JpegError::kOk) {
+  if (header_end > 0 && video::parse_jpeg_header(frame.bytes.data(), header_end, frame_header_) ==
+                            video::JpegError::kOk) {
     if (frame.has_resync()) {
       cached_header_ = frame_header_;
       cached_hash_ = frame.header_hash;
@@ -59,7 +60,8 @@ bool FrameDecoder::admits(const AssembledFrame& frame) {
   // which was checked when it was the frame's own.
   const std::size_t header_end = header_bytes(frame);
   if (size_.any() || header_end == 0) return true;
-  if (video::parse_jpeg_header(frame.bytes.data(), header_end, probe_) != video::JpegError::kOk) return true;
+  if (video::parse_jpeg_header(frame.bytes.data(), header_end, probe_) != video::JpegError::kOk)
+    return true;
   if (probe_.width == size_.width && probe_.height == size_.height) return true;
   ++stats_.wrong_size;
   return false;
@@ -106,7 +108,8 @@ bool FrameDecoder::decode(const AssembledFrame& frame, DecodedFrame& out) {
   return true;
 }
 
-void FrameDecoder::decode_runs(const AssembledFrame& frame, const JpegHeader& header, DecodedFrame& out) {
+void FrameDecoder::decode_runs(const AssembledFrame& frame, const JpegHeader& header,
+                               DecodedFrame& out) {
   const std::size_t k = frame.present.size();
   const std::size_t chunk = frame.chunk_size;
   // A resync point of chunk i, as a scan position.

@@ -24,7 +24,8 @@ FrameReassembler::FrameReassembler(ReassemblySettings settings) : settings_(sett
   if (settings_.max_frames == 0) settings_.max_frames = 1;
 }
 
-FrameReassembler::Slot* FrameReassembler::find_or_start(const VideoChunkMessage& c, std::uint64_t now_us) {
+FrameReassembler::Slot* FrameReassembler::find_or_start(const VideoChunkMessage& c,
+                                                        std::uint64_t now_us) {
   auto it = slots_.begin();
   for (; it != slots_.end(); ++it) {
     if (it->frame.frame_id == c.frame_id) return &*it;
@@ -40,7 +41,8 @@ FrameReassembler::Slot* FrameReassembler::find_or_start(const VideoChunkMessage&
     finish(slots_.front(), now_us);
     ++stats_.frames_evicted;
     slots_.pop_front();
-    for (it = slots_.begin(); it != slots_.end() && !newer(it->frame.frame_id, id); ++it) {}
+    for (it = slots_.begin(); it != slots_.end() && !newer(it->frame.frame_id, id); ++it) {
+    }
   }
   Slot s;
   AssembledFrame& f = s.frame;
@@ -75,7 +77,8 @@ ChunkVerdict FrameReassembler::add(const VideoChunkMessage& c, std::uint64_t now
   const AssembledFrame& f = s->frame;
   if (f.data_chunks != c.data_chunks || f.parity_chunks != c.parity_chunks ||
       f.chunk_size != c.chunk_size || f.frame_length != c.frame_length || f.flags != c.flags ||
-      f.scan_offset != c.scan_offset || f.header_hash != c.header_hash || f.capture_us != c.capture_us) {
+      f.scan_offset != c.scan_offset || f.header_hash != c.header_hash ||
+      f.capture_us != c.capture_us) {
     ++stats_.inconsistent;
     return ChunkVerdict::kInconsistent;
   }
@@ -97,7 +100,8 @@ ChunkVerdict FrameReassembler::add(const VideoChunkMessage& c, std::uint64_t now
 
 void FrameReassembler::store(Slot& s, const VideoChunkMessage& c) {
   const std::size_t symbol = kResyncFieldSize + s.frame.chunk_size;
-  std::memcpy(s.symbols.data() + std::size_t{c.chunk_index} * symbol, c.protected_block, c.protected_size);
+  std::memcpy(s.symbols.data() + std::size_t{c.chunk_index} * symbol, c.protected_block,
+              c.protected_size);
   s.got[c.chunk_index] = 1;
   if (c.is_parity()) {
     ++s.frame.received_parity;
@@ -118,7 +122,8 @@ void FrameReassembler::finish(Slot& s, std::uint64_t now_us) {
       data[i] = s.symbols.data() + i * symbol;
       present[i] = s.got[i] != 0;
     }
-    for (std::size_t j = 0; j < m; ++j) parity[j] = s.got[k + j] ? s.symbols.data() + (k + j) * symbol : nullptr;
+    for (std::size_t j = 0; j < m; ++j)
+      parity[j] = s.got[k + j] ? s.symbols.data() + (k + j) * symbol : nullptr;
     if (video::erasure_recover(data, present, k, parity, m, symbol)) {
       for (std::size_t i = 0; i < k; ++i) {
         if (!s.got[i]) {
@@ -137,7 +142,8 @@ void FrameReassembler::finish(Slot& s, std::uint64_t now_us) {
     const std::uint8_t* sym = s.symbols.data() + i * symbol;
     f.present[i] = 1;
     f.resync[i] = video::get_resync(sym);
-    const std::size_t n = video::chunk_data_size(f.frame_length, f.chunk_size, static_cast<std::uint16_t>(i));
+    const std::size_t n =
+        video::chunk_data_size(f.frame_length, f.chunk_size, static_cast<std::uint16_t>(i));
     std::memcpy(f.bytes.data() + i * f.chunk_size, sym + kResyncFieldSize, n);
   }
   f.finished_us = now_us;

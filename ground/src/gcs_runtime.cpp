@@ -13,23 +13,27 @@ namespace swiftlet::ground {
 
 namespace asio = boost::asio;
 
-GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settings) : s_(std::move(settings)) {
+GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settings)
+    : s_(std::move(settings)) {
   if (!link_udp_.open(s_.link_bind)) throw std::runtime_error("link socket: " + link_udp_.error());
-  if (!video_udp_.open(s_.video_bind)) throw std::runtime_error("video port: " + video_udp_.error());
+  if (!video_udp_.open(s_.video_bind))
+    throw std::runtime_error("video port: " + video_udp_.error());
   link_ = std::make_unique<GroundLink>(link_udp_, mac, s_.drone, s_.counter_start);
   link_->set_wants_video(true);  // this process runs the video receiver
   try {
     server_ = std::make_unique<HttpServer>(io_, s_.http);
   } catch (const std::exception& e) {
-    throw std::runtime_error(std::string("cannot serve on ") + s_.http.address + ":" + std::to_string(s_.http.port) +
-                             ": " + e.what());
+    throw std::runtime_error(std::string("cannot serve on ") + s_.http.address + ":" +
+                             std::to_string(s_.http.port) + ": " + e.what());
   }
   hub_ = std::make_unique<Hub>(*link_, steady_now_us, s_.hub);
   station_ = std::make_unique<GroundStation>(*hub_, *server_);
   Hub* hub = hub_.get();
   video_ = std::make_unique<VideoService>(
       video_udp_, s_.video, s_.video_service, [this, hub](std::shared_ptr<const MjpegFrame> frame) {
-        asio::post(io_, [hub, frame = std::move(frame)]() mutable { hub->publish_frame(std::move(frame)); });
+        asio::post(io_, [hub, frame = std::move(frame)]() mutable {
+          hub->publish_frame(std::move(frame));
+        });
       });
   timer_ = std::make_unique<asio::steady_timer>(io_);
   if (s_.stop_on_signals) {
@@ -83,7 +87,8 @@ void GcsRuntime::stop() { io_.stop(); }
 
 GcsStats GcsRuntime::stats() {
   auto collect = [this] {
-    return GcsStats{server_->stats(), hub_->stats(), station_->stats(), link_->stats(), video_->summary(), tick_errors_};
+    return GcsStats{server_->stats(), hub_->stats(),     station_->stats(),
+                    link_->stats(),   video_->summary(), tick_errors_};
   };
   if (!running_) return collect();
   std::promise<GcsStats> p;

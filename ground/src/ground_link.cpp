@@ -122,7 +122,8 @@ int GroundLink::poll(std::uint64_t now_us) {
           --backlog_size_;
           ++stats_.telemetry_overwritten;
         }
-        backlog_[(backlog_start_ + backlog_size_++) % kTelemetryBacklog] = {t, now_us, h.timestamp_us};
+        backlog_[(backlog_start_ + backlog_size_++) % kTelemetryBacklog] = {t, now_us,
+                                                                            h.timestamp_us};
       }
     } else if (h.type == MessageType::kParamValue) {
       ParamValueMessage v;
@@ -148,7 +149,7 @@ int GroundLink::poll(std::uint64_t now_us) {
     ++stats_.received;
     ++accepted;
     if (h.session != sealer_.session()) {  // first contact, or the drone rebooted: say hello
-      drone_clock_.reset();  // a new boot's clock starts again
+      drone_clock_.reset();                // a new boot's clock starts again
       sealer_.set_session(h.session);
       ++stats_.sessions;
       send_heartbeat(last_send_us_);
@@ -161,7 +162,8 @@ int GroundLink::poll(std::uint64_t now_us) {
 std::vector<ReceivedTelemetry> GroundLink::take_telemetry() {
   std::vector<ReceivedTelemetry> out;
   out.reserve(backlog_size_);
-  for (std::size_t i = 0; i < backlog_size_; ++i) out.push_back(backlog_[(backlog_start_ + i) % kTelemetryBacklog]);
+  for (std::size_t i = 0; i < backlog_size_; ++i)
+    out.push_back(backlog_[(backlog_start_ + i) % kTelemetryBacklog]);
   backlog_start_ = backlog_size_ = 0;
   return out;
 }

@@ -17,7 +17,8 @@ GroundStation::GroundStation(Hub& hub, HttpServer& server) : hub_(hub), server_(
   h.on_open = [this](WebClientId id) {
     const SourceId source = hub_.open_source(SourceKind::kPage);
     sources_[id] = source;
-    server_.send(id, json_text(json{{"t", "hello"}, {"client", source}, {"log_header", flight_log_header()}}));
+    server_.send(id, json_text(json{
+                         {"t", "hello"}, {"client", source}, {"log_header", flight_log_header()}}));
   };
   h.on_message = [this](WebClientId id, std::string_view text) { on_message(id, text); };
   h.on_close = [this](WebClientId id) {
@@ -59,10 +60,12 @@ void GroundStation::on_message(WebClientId client, std::string_view text) {
       refuse(client, "pilot input out of range (throttle 0..1, sticks -1..1)");
     }
   } else if (const auto* clock = std::get_if<ClockRequest>(&r.message)) {
-    server_.send(client, json_text(json{{"t", "clock"}, {"page_ms", clock->page_ms}, {"gcs_us", hub_.now()}}));
+    server_.send(client, json_text(json{
+                             {"t", "clock"}, {"page_ms", clock->page_ms}, {"gcs_us", hub_.now()}}));
   } else if (std::holds_alternative<KillMessage>(r.message)) {
     hub_.kill(source);
-    server_.broadcast(json_text(json{{"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(source)}}));
+    server_.broadcast(json_text(json{
+        {"t", "status"}, {"severity", 1}, {"text", "KILL from page " + std::to_string(source)}}));
   } else if (!hub_.connected_to_drone()) {
     refuse(client, "the drone has not answered yet: parameters once it is connected");
   } else if (std::holds_alternative<ParamListRequest>(r.message)) {
@@ -75,8 +78,12 @@ void GroundStation::on_message(WebClientId client, std::string_view text) {
 }
 
 void GroundStation::on_param_value(const link::ParamValueMessage& v) {
-  json j = {{"t", "param"},          {"index", v.index}, {"count", v.count},
-            {"name", v.name},        {"value", v.value}, {"type", to_string(v.type)},
+  json j = {{"t", "param"},
+            {"index", v.index},
+            {"count", v.count},
+            {"name", v.name},
+            {"value", v.value},
+            {"type", to_string(v.type)},
             {"result", to_string(v.result)}};
   // What the drone's own table says (not this build's: the two may differ).
   if (v.index != 0xFFFF) {
@@ -104,18 +111,23 @@ void GroundStation::on_telemetry(const ReceivedTelemetry& r) {
 
 bool GroundStation::wants_frames() const { return server_.stats().mjpeg_clients > 0; }
 
-void GroundStation::on_frame(const std::shared_ptr<const MjpegFrame>& frame) { server_.publish_frame(frame); }
+void GroundStation::on_frame(const std::shared_ptr<const MjpegFrame>& frame) {
+  server_.publish_frame(frame);
+}
 
 json GroundStation::snapshot_json(const ReceivedTelemetry& r) const {
   json j = telemetry_to_json(r.message);
   j["t"] = "telemetry";
   j["log"] = flight_log_fields(r.message);  // the page's recorder writes it as it is
   j["time_ms"] = static_cast<double>(r.received_us) / 1000.0;
-  j["pilot"] = {{"client", hub_.pilot()}, {"live", hub_.pilot_live()}, {"kind", to_string(hub_.kind_of(hub_.pilot()))}};
+  j["pilot"] = {{"client", hub_.pilot()},
+                {"live", hub_.pilot_live()},
+                {"kind", to_string(hub_.kind_of(hub_.pilot()))}};
   // Who the drone obeys: this station, another ground program (a CLI script), or nobody yet.
   const link::LinkStats& dl = r.message.link;
   const bool this_station = dl.has_pilot && dl.pilot == hub_.link().sender_id();
-  j["drone_pilot"] = !dl.has_pilot ? "none" : (this_station ? "this station" : "another ground program");
+  j["drone_pilot"] =
+      !dl.has_pilot ? "none" : (this_station ? "this station" : "another ground program");
   const GroundLinkStats& ls = hub_.link().stats();
   j["gcs"] = {{"link_rx_hz", hub_.stats().link_rx_hz},
               {"link_rejected", ls.rejected},
@@ -134,7 +146,9 @@ json GroundStation::snapshot_json(const ReceivedTelemetry& r) const {
     // Camera to shown here, on the drone's clock mapped to this one (drone_clock.h); null until
     // the clock is known.
     j["video"]["capture_latency_p50_ms"] =
-        video->capture_latency_p50_us > 0 ? json(static_cast<double>(video->capture_latency_p50_us) / 1000.0) : json();
+        video->capture_latency_p50_us > 0
+            ? json(static_cast<double>(video->capture_latency_p50_us) / 1000.0)
+            : json();
     j["video"]["sent_fps"] = video->sent_fps;
   }
   return j;

@@ -32,7 +32,9 @@ bool is_ipv4_literal(std::string_view s) {
 bool equal_ignoring_case(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
+      return false;
   }
   return true;
 }
@@ -81,7 +83,8 @@ bool host_allowed(std::string_view header, const HostPolicy& policy) {
 bool origin_allowed(std::string_view origin, std::string_view host_header) {
   if (origin.empty()) return true;
   constexpr std::string_view kScheme = "http://";
-  return origin.size() == kScheme.size() + host_header.size() && origin.substr(0, kScheme.size()) == kScheme &&
+  return origin.size() == kScheme.size() + host_header.size() &&
+         origin.substr(0, kScheme.size()) == kScheme &&
          equal_ignoring_case(origin.substr(kScheme.size()), host_header);
 }
 

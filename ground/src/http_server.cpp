@@ -11,31 +11,33 @@ namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 
 void HttpServer::State::accept() {
-  acceptor.async_accept([self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
-    if (ec == asio::error::operation_aborted || !self->acceptor.is_open()) return;
-    if (ec) {
-      // Out of file descriptors (or another failure): the pending connection stays queued, so
-      // trying again at once would spin. Wait, then try again.
-      ++self->stats.accept_errors;
-      self->backoff.expires_after(std::chrono::milliseconds(self->settings.accept_backoff_ms));
-      self->backoff.async_wait([self](boost::system::error_code e) {
-        if (!e && self->acceptor.is_open()) self->accept();
+  acceptor.async_accept(
+      [self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
+        if (ec == asio::error::operation_aborted || !self->acceptor.is_open()) return;
+        if (ec) {
+          // Out of file descriptors (or another failure): the pending connection stays queued, so
+          // trying again at once would spin. Wait, then try again.
+          ++self->stats.accept_errors;
+          self->backoff.expires_after(std::chrono::milliseconds(self->settings.accept_backoff_ms));
+          self->backoff.async_wait([self](boost::system::error_code e) {
+            if (!e && self->acceptor.is_open()) self->accept();
+          });
+          return;
+        }
+        if (self->stats.connections >= self->settings.max_connections) {
+          self->refuse_busy(std::move(socket));
+        } else {
+          std::make_shared<HttpSession>(std::move(socket), ConnectionSlot(self))->start();
+        }
+        self->accept();
       });
-      return;
-    }
-    if (self->stats.connections >= self->settings.max_connections) {
-      self->refuse_busy(std::move(socket));
-    } else {
-      std::make_shared<HttpSession>(std::move(socket), ConnectionSlot(self))->start();
-    }
-    self->accept();
-  });
 }
 
 void HttpServer::State::refuse_busy(tcp::socket socket) {
   ++stats.refused_busy;
   static const std::string kBusy =
-      "HTTP/1.1 503 Service Unavailable\r\nServer: swiftlet-gcs\r\nContent-Type: text/plain; charset=utf-8\r\n"
+      "HTTP/1.1 503 Service Unavailable\r\nServer: swiftlet-gcs\r\nContent-Type: text/plain; "
+      "charset=utf-8\r\n"
       "Content-Length: 21\r\nConnection: close\r\n\r\ntoo many connections\n";
   auto held = std::make_shared<tcp::socket>(std::move(socket));
   asio::async_write(*held, asio::buffer(kBusy), [held](boost::system::error_code, std::size_t) {
@@ -71,7 +73,9 @@ HttpServer::~HttpServer() {
 
 std::uint16_t HttpServer::port() const { return state_->acceptor.local_endpoint().port(); }
 
-void HttpServer::set_websocket_handlers(WebSocketHandlers handlers) { state_->handlers = std::move(handlers); }
+void HttpServer::set_websocket_handlers(WebSocketHandlers handlers) {
+  state_->handlers = std::move(handlers);
+}
 
 void HttpServer::publish_frame(std::shared_ptr<const MjpegFrame> frame) {
   const auto clients = state_->mjpeg;  // a failed write may erase from the set

@@ -28,8 +28,10 @@ std::chrono::milliseconds ms(std::uint64_t n) { return std::chrono::milliseconds
 }  // namespace
 
 void HttpSession::count_failure(const beast::error_code& ec) {
-  if (ec == beast::error::timeout) ++server().stats.timed_out;
-  else if (ec != http::error::end_of_stream && ec != asio::error::eof) ++server().stats.refused;
+  if (ec == beast::error::timeout)
+    ++server().stats.timed_out;
+  else if (ec != http::error::end_of_stream && ec != asio::error::eof)
+    ++server().stats.refused;
 }
 
 void HttpSession::close() {
@@ -38,7 +40,8 @@ void HttpSession::close() {
   beast::error_code ignored;
   stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
   stream_.socket().close(ignored);
-  server().mjpeg.erase(shared_from_this());  // after an upgrade the slot has moved on; closed_ is set
+  server().mjpeg.erase(
+      shared_from_this());  // after an upgrade the slot has moved on; closed_ is set
   server().stats.mjpeg_clients = server().mjpeg.size();
 }
 
@@ -55,17 +58,23 @@ void HttpSession::offer(const std::shared_ptr<const MjpegFrame>& frame) {
   writing_ = true;
   write_start_ = std::chrono::steady_clock::now();
   frame_ = frame;
-  part_header_ = std::string("--") + kBoundary + "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
-                 std::to_string(frame->jpeg.size()) + "\r\nX-Frame-Id: " + std::to_string(frame->frame_id) + "\r\n";
-  if (frame->capture_us != 0) part_header_ += "X-Capture-Us: " + std::to_string(frame->capture_us) + "\r\n";
+  part_header_ =
+      std::string("--") + kBoundary +
+      "\r\nContent-Type: image/jpeg\r\nContent-Length: " + std::to_string(frame->jpeg.size()) +
+      "\r\nX-Frame-Id: " + std::to_string(frame->frame_id) + "\r\n";
+  if (frame->capture_us != 0)
+    part_header_ += "X-Capture-Us: " + std::to_string(frame->capture_us) + "\r\n";
   part_header_ += "\r\n";
-  const std::array<asio::const_buffer, 3> buffers{asio::buffer(part_header_), asio::buffer(frame_->jpeg),
-                                                 asio::buffer("\r\n", 2)};
-  asio::async_write(stream_.socket(), buffers, [self = shared_from_this()](beast::error_code ec, std::size_t) {
-    self->writing_ = false;
-    if (ec) self->close();
-    else ++self->server().stats.frames_sent;
-  });
+  const std::array<asio::const_buffer, 3> buffers{
+      asio::buffer(part_header_), asio::buffer(frame_->jpeg), asio::buffer("\r\n", 2)};
+  asio::async_write(stream_.socket(), buffers,
+                    [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                      self->writing_ = false;
+                      if (ec)
+                        self->close();
+                      else
+                        ++self->server().stats.frames_sent;
+                    });
 }
 
 void HttpSession::read() {
@@ -76,47 +85,55 @@ void HttpSession::read() {
   // the idle timeout. A slow or silent client is closed either way.
   const HttpServerSettings& s = server().settings;
   stream_.expires_after(ms(answered_ ? s.idle_timeout_ms : s.header_timeout_ms));
-  http::async_read(stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
-    if (ec) {
-      self->count_failure(ec);
-      self->close();
-      return;
-    }
-    // Whatever one request's handling throws (a file that vanished, memory) ends this
-    // connection only, never the ground station.
-    try {
-      self->handle(self->parser_->release());
-    } catch (const std::exception&) {
-      ++self->server().stats.handler_errors;
-      self->close();
-    }
-  });
+  http::async_read(stream_, buffer_, *parser_,
+                   [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                     if (ec) {
+                       self->count_failure(ec);
+                       self->close();
+                       return;
+                     }
+                     // Whatever one request's handling throws (a file that vanished, memory) ends
+                     // this connection only, never the ground station.
+                     try {
+                       self->handle(self->parser_->release());
+                     } catch (const std::exception&) {
+                       ++self->server().stats.handler_errors;
+                       self->close();
+                     }
+                   });
 }
 
 template <class Body>
-void HttpSession::send(http::response<Body> response, bool keep_alive, const std::string& set_cookie) {
+void HttpSession::send(http::response<Body> response, bool keep_alive,
+                       const std::string& set_cookie) {
   response.set(http::field::server, "swiftlet-gcs");
   if (!set_cookie.empty()) response.set(http::field::set_cookie, set_cookie);
   response.keep_alive(keep_alive);
   response.prepare_payload();
   auto holder = std::make_shared<http::response<Body>>(std::move(response));
   stream_.expires_after(ms(server().settings.write_timeout_ms));
-  http::async_write(stream_, *holder, [self = shared_from_this(), holder, keep_alive](beast::error_code ec, std::size_t) {
-    if (ec || !keep_alive) {
-      if (ec) self->count_failure(ec);
-      self->close();
-      return;
-    }
-    self->answered_ = true;
-    self->read();
-  });
+  http::async_write(
+      stream_, *holder,
+      [self = shared_from_this(), holder, keep_alive](beast::error_code ec, std::size_t) {
+        if (ec || !keep_alive) {
+          if (ec) self->count_failure(ec);
+          self->close();
+          return;
+        }
+        self->answered_ = true;
+        self->read();
+      });
 }
 
 void HttpSession::error(http::status status, const std::string& why, unsigned version) {
-  if (status == http::status::unauthorized) ++server().stats.unauthorized;
-  else if (status == http::status::misdirected_request) ++server().stats.bad_host;
-  else if (status == http::status::forbidden) ++server().stats.forbidden_origin;
-  else ++server().stats.refused;
+  if (status == http::status::unauthorized)
+    ++server().stats.unauthorized;
+  else if (status == http::status::misdirected_request)
+    ++server().stats.bad_host;
+  else if (status == http::status::forbidden)
+    ++server().stats.forbidden_origin;
+  else
+    ++server().stats.refused;
   http::response<http::string_body> r{status, version};
   r.set(http::field::content_type, "text/plain; charset=utf-8");
   r.body() = why + "\n";
@@ -131,8 +148,8 @@ bool HttpSession::authorize(const Request& req, std::string& set_cookie) {
     set_cookie = std::string(kTokenCookie) + "=" + token + "; Path=/; HttpOnly; SameSite=Strict";
     return true;
   }
-  error(http::status::unauthorized, "this ground station needs its token: open the URL `swiftlet gcs` printed",
-        req.version());
+  error(http::status::unauthorized,
+        "this ground station needs its token: open the URL `swiftlet gcs` printed", req.version());
   return false;
 }
 
@@ -140,7 +157,8 @@ void HttpSession::handle(Request req) {
   ++server().stats.requests;
   // DNS rebinding (host_policy.h): only a Host that names this server is answered at all.
   if (!host_allowed(view(req[http::field::host]), server().settings.hosts)) {
-    error(http::status::misdirected_request, "unknown Host: open the ground station by its address", req.version());
+    error(http::status::misdirected_request, "unknown Host: open the ground station by its address",
+          req.version());
     return;
   }
   if (req.method() != http::verb::get) {
@@ -176,9 +194,11 @@ void HttpSession::serve_file(const Request& req, const std::string& set_cookie) 
     error(http::status::bad_request, to_string(res.error), req.version());
     return;
   }
-  const std::filesystem::path path = std::filesystem::path(server().settings.web_root) / res.file->relative_path;
+  const std::filesystem::path path =
+      std::filesystem::path(server().settings.web_root) / res.file->relative_path;
   std::error_code fe;
-  if (!std::filesystem::is_regular_file(path, fe) || std::filesystem::file_size(path, fe) > kMaxFileBytes) {
+  if (!std::filesystem::is_regular_file(path, fe) ||
+      std::filesystem::file_size(path, fe) > kMaxFileBytes) {
     error(http::status::not_found, "not found", req.version());
     return;
   }
@@ -207,28 +227,34 @@ void HttpSession::upgrade(Request req) {
 }
 
 void HttpSession::start_mjpeg() {
-  mjpeg_header_ = std::string("HTTP/1.1 200 OK\r\nServer: swiftlet-gcs\r\nContent-Type: multipart/x-mixed-replace; boundary=") +
+  mjpeg_header_ = std::string(
+                      "HTTP/1.1 200 OK\r\nServer: swiftlet-gcs\r\nContent-Type: "
+                      "multipart/x-mixed-replace; boundary=") +
                   kBoundary + "\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n";
   stream_.expires_never();  // frames go out on the socket itself; offer() times out a stuck one
   writing_ = true;
   write_start_ = std::chrono::steady_clock::now();
-  asio::async_write(stream_.socket(), asio::buffer(mjpeg_header_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-    self->writing_ = false;
-    if (ec) {
-      self->close();
-      return;
-    }
-    self->server().mjpeg.insert(self);
-    self->server().stats.mjpeg_clients = self->server().mjpeg.size();
-    self->watch_close();
-  });
+  asio::async_write(stream_.socket(), asio::buffer(mjpeg_header_),
+                    [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                      self->writing_ = false;
+                      if (ec) {
+                        self->close();
+                        return;
+                      }
+                      self->server().mjpeg.insert(self);
+                      self->server().stats.mjpeg_clients = self->server().mjpeg.size();
+                      self->watch_close();
+                    });
 }
 
 void HttpSession::watch_close() {
-  stream_.socket().async_read_some(asio::buffer(sink_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-    if (ec) self->close();
-    else self->watch_close();
-  });
+  stream_.socket().async_read_some(asio::buffer(sink_),
+                                   [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                                     if (ec)
+                                       self->close();
+                                     else
+                                       self->watch_close();
+                                   });
 }
 
 }  // namespace swiftlet::ground

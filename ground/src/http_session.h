@@ -34,7 +34,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   // URL comes back in `set_cookie` for the response to set.
   bool authorize(const Request& req, std::string& set_cookie);
   template <class Body>
-  void send(boost::beast::http::response<Body> response, bool keep_alive, const std::string& set_cookie = {});
+  void send(boost::beast::http::response<Body> response, bool keep_alive,
+            const std::string& set_cookie = {});
   void error(boost::beast::http::status status, const std::string& why, unsigned version);
   void serve_file(const Request& req, const std::string& set_cookie);
   void upgrade(Request req);

@@ -6,10 +6,14 @@ namespace swiftlet::ground {
 
 const char* to_string(SourceKind k) {
   switch (k) {
-    case SourceKind::kPage: return "page";
-    case SourceKind::kRos: return "ROS";
-    case SourceKind::kMavlink: return "MAVLink";
-    case SourceKind::kScript: return "script";
+    case SourceKind::kPage:
+      return "page";
+    case SourceKind::kRos:
+      return "ROS";
+    case SourceKind::kMavlink:
+      return "MAVLink";
+    case SourceKind::kScript:
+      return "script";
   }
   return "?";
 }
@@ -24,10 +28,13 @@ void Hub::each_listener(F&& f) {
 }
 
 void Hub::add_listener(HubListener* l) {
-  if (std::find(listeners_.begin(), listeners_.end(), l) == listeners_.end()) listeners_.push_back(l);
+  if (std::find(listeners_.begin(), listeners_.end(), l) == listeners_.end())
+    listeners_.push_back(l);
 }
 
-void Hub::remove_listener(HubListener* l) { listeners_.erase(std::remove(listeners_.begin(), listeners_.end(), l), listeners_.end()); }
+void Hub::remove_listener(HubListener* l) {
+  listeners_.erase(std::remove(listeners_.begin(), listeners_.end(), l), listeners_.end());
+}
 
 SourceId Hub::open_source(SourceKind kind) {
   const SourceId id = next_source_++;
@@ -60,14 +67,17 @@ bool Hub::connected() {
 
 bool Hub::list_params() { return connected() && link_.list_params(clock_()); }
 
-bool Hub::get_param(const std::string& name) { return connected() && link_.get_param(name.c_str(), clock_()); }
+bool Hub::get_param(const std::string& name) {
+  return connected() && link_.get_param(name.c_str(), clock_());
+}
 
 bool Hub::set_param(const std::string& name, float value) {
   return connected() && link_.set_param(name.c_str(), value, clock_());
 }
 
 bool Hub::frames_wanted() const {
-  return std::any_of(listeners_.begin(), listeners_.end(), [](const HubListener* l) { return l->wants_frames(); });
+  return std::any_of(listeners_.begin(), listeners_.end(),
+                     [](const HubListener* l) { return l->wants_frames(); });
 }
 
 void Hub::publish_frame(std::shared_ptr<const MjpegFrame> frame) {
@@ -93,8 +103,9 @@ void Hub::tick() {
   if (now >= next_command_us_) {
     // On the 20 ms grid, not 20 ms after a late tick (that ran at 48 Hz); after a long stall,
     // a fresh start rather than a burst.
-    next_command_us_ = now - next_command_us_ > s_.command_period_us ? now + s_.command_period_us
-                                                                     : next_command_us_ + s_.command_period_us;
+    next_command_us_ = now - next_command_us_ > s_.command_period_us
+                           ? now + s_.command_period_us
+                           : next_command_us_ + s_.command_period_us;
     if (const auto c = gate_.command(now)) {
       if (link_.send_command(*c, now)) {
         ++stats_.commands_sent;

@@ -16,7 +16,8 @@ PageMessageResult refuse(std::string why) { return {false, {}, std::move(why)}; 
 
 // Number fields: present, a number and finite (as a float, for those read into one); the gate
 // checks the ranges.
-bool read_number(const json& o, const char* key, double& out, std::string& error, double limit = 1.7e308) {
+bool read_number(const json& o, const char* key, double& out, std::string& error,
+                 double limit = 1.7e308) {
   const auto it = o.find(key);
   if (it == o.end() || !it->is_number()) {
     error = std::string("'") + key + "' must be a number";
@@ -73,9 +74,12 @@ PageMessageResult parse_pilot(const json& o) {
   }
   const auto mode = o.find("mode");
   if (mode != o.end()) {
-    if (*mode == "angle") in.mode = FlightMode::kAngle;
-    else if (*mode == "rate") in.mode = FlightMode::kRate;
-    else return refuse("'mode' must be \"angle\" or \"rate\"");
+    if (*mode == "angle")
+      in.mode = FlightMode::kAngle;
+    else if (*mode == "rate")
+      in.mode = FlightMode::kRate;
+    else
+      return refuse("'mode' must be \"angle\" or \"rate\"");
   }
   return {true, m, {}};
 }

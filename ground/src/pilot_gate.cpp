@@ -7,8 +7,9 @@ namespace swiftlet::ground {
 namespace {
 bool in_range(float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 bool valid(const PilotInput& in) {
-  return in_range(in.throttle, 0.0f, 1.0f) && in_range(in.roll, -1.0f, 1.0f) && in_range(in.pitch, -1.0f, 1.0f) &&
-         in_range(in.yaw, -1.0f, 1.0f) && (in.mode == FlightMode::kAngle || in.mode == FlightMode::kRate);
+  return in_range(in.throttle, 0.0f, 1.0f) && in_range(in.roll, -1.0f, 1.0f) &&
+         in_range(in.pitch, -1.0f, 1.0f) && in_range(in.yaw, -1.0f, 1.0f) &&
+         (in.mode == FlightMode::kAngle || in.mode == FlightMode::kRate);
 }
 }  // namespace
 

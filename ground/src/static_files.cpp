@@ -26,10 +26,14 @@ Resolution refuse(TargetError e) {
 
 const char* to_string(TargetError e) {
   switch (e) {
-    case TargetError::kNotAbsolute: return "request target is not an absolute path";
-    case TargetError::kBadEscape: return "malformed percent-escape";
-    case TargetError::kForbidden: return "path leaves the web root or holds forbidden bytes";
-    case TargetError::kTooLong: return "request target too long";
+    case TargetError::kNotAbsolute:
+      return "request target is not an absolute path";
+    case TargetError::kBadEscape:
+      return "malformed percent-escape";
+    case TargetError::kForbidden:
+      return "path leaves the web root or holds forbidden bytes";
+    case TargetError::kTooLong:
+      return "request target too long";
   }
   return "?";
 }
@@ -48,7 +52,8 @@ std::string content_type_for(std::string_view path) {
       {".txt", "text/plain; charset=utf-8"},
   }};
   for (const auto& [ext, type] : kTypes) {
-    if (path.size() >= ext.size() && path.substr(path.size() - ext.size()) == ext) return std::string(type);
+    if (path.size() >= ext.size() && path.substr(path.size() - ext.size()) == ext)
+      return std::string(type);
   }
   return "application/octet-stream";
 }

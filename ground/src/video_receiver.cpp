@@ -7,7 +7,10 @@
 namespace swiftlet::ground {
 
 VideoReceiver::VideoReceiver(VideoReceiverSettings settings)
-    : settings_(settings), reassembler_(settings.reassembly), decoder_(settings.size), concealer_(settings.concealment) {}
+    : settings_(settings),
+      reassembler_(settings.reassembly),
+      decoder_(settings.size),
+      concealer_(settings.concealment) {}
 
 bool VideoReceiver::take_decode_token(std::uint64_t now_us) {
   if (settings_.max_fps <= 0.0) return true;
@@ -23,10 +26,12 @@ void VideoReceiver::on_datagram(const std::uint8_t* data, std::size_t size, std:
   ++stats_.datagrams;
   link::Header h;
   link::LinkError e = link::parse_header(data, size, h);
-  if (e == link::LinkError::kOk && h.type != link::MessageType::kVideoChunk) e = link::LinkError::kUnknownType;
+  if (e == link::LinkError::kOk && h.type != link::MessageType::kVideoChunk)
+    e = link::LinkError::kUnknownType;
   if (e == link::LinkError::kOk && !h.from_drone()) e = link::LinkError::kWrongDirection;
   video::VideoChunkMessage chunk;
-  if (e == link::LinkError::kOk) e = video::decode(data + link::kHeaderSize, h.payload_length, chunk);
+  if (e == link::LinkError::kOk)
+    e = video::decode(data + link::kHeaderSize, h.payload_length, chunk);
   if (e != link::LinkError::kOk) {
     ++stats_.malformed;
     ++stats_.malformed_by_reason[static_cast<std::size_t>(e)];

@@ -5,9 +5,13 @@
 
 namespace swiftlet::ground {
 
-VideoService::VideoService(ports::PosixUdp& socket, VideoReceiverSettings receiver, VideoServiceSettings settings,
-                           FrameSink sink)
-    : socket_(socket), receiver_(receiver), settings_(settings), sink_(std::move(sink)), thread_([this] { run(); }) {}
+VideoService::VideoService(ports::PosixUdp& socket, VideoReceiverSettings receiver,
+                           VideoServiceSettings settings, FrameSink sink)
+    : socket_(socket),
+      receiver_(receiver),
+      settings_(settings),
+      sink_(std::move(sink)),
+      thread_([this] { run(); }) {}
 
 VideoService::~VideoService() {
   stop_.store(true);
@@ -39,7 +43,8 @@ void VideoService::on_shown(const ShownFrame& f) {
   }
   const std::uint32_t span_us = f.capture_us - rate_first_capture_us_;
   const auto ids = static_cast<std::int32_t>(f.frame_id - rate_first_id_);
-  if (!rate_started_ || ids <= 0 || span_us > 10'000'000) {  // first, reordered, or a stream restart
+  if (!rate_started_ || ids <= 0 ||
+      span_us > 10'000'000) {  // first, reordered, or a stream restart
     rate_started_ = true;
     rate_first_id_ = f.frame_id;
     rate_first_capture_us_ = f.capture_us;
@@ -64,7 +69,8 @@ void VideoService::run() {
     for (; received < 512; ++received) {
       const std::size_t n = socket_.receive(buffer, sizeof buffer - 1, from);
       if (n == hal::kNoDatagram) break;
-      receiver_.on_datagram(buffer, n, steady_now_us());  // oversized ones arrive as capacity + 1: rejected
+      receiver_.on_datagram(buffer, n,
+                            steady_now_us());  // oversized ones arrive as capacity + 1: rejected
     }
     const bool shown = receiver_.poll(steady_now_us());
     if (shown) on_shown(receiver_.shown());

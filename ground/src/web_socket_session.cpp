@@ -16,7 +16,7 @@ void WebSocketSession::accept(http::request<http::empty_body> request) {
   beast::get_lowest_layer(ws_).expires_never();  // the WebSocket's own timeouts take over
   auto timeouts = websocket::stream_base::timeout::suggested(beast::role_type::server);
   timeouts.idle_timeout = std::chrono::seconds(10);  // pings after 5 s of silence; a gone peer
-  timeouts.keep_alive_pings = true;                   // is dropped after 10
+  timeouts.keep_alive_pings = true;                  // is dropped after 10
   ws_.set_option(timeouts);
   ws_.set_option(websocket::stream_base::decorator(
       [](websocket::response_type& r) { r.set(http::field::server, "swiftlet-gcs"); }));
@@ -79,7 +79,8 @@ void WebSocketSession::on_message() {
   }
   if (!ws_.got_text()) {
     ++s.stats.ws_refused;
-    enqueue(std::make_shared<const std::string>(R"({"t":"error","why":"binary messages are not understood"})"));
+    enqueue(std::make_shared<const std::string>(
+        R"({"t":"error","why":"binary messages are not understood"})"));
     return;
   }
   ++s.stats.ws_messages;
@@ -96,7 +97,8 @@ void WebSocketSession::on_message() {
 }
 
 bool WebSocketSession::stalled() const {
-  return writing_ && Clock::now() - write_start_ > std::chrono::milliseconds(server().settings.ws_stall_ms);
+  return writing_ &&
+         Clock::now() - write_start_ > std::chrono::milliseconds(server().settings.ws_stall_ms);
 }
 
 void WebSocketSession::offer_telemetry(const std::shared_ptr<const std::string>& json) {
@@ -151,14 +153,15 @@ void WebSocketSession::write_next() {
   }
   write_start_ = Clock::now();
   ws_.text(true);
-  ws_.async_write(asio::buffer(*writing_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-    self->writing_.reset();
-    if (ec) {
-      self->close();
-      return;
-    }
-    self->write_next();
-  });
+  ws_.async_write(asio::buffer(*writing_),
+                  [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                    self->writing_.reset();
+                    if (ec) {
+                      self->close();
+                      return;
+                    }
+                    self->write_next();
+                  });
 }
 
 void WebSocketSession::close() {

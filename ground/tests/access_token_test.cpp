@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "swiftlet/ground/access_token.h"
 
 #include <set>
 
-#include "swiftlet/ground/access_token.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::ground {
 namespace {

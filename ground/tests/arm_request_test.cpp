@@ -34,7 +34,8 @@ TEST(ArmRequest, ARefusalIsBelievedOnlyAfterItHasSettled) {
   a.request(true, 0);
   // The refusal from before the request (the switch was off: "no link") is not the answer.
   EXPECT_FALSE(a.update(in(FlightState::kDisarmed, ArmRefusal::kNoLink), 100'000));
-  const auto o = a.update(in(FlightState::kDisarmed, ArmRefusal::kThrottleNotLow), ArmRequest::kRefusalSettleUs + 1);
+  const auto o = a.update(in(FlightState::kDisarmed, ArmRefusal::kThrottleNotLow),
+                          ArmRequest::kRefusalSettleUs + 1);
   ASSERT_TRUE(o);
   EXPECT_FALSE(o->ok);
   EXPECT_EQ(o->text, "arming refused: throttle not low");

@@ -1,8 +1,8 @@
 // DroneClock: the drone's clock mapped to the ground's from datagram timestamps, by the
 // smallest delay of the window, across the 32-bit wrap, and following drift.
-#include <gtest/gtest.h>
-
 #include "swiftlet/ground/drone_clock.h"
+
+#include <gtest/gtest.h>
 
 namespace swiftlet::ground {
 namespace {
@@ -43,7 +43,8 @@ TEST(DroneClockTest, OldMinimaLeaveTheWindowSoDriftIsFollowed) {
     }
   }
   // The smallest offset of the last 10 s is from ~9-10 s ago: within 1 ms of today's.
-  const std::int64_t now_offset = static_cast<std::int64_t>(ground + 500) - static_cast<std::int64_t>(drone);
+  const std::int64_t now_offset =
+      static_cast<std::int64_t>(ground + 500) - static_cast<std::int64_t>(drone);
   EXPECT_LT(now_offset - c.offset_us(), 1100);
   EXPECT_GT(now_offset - c.offset_us(), 800);  // it does lag by the window (and says so in docs)
 }

@@ -1,4 +1,4 @@
-#include <gtest/gtest.h>
+#include "swiftlet/ground/flight_log.h"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "swiftlet/ground/flight_log.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::ground {
 namespace {

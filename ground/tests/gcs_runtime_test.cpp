@@ -2,11 +2,11 @@
 // drone counting its commands: a flood of forged video on the video port, VGA frames as fast as
 // one thread can send them and frames claiming 65520 x 128, must not move the 50 Hz command rate
 // (it once halved it and stalled it for up to 2 s, and the drone failed safe).
-#include <gtest/gtest.h>
+#include "swiftlet/ground/gcs_runtime.h"
 
 #include <atomic>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -14,8 +14,8 @@
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <gtest/gtest.h>
 
-#include "swiftlet/ground/gcs_runtime.h"
 #include "swiftlet/ground/steady_clock.h"
 #include "swiftlet/testing/test_link.h"
 #include "video_test_support.h"
@@ -32,7 +32,8 @@ class GcsRuntimeTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(drone_.open({0x7f000001, 0})) << drone_.error();
-    web_ = std::filesystem::path(::testing::TempDir()) / ("swiftlet-gcs-web-" + std::to_string(::getpid()));
+    web_ = std::filesystem::path(::testing::TempDir()) /
+           ("swiftlet-gcs-web-" + std::to_string(::getpid()));
     std::filesystem::create_directories(web_);
     std::ofstream(web_ / "index.html") << "<h1>swiftlet</h1>";
     GcsSettings s;
@@ -55,7 +56,9 @@ class GcsRuntimeTest : public ::testing::Test {
     std::filesystem::remove_all(web_, ignored);
   }
   // The drone's own clock: far from the station's (another machine, booted at another time).
-  static std::uint32_t drone_clock_us() { return static_cast<std::uint32_t>(steady_now_us() - 7'000'000'123ull); }
+  static std::uint32_t drone_clock_us() {
+    return static_cast<std::uint32_t>(steady_now_us() - 7'000'000'123ull);
+  }
   // The drone's side: a hello is answered with a heartbeat naming the drone's session (so the
   // station connects), and a heartbeat stamped with its clock goes out every 20 ms (as its
   // telemetry would); every command datagram is counted.
@@ -79,7 +82,8 @@ class GcsRuntimeTest : public ::testing::Test {
       if (ground.valid() && (hello || Clock::now() >= next_beat)) {
         std::uint8_t payload[8];
         const std::size_t p = link::encode(link::HeartbeatMessage{}, payload, sizeof payload);
-        const std::size_t size = sealer.seal(link::MessageType::kHeartbeat, payload, p, drone_clock_us(), out, sizeof out);
+        const std::size_t size = sealer.seal(link::MessageType::kHeartbeat, payload, p,
+                                             drone_clock_us(), out, sizeof out);
         drone_.send(ground, out, size);
         next_beat = Clock::now() + 20ms;
       }
@@ -152,10 +156,12 @@ TEST_F(GcsRuntimeTest, AForgedVideoFloodDoesNotMoveTheCommandRate) {
   const GcsStats s = gcs_->stats();
   RecordProperty("commands_per_s_quiet", std::to_string(quiet));
   RecordProperty("commands_per_s_flooded", std::to_string(flooded));
-  std::printf("commands: %.1f/s quiet, %.1f/s under a flood of %d forged frames (%u shown, %u of another size, "
-              "%u over the decode rate)\n",
-              quiet, flooded, frames_sent.load(), s.video.stats.frames_shown, s.video.decoder.wrong_size,
-              s.video.stats.frames_over_rate);
+  std::printf(
+      "commands: %.1f/s quiet, %.1f/s under a flood of %d forged frames (%u shown, %u of another "
+      "size, "
+      "%u over the decode rate)\n",
+      quiet, flooded, frames_sent.load(), s.video.stats.frames_shown, s.video.decoder.wrong_size,
+      s.video.stats.frames_over_rate);
   EXPECT_GE(quiet, 45.0);
   EXPECT_GE(flooded, 45.0);
   EXPECT_GE(flooded, 0.9 * quiet);
@@ -179,13 +185,15 @@ TEST_F(GcsRuntimeTest, CaptureLatencyIsMeasuredOnTheDronesClock) {
   auto next = Clock::now();
   for (std::uint32_t id = 1; id <= 40; ++id) {  // 25 FPS
     const std::uint32_t captured = drone_clock_us() - 30'000;
-    for (const auto& d : testing::datagrams_for(frames[id - 1], id, {}, captured)) out.send(gcs_->video_endpoint(), d.data(), d.size());
+    for (const auto& d : testing::datagrams_for(frames[id - 1], id, {}, captured))
+      out.send(gcs_->video_endpoint(), d.data(), d.size());
     next += 40ms;
     std::this_thread::sleep_until(next);
   }
   const GcsStats s = gcs_->stats();
   std::printf("camera to shown p50 %.1f ms, sent %.1f FPS, %u frames shown\n",
-              static_cast<double>(s.video.capture_latency_p50_us) / 1000.0, s.video.sent_fps, s.video.stats.frames_shown);
+              static_cast<double>(s.video.capture_latency_p50_us) / 1000.0, s.video.sent_fps,
+              s.video.stats.frames_shown);
   EXPECT_GE(s.video.stats.frames_shown, 30u);
   EXPECT_GE(s.video.capture_latency_p50_us, 29'000u);   // short by the minimum delay only (< 1 ms)
   EXPECT_LE(s.video.capture_latency_p50_us, 130'000u);  // 30 ms + reassembly and decode, loaded
@@ -198,7 +206,8 @@ TEST_F(GcsRuntimeTest, FramesAreReencodedOnlyWhileAViewerWatches) {
   ASSERT_TRUE(out.open({0x7f000001, 0}));
   auto send_frames = [&](std::uint32_t first, int count) {
     for (std::uint32_t id = first; id < first + static_cast<std::uint32_t>(count); ++id) {
-      for (const auto& d : testing::datagrams_for(testing::panning_jpeg(static_cast<int>(id)), id)) {
+      for (const auto& d :
+           testing::datagrams_for(testing::panning_jpeg(static_cast<int>(id)), id)) {
         out.send(gcs_->video_endpoint(), d.data(), d.size());
       }
       std::this_thread::sleep_for(40ms);
@@ -211,8 +220,10 @@ TEST_F(GcsRuntimeTest, FramesAreReencodedOnlyWhileAViewerWatches) {
   asio::io_context io;
   asio::ip::tcp::socket viewer(io);
   viewer.connect({asio::ip::make_address("127.0.0.1"), gcs_->http_port()});
-  asio::write(viewer, asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
-  for (int i = 0; i < 200 && gcs_->stats().http.mjpeg_clients == 0; ++i) std::this_thread::sleep_for(5ms);
+  asio::write(viewer,
+              asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
+  for (int i = 0; i < 200 && gcs_->stats().http.mjpeg_clients == 0; ++i)
+    std::this_thread::sleep_for(5ms);
   std::this_thread::sleep_for(20ms);  // the next tick tells the video thread
   send_frames(11, 10);
   s = gcs_->stats();

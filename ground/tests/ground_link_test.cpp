@@ -1,8 +1,9 @@
-#include <gtest/gtest.h>
+#include "swiftlet/ground/ground_link.h"
 
 #include <string>
 
-#include "swiftlet/ground/ground_link.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/testing/test_link.h"
 
 namespace swiftlet::ground {
@@ -136,7 +137,8 @@ TEST(GroundLink, LearnsTheDronesSessionAndSaysHelloAgainWhenItChanges) {
   EXPECT_EQ(header_of(udp.sent.back()).session, drone.session);
 
   Drone rebooted{mac, drone.session + 1, Drone::sealed(mac, drone.session + 1)};
-  for (int i = 0; i < 10; ++i) rebooted.message(MessageType::kHeartbeat, answer);  // counters move on
+  for (int i = 0; i < 10; ++i)
+    rebooted.message(MessageType::kHeartbeat, answer);  // counters move on
   udp.inbox.push_back(rebooted.message(MessageType::kHeartbeat, answer));
   g.poll(0);
   EXPECT_EQ(g.session(), rebooted.session);

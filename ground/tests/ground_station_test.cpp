@@ -1,15 +1,14 @@
 // GroundStation between a page (a real WebSocket on loopback) and a drone (DroneLink over an
 // in-memory link): sticks reach the drone only with the deadman, a closed page stops the
 // commands, malformed messages are answered, parameters set from the page read back.
-#include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
+#include "swiftlet/ground/ground_station.h"
 
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "http_server_fixture.h"
-#include "swiftlet/ground/ground_station.h"
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/link/drone_link.h"
 #include "swiftlet/testing/drone_parameters.h"
@@ -89,7 +88,8 @@ class GroundStationTest : public HttpServerTest {
   }
   // Reads messages until one of type `t` (others, e.g. telemetry, are skipped); of a batch
   // (a JSON array of snapshots), the newest.
-  static json await(websocket::stream<tcp::socket>& c, const std::string& t, int max_messages = 500) {
+  static json await(websocket::stream<tcp::socket>& c, const std::string& t,
+                    int max_messages = 500) {
     for (int i = 0; i < max_messages; ++i) {
       json found;
       for (const json& j : read_messages(c)) {
@@ -108,8 +108,8 @@ class GroundStationTest : public HttpServerTest {
     return std::vector<json>(j.begin(), j.end());
   }
   static json pilot(float throttle, bool arm, bool deadman) {
-    return {{"t", "pilot"}, {"throttle", throttle}, {"roll", 0.0}, {"pitch", 0.0}, {"yaw", 0.0},
-            {"arm", arm},   {"deadman", deadman},   {"mode", "angle"}};
+    return {{"t", "pilot"}, {"throttle", throttle}, {"roll", 0.0},        {"pitch", 0.0},
+            {"yaw", 0.0},   {"arm", arm},           {"deadman", deadman}, {"mode", "angle"}};
   }
   // A datagram as the fixture's drone would sign it (its session; counters far above its own),
   // handed to the station, which then runs 5 ms.
@@ -119,7 +119,9 @@ class GroundStationTest : public HttpServerTest {
     const std::size_t n = link::encode(m, payload, sizeof payload);
     const std::size_t size = drone_sealer_.seal(type, payload, n, 0, packet, sizeof packet);
     ASSERT_GT(size, 0u);
-    on_io([&] { ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)}); });
+    on_io([&] {
+      ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)});
+    });
     run_ms(5);
   }
   static link::PacketSealer fixture_drone_sealer(const link::MessageAuthenticator& mac) {
@@ -170,7 +172,8 @@ TEST_F(GroundStationTest, PageFliesOnlyWithDeadmanAndClosingItStopsTheCommands) 
   EXPECT_TRUE(last_command_.arm);
   // The page has not read for a while: older snapshots (in batches) come before the live one.
   bool live = false;
-  for (int i = 0; i < 12 && !live; ++i) live = await(*page, "telemetry")["pilot"]["live"].get<bool>();
+  for (int i = 0; i < 12 && !live; ++i)
+    live = await(*page, "telemetry")["pilot"]["live"].get<bool>();
   EXPECT_TRUE(live);
   page->close(websocket::close_code::normal);
   for (int i = 0; i < 2000 && stats().ws_clients != 0; ++i) std::this_thread::sleep_for(1ms);
@@ -192,7 +195,8 @@ TEST_F(GroundStationTest, EverySnapshotReachesThePageEvenSeveralInOneTick) {
     for (std::uint32_t tick = 7001; tick <= 7003; ++tick) {
       t.flight.tick = tick;
       const std::size_t n = link::encode(t, payload, sizeof payload);
-      const std::size_t size = drone_sealer_.seal(link::MessageType::kTelemetry, payload, n, tick, packet, sizeof packet);
+      const std::size_t size = drone_sealer_.seal(link::MessageType::kTelemetry, payload, n, tick,
+                                                  packet, sizeof packet);
       ground_udp_.inbox.push_back({kDroneAt, std::vector<std::uint8_t>(packet, packet + size)});
     }
   });
@@ -201,7 +205,8 @@ TEST_F(GroundStationTest, EverySnapshotReachesThePageEvenSeveralInOneTick) {
   for (int i = 0; i < 100 && ticks.size() < 3; ++i) {
     for (const json& j : read_messages(*page)) {
       if (j.value("t", "") != "telemetry") continue;
-      const auto tick = static_cast<std::uint32_t>(std::stoul(j["log"].get<std::string>()));  // "tick,..."
+      // the log row starts "tick,..."
+      const auto tick = static_cast<std::uint32_t>(std::stoul(j["log"].get<std::string>()));
       if (tick >= 7001) ticks.push_back(tick);
     }
   }
@@ -215,7 +220,8 @@ TEST_F(GroundStationTest, MalformedMessagesAreAnsweredAndCounted) {
   page->write(asio::buffer(std::string("{not json")));
   EXPECT_EQ(await(*page, "error")["why"], "not JSON");
   say(*page, pilot(1.5f, true, true));
-  EXPECT_NE(await(*page, "error")["why"].get<std::string>().find("out of range"), std::string::npos);
+  EXPECT_NE(await(*page, "error")["why"].get<std::string>().find("out of range"),
+            std::string::npos);
   run_ms(100);
   EXPECT_EQ(commands_seen_, 0);
   EXPECT_EQ(station_->stats().page_refused, 2u);

@@ -1,7 +1,7 @@
 // Which Host and Origin headers the ground station answers (DNS rebinding).
-#include <gtest/gtest.h>
-
 #include "swiftlet/ground/host_policy.h"
+
+#include <gtest/gtest.h>
 
 namespace swiftlet::ground {
 namespace {
@@ -21,11 +21,13 @@ TEST(HostPolicy, HostNameDropsThePortAndRefusesMalformedHeaders) {
 
 TEST(HostPolicy, OnLocalhostOnlyTheLoopbackNamesAreAnswered) {
   const HostPolicy local;
-  for (const char* ok : {"127.0.0.1", "127.0.0.1:8080", "localhost:8080", "LocalHost", "[::1]:8080"}) {
+  for (const char* ok :
+       {"127.0.0.1", "127.0.0.1:8080", "localhost:8080", "LocalHost", "[::1]:8080"}) {
     EXPECT_TRUE(host_allowed(ok, local)) << ok;
   }
   // A rebinding name resolves to 127.0.0.1 but is not one of ours; an IP literal is not either.
-  for (const char* bad : {"evil.example", "evil.example:8080", "192.168.4.2:8080", "localhost.evil.example", "", "127.0.0.1.", "x"}) {
+  for (const char* bad : {"evil.example", "evil.example:8080", "192.168.4.2:8080",
+                          "localhost.evil.example", "", "127.0.0.1.", "x"}) {
     EXPECT_FALSE(host_allowed(bad, local)) << bad;
   }
 }
@@ -37,7 +39,8 @@ TEST(HostPolicy, BeyondLocalhostIpLiteralsAndTheAllowedNames) {
   for (const char* ok : {"192.168.4.2:8080", "10.0.0.1", "GCS.local:8080", "localhost"}) {
     EXPECT_TRUE(host_allowed(ok, field)) << ok;
   }
-  for (const char* bad : {"evil.example", "256.1.1.1", "1.2.3", "1.2.3.4.5", "1..2.3", "gcs.local.evil"}) {
+  for (const char* bad :
+       {"evil.example", "256.1.1.1", "1.2.3", "1.2.3.4.5", "1..2.3", "gcs.local.evil"}) {
     EXPECT_FALSE(host_allowed(bad, field)) << bad;
   }
 }

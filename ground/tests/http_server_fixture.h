@@ -2,8 +2,6 @@
 // of its own, a small web root, and helpers to make requests and read the stats safely.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -11,6 +9,7 @@
 #include <thread>
 
 #include <boost/asio.hpp>
+#include <gtest/gtest.h>
 
 #include "swiftlet/ground/http_server.h"
 
@@ -22,7 +21,8 @@ using tcp = asio::ip::tcp;
 class HttpServerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = std::filesystem::path(::testing::TempDir()) / ("swiftlet-web-" + std::to_string(::getpid()));
+    root_ = std::filesystem::path(::testing::TempDir()) /
+            ("swiftlet-web-" + std::to_string(::getpid()));
     std::filesystem::create_directories(root_ / "js");
     std::ofstream(root_ / "index.html") << "<h1>swiftlet</h1>";
     std::ofstream(root_ / "js" / "app.js") << "console.log(1)";
@@ -87,11 +87,11 @@ class HttpServerTest : public ::testing::Test {
 
   std::filesystem::path root_;
   asio::io_context io_;
-  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work_{asio::make_work_guard(io_)};
+  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work_{
+      asio::make_work_guard(io_)};
   std::unique_ptr<HttpServer> server_;
   std::uint32_t published_ = 0;  // frames published (their ids: 1, 2, ...)
   std::thread thread_;
 };
-
 
 }  // namespace swiftlet::ground

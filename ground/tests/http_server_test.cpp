@@ -1,17 +1,16 @@
 // The ground station's HTTP server over real loopback sockets: static files and the traversal
 // guard, refusals, the MJPEG stream, and a stalled client that must not hold up another. The
 // WebSocket and token tests (web_socket_test.cpp) share this fixture.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <thread>
+#include <utility>  // before boost/asio.hpp: Boost 1.74's awaitable.hpp uses std::exchange without it
 
 #include <boost/asio.hpp>
-
+#include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -30,14 +29,17 @@ TEST_F(HttpServerTest, ServesTheWebRootAndRefusesTheRest) {
   EXPECT_NE(index.find("<h1>swiftlet</h1>"), std::string::npos);
   EXPECT_NE(get("/js/app.js").find("text/javascript"), std::string::npos);
   EXPECT_NE(get("/missing.js").find("404"), std::string::npos);
-  for (const char* t : {"/../outside/secret.txt", "/%2e%2e/outside/secret.txt", "/js/..%2f..%2foutside/secret.txt"}) {
+  for (const char* t : {"/../outside/secret.txt", "/%2e%2e/outside/secret.txt",
+                        "/js/..%2f..%2foutside/secret.txt"}) {
     const std::string r = get(t);
     EXPECT_NE(r.find("400"), std::string::npos) << t;
     EXPECT_EQ(r.find("secret\n"), std::string::npos) << t;
   }
-  EXPECT_NE(request("POST / HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 0\r\n\r\n").find("405"), std::string::npos);
+  EXPECT_NE(request("POST / HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 0\r\n\r\n").find("405"),
+            std::string::npos);
   // A header past the limit is refused without an answer; garbage likewise.
-  EXPECT_EQ(request("GET / HTTP/1.1\r\nX: " + std::string(20000, 'a') + "\r\n\r\n").find("200"), std::string::npos);
+  EXPECT_EQ(request("GET / HTTP/1.1\r\nX: " + std::string(20000, 'a') + "\r\n\r\n").find("200"),
+            std::string::npos);
   EXPECT_EQ(request("\x16\x03\x01 not http\r\n\r\n").find("200"), std::string::npos);
   EXPECT_GE(stats().refused, 6u);
 }
@@ -56,8 +58,8 @@ TEST_F(HttpServerTest, TelemetryIsTheLatestJson) {
 
 // Reads one whole MJPEG part (boundary, headers, `size` bytes of JPEG) within the budget.
 // Reads one MJPEG part of `size` bytes; its headers (when wanted) into *headers.
-bool read_part(tcp::socket& s, std::string& pending, std::size_t size, std::chrono::milliseconds budget,
-               std::string* headers = nullptr) {
+bool read_part(tcp::socket& s, std::string& pending, std::size_t size,
+               std::chrono::milliseconds budget, std::string* headers = nullptr) {
   char buf[65536];
   const auto end = std::chrono::steady_clock::now() + budget;
   s.non_blocking(true);
@@ -99,8 +101,11 @@ TEST_F(HttpServerTest, MjpegStreamCarriesEachPublishedFrame) {
     std::string headers;
     got += read_part(s, pending, 1000, std::chrono::milliseconds(2000), &headers) ? 1u : 0u;
     // The frame's id and capture time, for the page's own frame rate and latency.
-    EXPECT_NE(headers.find("\r\nX-Frame-Id: " + std::to_string(i + 1) + "\r\n"), std::string::npos) << headers;
-    EXPECT_NE(headers.find("\r\nX-Capture-Us: " + std::to_string(1000 * (i + 1))), std::string::npos) << headers;
+    EXPECT_NE(headers.find("\r\nX-Frame-Id: " + std::to_string(i + 1) + "\r\n"), std::string::npos)
+        << headers;
+    EXPECT_NE(headers.find("\r\nX-Capture-Us: " + std::to_string(1000 * (i + 1))),
+              std::string::npos)
+        << headers;
     while (stats().frames_sent < got) std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
   EXPECT_EQ(got, 5u);
@@ -112,7 +117,8 @@ TEST_F(HttpServerTest, AStalledClientSkipsFramesAndDoesNotSlowAnother) {
   tcp::socket stalled(client), live(client);
   for (tcp::socket* s : {&stalled, &live}) {
     s->connect({asio::ip::make_address("127.0.0.1"), server_->port()});
-    asio::write(*s, asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
+    asio::write(*s,
+                asio::buffer(std::string("GET /video.mjpeg HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")));
   }
   while (stats().mjpeg_clients < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   // 40 frames of 400 KB: far more than the stalled client's socket buffers hold. The live
@@ -139,10 +145,14 @@ TEST_F(HttpServerTest, AStalledClientSkipsFramesAndDoesNotSlowAnother) {
 // DNS rebinding: a page from a name the attacker re-points at 127.0.0.1 sends that name as
 // Host, and as Origin on the WebSocket. Neither a file, the telemetry nor the socket is served.
 TEST_F(HttpServerTest, AHostThatDoesNotNameThisServerIsRefused) {
-  const auto with_host = [&](const std::string& target, const std::string& host, const std::string& extra = {}) {
-    return request("GET " + target + " HTTP/1.1\r\nHost: " + host + "\r\n" + extra + "Connection: close\r\n\r\n");
+  const auto with_host = [&](const std::string& target, const std::string& host,
+                             const std::string& extra = {}) {
+    return request("GET " + target + " HTTP/1.1\r\nHost: " + host + "\r\n" + extra +
+                   "Connection: close\r\n\r\n");
   };
-  EXPECT_NE(with_host("/api/telemetry", "evil.example:" + std::to_string(server_->port())).find("421"), std::string::npos);
+  EXPECT_NE(
+      with_host("/api/telemetry", "evil.example:" + std::to_string(server_->port())).find("421"),
+      std::string::npos);
   EXPECT_NE(with_host("/", "evil.example").find("421"), std::string::npos);
   EXPECT_NE(with_host("/", "").find("421"), std::string::npos);
   const std::string upgrade =
@@ -152,7 +162,8 @@ TEST_F(HttpServerTest, AHostThatDoesNotNameThisServerIsRefused) {
   EXPECT_NE(ws.find("421"), std::string::npos);
   EXPECT_EQ(ws.find("101"), std::string::npos);
   EXPECT_EQ(stats().bad_host, 4u);
-  EXPECT_NE(with_host("/", "localhost:" + std::to_string(server_->port())).find("200 OK"), std::string::npos);
+  EXPECT_NE(with_host("/", "localhost:" + std::to_string(server_->port())).find("200 OK"),
+            std::string::npos);
 }
 
 class HttpLimitsTest : public HttpServerTest {
@@ -178,14 +189,16 @@ class HttpLimitsTest : public HttpServerTest {
       boost::system::error_code ec;
       s.read_some(asio::buffer(buf), ec);
       const long elapsed = static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(
-                                                 std::chrono::steady_clock::now() - start).count());
+                                                 std::chrono::steady_clock::now() - start)
+                                                 .count());
       if (ec && ec != asio::error::would_block) return elapsed;
       if (elapsed > budget_ms) return -1;
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   }
   bool wait_until(const std::function<bool()>& done, int budget_ms = 3000) {
-    for (int i = 0; i < budget_ms && !done(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    for (int i = 0; i < budget_ms && !done(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     return done();
   }
   asio::io_context client_;
@@ -193,7 +206,8 @@ class HttpLimitsTest : public HttpServerTest {
 
 TEST_F(HttpLimitsTest, ARequestThatDoesNotArriveWholeInTimeIsClosed) {
   tcp::socket slow = connect();
-  asio::write(slow, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n")));  // never ends
+  asio::write(slow,
+              asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n")));  // never ends
   const long ms = closed_after_ms(slow, 3000);
   EXPECT_GE(ms, 250);
   EXPECT_LE(ms, 2000);
@@ -248,7 +262,9 @@ TEST_F(HttpLimitsTest, AcceptFailuresBackOffAndRecover) {
   ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &saved), 0);
   EXPECT_GE(errors, 1u);
   EXPECT_LE(errors, 10u);  // about one per 100 ms, not thousands
-  asio::write(waiting, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")));
+  asio::write(
+      waiting,
+      asio::buffer(std::string("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")));
   std::string reply(512, '\0');
   boost::system::error_code ec;
   reply.resize(asio::read(waiting, asio::buffer(reply), asio::transfer_at_least(12), ec));

@@ -1,11 +1,12 @@
 // Hub: one drone link for every front-end. Sources of different kinds share one pilot rule,
 // kill from anyone, a stopped source is not flown, and every listener hears every snapshot,
 // text and parameter value; frames go only to listeners that want them.
-#include <gtest/gtest.h>
+#include "swiftlet/ground/hub.h"
 
 #include <cstdio>
 
-#include "swiftlet/ground/hub.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/testing/test_link.h"
 
@@ -114,7 +115,8 @@ TEST_F(HubTest, ASourceThatStopsSendingIsNotFlownAndAClosedOneLosesItsAuthority)
   EXPECT_EQ(hub_.pilot(), kNoClient);
   run_ms(100);
   EXPECT_TRUE(commands().empty());
-  EXPECT_EQ(hub_.pilot_input(ros, sticks(0.5f, true)), InputResult::kNotPilot);  // closed stays closed
+  EXPECT_EQ(hub_.pilot_input(ros, sticks(0.5f, true)),
+            InputResult::kNotPilot);  // closed stays closed
 }
 
 TEST_F(HubTest, KillIsTakenFromAnySource) {

@@ -1,7 +1,7 @@
 // The portable JPEG entropy decoder and resync index against libjpeg-turbo as the oracle.
-#include <gtest/gtest.h>
-
 #include <cstring>
+
+#include <gtest/gtest.h>
 
 #include "jpeg_codec.h"
 #include "swiftlet/video/jpeg_header.h"
@@ -15,7 +15,8 @@ namespace {
 using jpeg::CoefficientPlanes;
 
 // Decodes every MCU from the scan start into planes laid out like libjpeg's.
-McuStatus decode_all(const JpegHeader& h, const std::vector<std::uint8_t>& f, CoefficientPlanes& planes) {
+McuStatus decode_all(const JpegHeader& h, const std::vector<std::uint8_t>& f,
+                     CoefficientPlanes& planes) {
   jpeg::allocate_planes(h, planes);
   ScanDecoder d(h, f.data(), f.size());
   d.seek_to_scan_start();
@@ -132,7 +133,8 @@ void expect_every_chunk_resumes(const jpeg::EncodeOptions& options) {
   constexpr std::size_t kChunk = 1000;
   const std::size_t chunks = (f.size() + kChunk - 1) / kChunk;
   std::vector<ResyncPoint> points(chunks);
-  const ResyncIndexResult r = build_resync_index(f.data(), f.size(), kChunk, h, points.data(), chunks);
+  const ResyncIndexResult r =
+      build_resync_index(f.data(), f.size(), kChunk, h, points.data(), chunks);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.mcus, h.mcu_count);
   EXPECT_EQ(points[0].mcu, 0);  // the header is ~600 bytes: the scan starts in chunk 0
@@ -178,7 +180,8 @@ TEST(ResyncIndex, RestartIntervalsResetThePredictors) {
   const auto f = testing::panning_jpeg(3, o);
   JpegHeader h;
   std::vector<ResyncPoint> points((f.size() + 499) / 500);
-  const ResyncIndexResult r = build_resync_index(f.data(), f.size(), 500, h, points.data(), points.size());
+  const ResyncIndexResult r =
+      build_resync_index(f.data(), f.size(), 500, h, points.data(), points.size());
   ASSERT_TRUE(r.ok());
   for (const ResyncPoint& p : points) {
     if (p.mcu % 40 == 0) {

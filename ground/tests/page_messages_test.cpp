@@ -1,7 +1,7 @@
 // The page's WebSocket messages: each kind parses; everything malformed is refused with a reason.
-#include <gtest/gtest.h>
-
 #include "swiftlet/ground/page_messages.h"
+
+#include <gtest/gtest.h>
 
 namespace swiftlet::ground {
 namespace {
@@ -19,7 +19,8 @@ TEST(PageMessages, PilotInput) {
 
 TEST(PageMessages, OtherKinds) {
   EXPECT_TRUE(std::holds_alternative<KillMessage>(parse_page_message(R"({"t":"kill"})").message));
-  EXPECT_TRUE(std::holds_alternative<ParamListRequest>(parse_page_message(R"({"t":"param_list"})").message));
+  EXPECT_TRUE(std::holds_alternative<ParamListRequest>(
+      parse_page_message(R"({"t":"param_list"})").message));
   const auto get = parse_page_message(R"({"t":"param_get","name":"pid.roll.kp"})");
   ASSERT_TRUE(get.ok);
   EXPECT_EQ(std::get<ParamGetRequest>(get.message).name, "pid.roll.kp");
@@ -43,10 +44,13 @@ TEST(PageMessages, MalformedIsRefusedWithAReason) {
       {R"({"t":"clock"})", "'page_ms'"},
       {R"({"t":"clock","page_ms":"now"})", "'page_ms'"},
       {R"({"t":"pilot","roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})", "'throttle'"},
-      {R"({"t":"pilot","throttle":"0.5","roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})", "'throttle'"},
-      {R"({"t":"pilot","throttle":1e999,"roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})", "not JSON"},
+      {R"({"t":"pilot","throttle":"0.5","roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})",
+       "'throttle'"},
+      {R"({"t":"pilot","throttle":1e999,"roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true})",
+       "not JSON"},
       {R"({"t":"pilot","throttle":0,"roll":0,"pitch":0,"yaw":0,"arm":1,"deadman":true})", "'arm'"},
-      {R"({"t":"pilot","throttle":0,"roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true,"mode":"3d"})", "'mode'"},
+      {R"({"t":"pilot","throttle":0,"roll":0,"pitch":0,"yaw":0,"arm":true,"deadman":true,"mode":"3d"})",
+       "'mode'"},
       {R"({"t":"param_get"})", "'name'"},
       {R"({"t":"param_get","name":""})", "'name'"},
       {R"({"t":"param_get","name":"abcdefghijklmnopqrstuvwxy"})", "'name'"},  // 25 > 24

@@ -1,9 +1,9 @@
 // PilotGate: what reaches the drone from the pages, and when nothing does (so its failsafe acts).
-#include <gtest/gtest.h>
+#include "swiftlet/ground/pilot_gate.h"
 
 #include <cmath>
 
-#include "swiftlet/ground/pilot_gate.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::ground {
 namespace {
@@ -127,7 +127,7 @@ TEST(PilotGate, KillFromAnyPageWinsForItsHoldTime) {
   }
   g.on_input(1, flying(), 1'500'000);
   EXPECT_FALSE(g.command(1'500'000)->kill);  // after the hold, the pilot's command (the drone
-                                            // itself refuses to re-arm until arm is released)
+                                             // itself refuses to re-arm until arm is released)
 }
 
 TEST(PilotGate, RefusesValuesOutOfRange) {

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "swiftlet/ground/static_files.h"
+
+#include <gtest/gtest.h>
 
 namespace swiftlet::ground {
 namespace {

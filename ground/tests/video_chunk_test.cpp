@@ -1,14 +1,15 @@
 // Drone-side video: chunk codec, erasure code, FIFO overflow, chunker and streamer.
-#include <gtest/gtest.h>
+#include "swiftlet/video/video_chunk.h"
 
 #include <deque>
 #include <functional>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "swiftlet/video/chunker.h"
 #include "swiftlet/video/erasure_code.h"
 #include "swiftlet/video/frame_fifo.h"
-#include "swiftlet/video/video_chunk.h"
 #include "swiftlet/video/video_streamer.h"
 #include "video_test_support.h"
 
@@ -17,8 +18,8 @@ namespace {
 
 using link::LinkError;
 
-std::vector<std::vector<std::uint8_t>> chunk_frame(const std::vector<std::uint8_t>& f, ChunkerSettings s,
-                                                   std::uint32_t id = 1) {
+std::vector<std::vector<std::uint8_t>> chunk_frame(const std::vector<std::uint8_t>& f,
+                                                   ChunkerSettings s, std::uint32_t id = 1) {
   VideoChunker chunker(s);
   EXPECT_TRUE(chunker.begin_frame(f.data(), f.size(), id, 1234));
   std::vector<std::vector<std::uint8_t>> out;
@@ -75,14 +76,14 @@ TEST(VideoChunk, MalformedChunksAreRejected) {
     p[at] = v;
     return decode(p.data(), p.size(), m);
   };
-  EXPECT_EQ(mutate(4, 200), LinkError::kOutOfRange);   // chunk index past the count
-  EXPECT_EQ(mutate(6, 1), LinkError::kOutOfRange);     // data_chunks disagrees with the length
-  EXPECT_EQ(mutate(8, 9), LinkError::kOutOfRange);     // parity count over the maximum
+  EXPECT_EQ(mutate(4, 200), LinkError::kOutOfRange);  // chunk index past the count
+  EXPECT_EQ(mutate(6, 1), LinkError::kOutOfRange);    // data_chunks disagrees with the length
+  EXPECT_EQ(mutate(8, 9), LinkError::kOutOfRange);    // parity count over the maximum
   EXPECT_EQ(mutate(9, 0x80), LinkError::kBadFlags);
-  EXPECT_EQ(mutate(10, 10), LinkError::kOutOfRange);   // chunk size 778: wrong data_chunks
-  EXPECT_EQ(mutate(11, 0), LinkError::kOutOfRange);    // chunk size 232: wrong data_chunks
-  EXPECT_EQ(mutate(16, 1), LinkError::kOutOfRange);    // byte offset not index * size
-  EXPECT_EQ(mutate(33, 0x7F), LinkError::kOutOfRange); // resync bit offset past the data
+  EXPECT_EQ(mutate(10, 10), LinkError::kOutOfRange);    // chunk size 778: wrong data_chunks
+  EXPECT_EQ(mutate(11, 0), LinkError::kOutOfRange);     // chunk size 232: wrong data_chunks
+  EXPECT_EQ(mutate(16, 1), LinkError::kOutOfRange);     // byte offset not index * size
+  EXPECT_EQ(mutate(33, 0x7F), LinkError::kOutOfRange);  // resync bit offset past the data
   for (std::size_t n = 0; n < good.size(); ++n) {
     EXPECT_NE(decode(good.data(), n, m), LinkError::kOk) << n;  // every truncation
   }
@@ -119,7 +120,9 @@ TEST(ErasureCode, AnyKOfKPlusMRecoverTheData) {
     }
     // Drop parity symbols too, as long as `lose` of them remain.
     std::vector<const std::uint8_t*> par(m, nullptr);
-    for (std::size_t j = 0; j < lose; ++j) par[(j + static_cast<std::size_t>(trial)) % m] = parity[(j + static_cast<std::size_t>(trial)) % m].data();
+    for (std::size_t j = 0; j < lose; ++j)
+      par[(j + static_cast<std::size_t>(trial)) % m] =
+          parity[(j + static_cast<std::size_t>(trial)) % m].data();
     ASSERT_TRUE(erasure_recover(wp.data(), present, k, par.data(), m, size)) << trial;
     EXPECT_EQ(work, data) << trial;
     // One symbol short: refused, nothing claimed.
@@ -177,7 +180,9 @@ struct FakeUdp final : hal::Udp {
     sent.emplace_back(d, d + n);
     return true;
   }
-  std::size_t receive(std::uint8_t*, std::size_t, hal::Endpoint&) override { return hal::kNoDatagram; }
+  std::size_t receive(std::uint8_t*, std::size_t, hal::Endpoint&) override {
+    return hal::kNoDatagram;
+  }
 };
 
 TEST(VideoStreamer, SendsEveryChunkAndReleasesEveryFrame) {

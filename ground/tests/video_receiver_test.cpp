@@ -1,11 +1,12 @@
 // The ground's video path end to end: chunker -> (loss, reordering, duplication) -> receiver.
-#include <gtest/gtest.h>
+#include "swiftlet/ground/video_receiver.h"
 
 #include <algorithm>
 #include <cstring>
 #include <vector>
 
-#include "swiftlet/ground/video_receiver.h"
+#include <gtest/gtest.h>
+
 #include "swiftlet/video/chunker.h"
 #include "video_test_support.h"
 
@@ -14,7 +15,6 @@ namespace {
 
 using Datagram = std::vector<std::uint8_t>;
 using testing::datagrams_for;
-
 
 void feed(VideoReceiver& rx, const std::vector<Datagram>& ds, std::uint64_t now) {
   for (const Datagram& d : ds) rx.on_datagram(d.data(), d.size(), now);
@@ -52,7 +52,8 @@ TEST(VideoReceiver, ReorderedAndDuplicatedChunksStillMakeTheExactFrame) {
 // Pixels of MCU m.
 bool same_mcu(const jpeg::Image& a, const jpeg::Image& b, int mx, int my) {
   for (int y = my * 8; y < my * 8 + 8; ++y) {
-    const std::size_t at = (static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(mx) * 16) * 3;
+    const std::size_t at =
+        (static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(mx) * 16) * 3;
     if (std::memcmp(&a.rgb[at], &b.rgb[at], 16 * 3) != 0) return false;
   }
   return true;
@@ -70,12 +71,12 @@ TEST(VideoReceiver, LostChunksCostOnlyTheirMcusAndTheRestDecodesExactly) {
     ds.erase(ds.begin() + 9);  // two chunks lost in the middle of the scan
     ds.erase(ds.begin() + 4);
     feed(rx, ds, 40000);
-    EXPECT_FALSE(rx.poll(40000));               // waits for the missing chunks ...
-    ASSERT_TRUE(rx.poll(40000 + 80000));        // ... until the deadline
+    EXPECT_FALSE(rx.poll(40000));         // waits for the missing chunks ...
+    ASSERT_TRUE(rx.poll(40000 + 80000));  // ... until the deadline
     const ShownFrame& shown = rx.shown();
     EXPECT_EQ(shown.frame_id, 2u);
     EXPECT_GT(shown.mcus_concealed, 0u);
-    EXPECT_TRUE(shown.received_jpeg.empty());  // concealed: viewers get a re-encode
+    EXPECT_TRUE(shown.received_jpeg.empty());    // concealed: viewers get a re-encode
     EXPECT_LT(shown.mcus_concealed, 2400u / 6);  // two chunks of ~21 carry ~1/10 of the MCUs
     const jpeg::Image oracle = testing::decode_or_die(f2);
     // Every MCU whose row neighbours were decoded too equals libjpeg-turbo's full decode (4:2:2
@@ -128,8 +129,10 @@ TEST(VideoReceiver, MalformedDatagramsAreCountedAndDropped) {
   telemetry[3] = static_cast<std::uint8_t>(link::MessageType::kTelemetry);
   rx.on_datagram(telemetry.data(), telemetry.size(), 0);
   EXPECT_EQ(rx.stats().malformed, 3u);
-  EXPECT_EQ(rx.stats().malformed_by_reason[static_cast<std::size_t>(link::LinkError::kOutOfRange)], 1u);
-  EXPECT_EQ(rx.stats().malformed_by_reason[static_cast<std::size_t>(link::LinkError::kTooShort)], 1u);
+  EXPECT_EQ(rx.stats().malformed_by_reason[static_cast<std::size_t>(link::LinkError::kOutOfRange)],
+            1u);
+  EXPECT_EQ(rx.stats().malformed_by_reason[static_cast<std::size_t>(link::LinkError::kTooShort)],
+            1u);
   feed(rx, ds, 0);
   ASSERT_TRUE(rx.poll(0));
   EXPECT_EQ(rx.stats().frames_complete, 1u);
@@ -144,7 +147,8 @@ TEST(VideoReceiver, MemoryStaysBoundedUnderAFloodOfFramesThatNeverComplete) {
     Datagram d = ds[1];  // one chunk of each frame, never the rest
     std::memcpy(&d[link::kHeaderSize], &id, 4);
     video::VideoChunkMessage m;
-    ASSERT_EQ(video::decode(d.data() + link::kHeaderSize, d.size() - link::kHeaderSize, m), link::LinkError::kOk);
+    ASSERT_EQ(video::decode(d.data() + link::kHeaderSize, d.size() - link::kHeaderSize, m),
+              link::LinkError::kOk);
     r.add(m, id);
     ASSERT_LE(r.in_flight(), 4u);
   }
@@ -161,7 +165,8 @@ TEST(VideoReceiver, MemoryStaysBoundedUnderAFloodOfFramesThatNeverComplete) {
 TEST(VideoReceiver, FramesOfAnotherSizeThanTheStreamsAreDropped) {
   VideoReceiver rx;  // the stream's size: VGA
   std::uint32_t id = 1;
-  for (const auto& [w, h] : std::vector<std::pair<std::uint16_t, std::uint16_t>>{{65520, 128}, {320, 240}, {640, 481}}) {
+  for (const auto& [w, h] :
+       std::vector<std::pair<std::uint16_t, std::uint16_t>>{{65520, 128}, {320, 240}, {640, 481}}) {
     feed(rx, datagrams_for(testing::jpeg_claiming_size(w, h), id), id * 40000);
     EXPECT_FALSE(rx.poll(id * 40000)) << w << "x" << h;
     ++id;
@@ -213,7 +218,8 @@ TEST(Concealer, NeverWritesOutsideLostMcus) {
     d.mcu_width = 16;
     d.mcu_height = 8;
     d.mcu_ok.assign(2400, 1);
-    for (std::uint32_t m : {0u, 39u, 1000u, 1001u, 2360u, 2399u}) d.mcu_ok[m] = 0;  // corners and edges
+    for (std::uint32_t m : {0u, 39u, 1000u, 1001u, 2360u, 2399u})
+      d.mcu_ok[m] = 0;  // corners and edges
     d.mcus_decoded = 2400 - 6;
     const jpeg::Image before = d.image;
     Concealer c(mode);

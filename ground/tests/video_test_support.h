@@ -1,11 +1,11 @@
 // Shared by the video tests: the benchmark's synthetic frames, encoded like the OV5640.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "jpeg_codec.h"
 #include "swiftlet/link/protocol.h"
@@ -30,8 +30,9 @@ inline jpeg::Image decode_or_die(const std::vector<std::uint8_t>& jpeg_bytes) {
 
 // One frame as the drone sends it: chunked (with resync side-information) and framed unsigned.
 // capture_us: the drone's clock when the camera took it; by default id x 40 ms (25 FPS).
-inline std::vector<std::vector<std::uint8_t>> datagrams_for(const std::vector<std::uint8_t>& f, std::uint32_t id,
-                                           video::ChunkerSettings s = {}, std::optional<std::uint32_t> capture_us = {}) {
+inline std::vector<std::vector<std::uint8_t>> datagrams_for(
+    const std::vector<std::uint8_t>& f, std::uint32_t id, video::ChunkerSettings s = {},
+    std::optional<std::uint32_t> capture_us = {}) {
   video::VideoChunker chunker(s);
   EXPECT_TRUE(chunker.begin_frame(f.data(), f.size(), id, capture_us.value_or(id * 40000)));
   std::vector<std::vector<std::uint8_t>> out;

@@ -1,16 +1,14 @@
 // The ground station's WebSocket and access token over real loopback sockets: messages both
 // ways, oversized / binary / too many messages, another origin, a stalled client that must not
 // hold up another, and the token when serving beyond localhost.
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <chrono>
 #include <mutex>
 
-#include <nlohmann/json.hpp>
-
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "http_server_fixture.h"
 
@@ -62,8 +60,10 @@ class WebSocketTest : public HttpServerTest {
     }));
     beast::error_code ec;
     c->handshake("127.0.0.1:" + std::to_string(server_->port()), target, ec);
-    if (failure != nullptr) *failure = ec;
-    else EXPECT_FALSE(ec) << ec.message();
+    if (failure != nullptr)
+      *failure = ec;
+    else
+      EXPECT_FALSE(ec) << ec.message();
     return c;
   }
   std::size_t message_count() {
@@ -126,7 +126,8 @@ TEST_F(WebSocketTest, TelemetryDuringAWriteIsBatchedNotSkipped) {
   auto burst = [&](int from, int to) {  // in one handler: all but the first wait for its write
     on_io([&] {
       for (int n = from; n <= to; ++n) {
-        server_->publish_telemetry(std::make_shared<const std::string>(R"({"t":"telemetry","n":)" + std::to_string(n) + "}"));
+        server_->publish_telemetry(std::make_shared<const std::string>(R"({"t":"telemetry","n":)" +
+                                                                       std::to_string(n) + "}"));
       }
     });
   };
@@ -136,7 +137,8 @@ TEST_F(WebSocketTest, TelemetryDuringAWriteIsBatchedNotSkipped) {
     while (got.size() < count) {
       const auto j = nlohmann::json::parse(read_text(*c));
       ++messages;
-      for (const auto& one : j.is_array() ? j : nlohmann::json::array({j})) got.push_back(one["n"].get<int>());
+      for (const auto& one : j.is_array() ? j : nlohmann::json::array({j}))
+        got.push_back(one["n"].get<int>());
     }
     return std::make_pair(got, messages);
   };
@@ -154,7 +156,8 @@ TEST_F(WebSocketTest, TelemetryDuringAWriteIsBatchedNotSkipped) {
     kept.insert(kept.end(), some.begin(), some.end());
   }
   ASSERT_GE(kept.size(), 50u);
-  for (std::size_t i = 0; i < 50; ++i) EXPECT_EQ(kept[kept.size() - 50 + i], 171 + static_cast<int>(i));
+  for (std::size_t i = 0; i < 50; ++i)
+    EXPECT_EQ(kept[kept.size() - 50 + i], 171 + static_cast<int>(i));
   EXPECT_EQ(stats().ws_telemetry_skipped + kept.size(), 120u);
 }
 
@@ -193,7 +196,8 @@ TEST_F(WebSocketTest, MessagesBeyondTheRateAreDropped) {
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 200; ++i) c->write(asio::buffer(std::string(R"({"t":"param_list"})")));
   ASSERT_TRUE(wait_for([&] { return message_count() + stats().ws_rate_limited == 200; }));
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // At most the burst of 20 plus 50 per second for as long as the server was taking them.
   EXPECT_LE(message_count(), static_cast<std::size_t>(20 + 50 * elapsed) + 1);
   EXPECT_GE(message_count(), 20u);
@@ -239,10 +243,12 @@ TEST_F(TokenTest, EveryRequestNeedsTheToken) {
   EXPECT_NE(get("/api/telemetry").find("401"), std::string::npos);
   const std::string first = get("/?token=0123456789abcdef0123456789abcdef");
   EXPECT_NE(first.find("200 OK"), std::string::npos);
-  EXPECT_NE(first.find("Set-Cookie: swiftlet_token=0123456789abcdef0123456789abcdef; Path=/; HttpOnly; SameSite=Strict"),
+  EXPECT_NE(first.find("Set-Cookie: swiftlet_token=0123456789abcdef0123456789abcdef; Path=/; "
+                       "HttpOnly; SameSite=Strict"),
             std::string::npos);
   const std::string later = request(
-      "GET /js/app.js HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: swiftlet_token=0123456789abcdef0123456789abcdef\r\n"
+      "GET /js/app.js HTTP/1.1\r\nHost: 127.0.0.1\r\nCookie: "
+      "swiftlet_token=0123456789abcdef0123456789abcdef\r\n"
       "Connection: close\r\n\r\n");
   EXPECT_NE(later.find("200 OK"), std::string::npos);
   beast::error_code ec;

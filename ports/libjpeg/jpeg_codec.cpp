@@ -150,8 +150,8 @@ bool read_coefficients(const std::uint8_t* data, std::size_t size, CoefficientPl
     }
     out.plane[c].assign(out.blocks(c) * 64, 0);
     for (int by = 0; by < out.blocks_h[c]; ++by) {
-      JBLOCKARRAY rows = (*d.mem->access_virt_barray)(
-          reinterpret_cast<j_common_ptr>(&d), arrays[c], static_cast<JDIMENSION>(by), 1, FALSE);
+      JBLOCKARRAY rows = (*d.mem->access_virt_barray)(reinterpret_cast<j_common_ptr>(&d), arrays[c],
+                                                      static_cast<JDIMENSION>(by), 1, FALSE);
       for (int bx = 0; bx < out.blocks_w[c]; ++bx) {
         std::memcpy(out.block(c, bx, by), rows[0][bx], 64 * sizeof(std::int16_t));
       }
@@ -188,8 +188,10 @@ bool render(const video::JpegHeader& header, const CoefficientPlanes& planes, Im
   c.optimize_coding = FALSE;
   for (int t = 0; t < 4; ++t) {
     if (!header.quant_present[t]) continue;
-    if (!c.quant_tbl_ptrs[t]) c.quant_tbl_ptrs[t] = jpeg_alloc_quant_table(reinterpret_cast<j_common_ptr>(&c));
-    for (int k = 0; k < 64; ++k) c.quant_tbl_ptrs[t]->quantval[k] = header.quant[t][k];  // natural order
+    if (!c.quant_tbl_ptrs[t])
+      c.quant_tbl_ptrs[t] = jpeg_alloc_quant_table(reinterpret_cast<j_common_ptr>(&c));
+    for (int k = 0; k < 64; ++k)
+      c.quant_tbl_ptrs[t]->quantval[k] = header.quant[t][k];  // natural order
     c.quant_tbl_ptrs[t]->sent_table = FALSE;
   }
   jvirt_barray_ptr arrays[video::kMaxComponents] = {};
@@ -206,8 +208,8 @@ bool render(const video::JpegHeader& header, const CoefficientPlanes& planes, Im
   jpeg_write_coefficients(&c, arrays);  // realises the arrays
   for (int i = 0; i < header.component_count; ++i) {
     for (int by = 0; by < planes.blocks_h[i]; ++by) {
-      JBLOCKARRAY rows = (*c.mem->access_virt_barray)(
-          reinterpret_cast<j_common_ptr>(&c), arrays[i], static_cast<JDIMENSION>(by), 1, TRUE);
+      JBLOCKARRAY rows = (*c.mem->access_virt_barray)(reinterpret_cast<j_common_ptr>(&c), arrays[i],
+                                                      static_cast<JDIMENSION>(by), 1, TRUE);
       std::memcpy(rows[0][0], planes.block(i, 0, by),
                   static_cast<std::size_t>(planes.blocks_w[i]) * 64 * sizeof(std::int16_t));
     }

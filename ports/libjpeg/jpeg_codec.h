@@ -46,10 +46,13 @@ struct CoefficientPlanes {
   }
   std::size_t offset(int c, int bx, int by) const {
     return (static_cast<std::size_t>(by) * static_cast<std::size_t>(blocks_w[c]) +
-            static_cast<std::size_t>(bx)) * 64;
+            static_cast<std::size_t>(bx)) *
+           64;
   }
   std::int16_t* block(int c, int bx, int by) { return plane[c].data() + offset(c, bx, by); }
-  const std::int16_t* block(int c, int bx, int by) const { return plane[c].data() + offset(c, bx, by); }
+  const std::int16_t* block(int c, int bx, int by) const {
+    return plane[c].data() + offset(c, bx, by);
+  }
 };
 
 // Planes sized for `header`: every block of every MCU (edge padding included).

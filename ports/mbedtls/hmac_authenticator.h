@@ -20,7 +20,8 @@ class HmacAuthenticator final : public link::MessageAuthenticator {
   HmacAuthenticator(const std::uint8_t* key, std::size_t size);
   HmacAuthenticator(const HmacAuthenticator&) = delete;  // the PSA key is one key-store slot
   HmacAuthenticator& operator=(const HmacAuthenticator&) = delete;
-  void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[link::kTagSize]) const override;
+  void tag(const std::uint8_t* data, std::size_t size,
+           std::uint8_t out[link::kTagSize]) const override;
   // The full 32-byte HMAC-SHA256, for checking against published test vectors.
   void full(const std::uint8_t* data, std::size_t size, std::uint8_t out[32]) const;
 

@@ -7,9 +7,10 @@
 namespace swiftlet::ports {
 
 #if SWIFTLET_HMAC_MD
-bool hmac_sha256_md(const std::uint8_t* key, std::size_t key_size, const std::uint8_t* data, std::size_t size,
-                    std::uint8_t out[32]) {
-  return mbedtls_md_hmac(mbedtls_md_info_from_type(MBEDTLS_MD_SHA256), key, key_size, data, size, out) == 0;
+bool hmac_sha256_md(const std::uint8_t* key, std::size_t key_size, const std::uint8_t* data,
+                    std::size_t size, std::uint8_t out[32]) {
+  return mbedtls_md_hmac(mbedtls_md_info_from_type(MBEDTLS_MD_SHA256), key, key_size, data, size,
+                         out) == 0;
 }
 #endif
 
@@ -32,7 +33,8 @@ PsaHmacKey::~PsaHmacKey() {
 bool PsaHmacKey::compute(const std::uint8_t* data, std::size_t size, std::uint8_t out[32]) const {
   std::size_t length = 0;
   return id_ != 0 &&
-         psa_mac_compute(id_, PSA_ALG_HMAC(PSA_ALG_SHA_256), data, size, out, 32, &length) == PSA_SUCCESS &&
+         psa_mac_compute(id_, PSA_ALG_HMAC(PSA_ALG_SHA_256), data, size, out, 32, &length) ==
+             PSA_SUCCESS &&
          length == 32;
 }
 #endif

@@ -22,8 +22,8 @@ namespace swiftlet::ports {
 
 #if SWIFTLET_HMAC_MD
 // One-shot HMAC-SHA256 with the message-digest API; false on an error (never for SHA-256).
-bool hmac_sha256_md(const std::uint8_t* key, std::size_t key_size, const std::uint8_t* data, std::size_t size,
-                    std::uint8_t out[32]);
+bool hmac_sha256_md(const std::uint8_t* key, std::size_t key_size, const std::uint8_t* data,
+                    std::size_t size, std::uint8_t out[32]);
 #endif
 
 #if SWIFTLET_HMAC_PSA

@@ -2,13 +2,14 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <random>
 #include <cstring>
-#include <fcntl.h>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <random>
+
+#include <fcntl.h>
 #include <sys/stat.h>
-#include <ctime>
 #include <unistd.h>
 
 #include "swiftlet/link/pairing.h"
@@ -47,7 +48,8 @@ bool create_key(const std::string& path, LinkKey& key, std::string& error) {
 std::uint64_t host_counter_start() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
-  const auto us = static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec) / 1000ull;
+  const auto us = static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000ull +
+                  static_cast<std::uint64_t>(ts.tv_nsec) / 1000ull;
   return us * 1024ull;
 }
 
@@ -70,11 +72,15 @@ bool load_key(const std::string& given_path, bool create, LinkKey& key, std::str
   struct stat st {};
   if (stat(path.c_str(), &st) != 0) {
     if (errno == ENOENT && create) return create_key(path, key, error);
-    error = path + ": " + std::strerror(errno) + (create ? "" : " (`swiftlet sim` creates it on first run; for a real drone, copy its paired key here)");
+    error = path + ": " + std::strerror(errno) +
+            (create ? ""
+                    : " (`swiftlet sim` creates it on first run; for a real drone, copy its paired "
+                      "key here)");
     return false;
   }
   if ((st.st_mode & 077) != 0) {
-    error = path + ": readable by group or others; chmod 600 it (anyone who reads it can fly the drone)";
+    error = path +
+            ": readable by group or others; chmod 600 it (anyone who reads it can fly the drone)";
     return false;
   }
   // The first line, read no further than a key line can be (a stray huge file costs nothing).

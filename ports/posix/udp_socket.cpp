@@ -1,8 +1,9 @@
 #include "udp_socket.h"
 
-#include <arpa/inet.h>
 #include <cerrno>
 #include <cstring>
+
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -79,7 +80,8 @@ hal::Endpoint PosixUdp::local() const {
 bool PosixUdp::send(const hal::Endpoint& to, const std::uint8_t* data, std::size_t size) {
   if (fd_ < 0) return false;
   const sockaddr_in a = to_sockaddr(to);
-  const ssize_t n = sendto(fd_, data, size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&a), sizeof a);
+  const ssize_t n =
+      sendto(fd_, data, size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&a), sizeof a);
   return n == static_cast<ssize_t>(size);
 }
 

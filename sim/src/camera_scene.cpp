@@ -17,7 +17,8 @@ std::uint32_t hash(std::uint32_t x) {
   return x;
 }
 std::uint32_t hash2(int x, int y, std::uint32_t salt) {
-  return hash(static_cast<std::uint32_t>(x) * 0x9E3779B1u ^ hash(static_cast<std::uint32_t>(y) + salt));
+  return hash(static_cast<std::uint32_t>(x) * 0x9E3779B1u ^
+              hash(static_cast<std::uint32_t>(y) + salt));
 }
 float unit(std::uint32_t h) { return static_cast<float>(h >> 8) * (1.0f / 16777216.0f); }
 
@@ -34,12 +35,16 @@ float value_noise(float x, float y, float scale, std::uint32_t salt) {
   return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
 }
 
-std::uint8_t to_byte(float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 255.0f) + 0.5f); }
+std::uint8_t to_byte(float v) {
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 255.0f) + 0.5f);
+}
 
 void put(jpeg::Image& im, int x, int y, float r, float g, float b) {
   if (x < 0 || y < 0 || x >= im.width || y >= im.height) return;
-  std::uint8_t* p = im.rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) +
-                                     static_cast<std::size_t>(x)) * 3;
+  std::uint8_t* p =
+      im.rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) +
+                       static_cast<std::size_t>(x)) *
+                          3;
   p[0] = to_byte(r);
   p[1] = to_byte(g);
   p[2] = to_byte(b);
@@ -69,7 +74,8 @@ void world_colour(int wx, int wy, float rgb[3]) {
     if (lx >= 8 && lx < kTile - 8 && ly >= 8 && ly < kTile - 8) {
       const int row = (ly - 8) / 11, in_row = (ly - 8) % 11;
       const int col = (lx - 8) / 7, in_col = (lx - 8) % 7;
-      const bool glyph = in_row < 8 && in_col < 5 && (hash2(tx * 97 + col, ty * 89 + row, 5) & 3) != 0;
+      const bool glyph =
+          in_row < 8 && in_col < 5 && (hash2(tx * 97 + col, ty * 89 + row, 5) & 3) != 0;
       const float v = glyph ? 25.0f : 225.0f;
       rgb[0] = rgb[1] = rgb[2] = v;
     }
@@ -171,7 +177,8 @@ void ground_colour(float x, float y, float distance, float rgb[3]) {
   float n = 0.6f * value_noise(x, y, 8.0f, 11);
   if (distance < 40.0f) n += 0.25f * value_noise(x, y, 1.5f, 12);
   if (distance < 12.0f) n += 0.15f * value_noise(x, y, 0.3f, 13);
-  const int fx = static_cast<int>(std::floor(x / 10.0f)), fy = static_cast<int>(std::floor(y / 10.0f));
+  const int fx = static_cast<int>(std::floor(x / 10.0f)),
+            fy = static_cast<int>(std::floor(y / 10.0f));
   const float field = static_cast<float>(hash2(fx, fy, 21) & 31);
   rgb[0] = 60.0f + field + 60.0f * n;
   rgb[1] = 100.0f + field + 70.0f * n;
@@ -223,7 +230,8 @@ void SceneRenderer::render(const Vec3& position_ned, const Quaternion& attitude,
         }
       }
       if (best >= 1e9f) {  // sky: brighter toward the horizon
-        const float up = std::clamp(-d.z / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), 0.0f, 1.0f);
+        const float up =
+            std::clamp(-d.z / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), 0.0f, 1.0f);
         rgb[0] = 170.0f - 90.0f * up;
         rgb[1] = 200.0f - 70.0f * up;
         rgb[2] = 235.0f - 20.0f * up;

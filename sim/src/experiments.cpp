@@ -23,7 +23,8 @@ Vehicle configured(const Vehicle& v, const Controller& c) {
 
 double arm_length(const Vehicle& v, bool along_y) {
   double l = 0.0;
-  for (const Rotor& r : v.rotors) l = std::max(l, static_cast<double>(std::fabs(along_y ? r.y : r.x)));
+  for (const Rotor& r : v.rotors)
+    l = std::max(l, static_cast<double>(std::fabs(along_y ? r.y : r.x)));
   return l;
 }
 
@@ -83,8 +84,8 @@ SimConfig config_for(std::uint64_t seed, const ExperimentSettings& s) {
 // One experiment flight: the simulation, its pilot and the recorder, armed and airborne (or
 // spinning on the rig) once take_off() returns.
 struct Flight {
-  Flight(const Vehicle& v, const SimConfig& cfg, const ExperimentSettings& s, const std::string& label,
-         bool keep_trace)
+  Flight(const Vehicle& v, const SimConfig& cfg, const ExperimentSettings& s,
+         const std::string& label, bool keep_trace)
       : sim(v, cfg), pilot(sim), rec{sim, pilot, {}, {}, keep_trace ? &trace : nullptr} {
     pilot.altitude = s.mount == Mount::kRig ? 1.0f : 1.5f;
     trace.label = label;
@@ -109,7 +110,9 @@ void set_stick(PilotCommand& cmd, char axis, double deg, float max_angle) {
 }  // namespace
 
 std::vector<Controller> default_controllers() {
-  return {{"classical", {{"ctl.law", 0}}}, {"hybrid", {{"ctl.law", 1}}}, {"betaflight", {{"ctl.law", 2}}}};
+  return {{"classical", {{"ctl.law", 0}}},
+          {"hybrid", {{"ctl.law", 1}}},
+          {"betaflight", {{"ctl.law", 2}}}};
 }
 
 std::vector<AgitationRun> run_agitation(const Vehicle& v, const Controller& c, std::uint64_t seed,
@@ -133,7 +136,8 @@ std::vector<AgitationRun> run_agitation(const Vehicle& v, const Controller& c, s
       // Roll: down on the right side (+y); pitch: down on the front (+x), a nose-down torque.
       const Vec3 point = axis == 'r' ? Vec3{0.0f, static_cast<float>(ly), 0.0f}
                                      : Vec3{static_cast<float>(lx), 0.0f, 0.0f};
-      cfg.impulses.push_back({t, s.impulse_duration, {0.0f, 0.0f, static_cast<float>(s.impulse_force)}, point});
+      cfg.impulses.push_back(
+          {t, s.impulse_duration, {0.0f, 0.0f, static_cast<float>(s.impulse_force)}, point});
     }
   }
   Flight f(vc, cfg, s, c.name + "/seed" + std::to_string(seed), traces != nullptr);
@@ -153,7 +157,8 @@ std::vector<AgitationRun> run_agitation(const Vehicle& v, const Controller& c, s
     r.axis = seg.axis;
     r.holding_deg = seg.holding;
     r.impulse_nms = s.impulse_force * s.impulse_duration * (seg.axis == 'r' ? ly : lx);
-    r.m = disturbance_metrics(seg.axis == 'r' ? rec.roll : rec.pitch, seg.t_impulse, seg.t_impulse + 3.0);
+    r.m = disturbance_metrics(seg.axis == 'r' ? rec.roll : rec.pitch, seg.t_impulse,
+                              seg.t_impulse + 3.0);
     r.peak_per_impulse = r.m.peak / (1e3 * r.impulse_nms);
     r.effort = rec.effort - effort0;
     r.crashed = rec.crashed;
@@ -221,28 +226,35 @@ std::vector<StepRun> run_steps(const Vehicle& v, const Controller& c, std::uint6
   return out;
 }
 
-double tuning_cost(const Vehicle& v, const Controller& c, std::uint64_t seed, const ExperimentSettings& s) {
+double tuning_cost(const Vehicle& v, const Controller& c, std::uint64_t seed,
+                   const ExperimentSettings& s) {
   ExperimentSettings lean = s;
   lean.step_amplitudes = {10.0, -10.0};
   lean.holding_angles = {0.0};
   lean.rapid_changes = false;
   double cost = 0.0;
   const std::vector<StepRun> steps = run_steps(v, c, seed, lean, nullptr);
-  for (const StepRun& r : steps) cost += (r.crashed ? 100.0 : r.m.iae / std::fabs(r.amplitude_deg)) / static_cast<double>(steps.size());
+  for (const StepRun& r : steps)
+    cost += (r.crashed ? 100.0 : r.m.iae / std::fabs(r.amplitude_deg)) /
+            static_cast<double>(steps.size());
   const std::vector<AgitationRun> hits = run_agitation(v, c, seed, lean, nullptr);
-  for (const AgitationRun& r : hits) cost += (r.crashed ? 100.0 : r.m.iae / 5.0) / static_cast<double>(hits.size());
+  for (const AgitationRun& r : hits)
+    cost += (r.crashed ? 100.0 : r.m.iae / 5.0) / static_cast<double>(hits.size());
   return cost;
 }
 
 std::vector<std::vector<std::string>> tunable_gains(const Controller& c) {
   const auto law = c.params.count("ctl.law") ? static_cast<int>(c.params.at("ctl.law")) : 1;
   if (law == 2) {
-    return {{"ang.roll.kp", "ang.pitch.kp"}, {"bf.roll.kp", "bf.pitch.kp"}, {"bf.roll.ki", "bf.pitch.ki"},
-            {"bf.roll.kd", "bf.pitch.kd"},   {"bf.roll.dmax", "bf.pitch.dmax"}, {"bf.kff"}};
+    return {{"ang.roll.kp", "ang.pitch.kp"},   {"bf.roll.kp", "bf.pitch.kp"},
+            {"bf.roll.ki", "bf.pitch.ki"},     {"bf.roll.kd", "bf.pitch.kd"},
+            {"bf.roll.dmax", "bf.pitch.dmax"}, {"bf.kff"}};
   }
-  std::vector<std::vector<std::string>> g = {
-      {"ang.roll.kp", "ang.pitch.kp"}, {"ang.roll.kd", "ang.pitch.kd"}, {"rate.roll.kp", "rate.pitch.kp"},
-      {"rate.roll.ki", "rate.pitch.ki"}, {"rate.roll.kd", "rate.pitch.kd"}};
+  std::vector<std::vector<std::string>> g = {{"ang.roll.kp", "ang.pitch.kp"},
+                                             {"ang.roll.kd", "ang.pitch.kd"},
+                                             {"rate.roll.kp", "rate.pitch.kp"},
+                                             {"rate.roll.ki", "rate.pitch.ki"},
+                                             {"rate.roll.kd", "rate.pitch.kd"}};
   if (law == 1) g.push_back({"brake.roll.kb", "brake.pitch.kb"});
   return g;
 }

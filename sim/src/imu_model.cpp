@@ -9,9 +9,7 @@ namespace swiftlet::sim {
 
 ImuModel::ImuModel(const ImuSpec& spec, float physics_dt, float sample_rate_hz, std::uint64_t seed)
     : spec_(spec), physics_dt_(physics_dt), rng_(seed, 0x1d5) {
-  dlpf_alpha_ = spec.dlpf_hz > 0.0f
-                    ? 1.0f - std::exp(-kTwoPi * spec.dlpf_hz * physics_dt)
-                    : 1.0f;
+  dlpf_alpha_ = spec.dlpf_hz > 0.0f ? 1.0f - std::exp(-kTwoPi * spec.dlpf_hz * physics_dt) : 1.0f;
   const float root_rate = std::sqrt(sample_rate_hz);
   gyro_sigma_ = spec.gyro_noise_density * root_rate;
   accel_sigma_ = spec.accel_noise_density * root_rate;
@@ -78,8 +76,9 @@ ImuSample ImuModel::sample(std::uint64_t timestamp_us, const Quaternion& attitud
   s.timestamp_us = timestamp_us;
   s.gyro_rad_s = clip_and_quantise(gyro_filtered_ + gyro_bias_ + noise(gyro_sigma_),
                                    spec_.gyro_range, gyro_lsb_);
-  s.accel_m_s2 = clip_and_quantise(accel_filtered_ + vibration() + accel_bias_ + noise(accel_sigma_),
-                                   spec_.accel_range, accel_lsb_);
+  s.accel_m_s2 =
+      clip_and_quantise(accel_filtered_ + vibration() + accel_bias_ + noise(accel_sigma_),
+                        spec_.accel_range, accel_lsb_);
   s.mag_ut = rotate_inverse(attitude, field_ned) + noise(spec_.mag_noise);
   s.has_mag = true;
   s.healthy = true;

@@ -16,25 +16,24 @@ BodyState advance(const BodyState& s, const Vec3& dp, const Vec3& dv, const Quat
   return {s.position + dp * h, s.velocity + dv * h, s.attitude + dq * h, s.rate + dw * h};
 }
 
-constexpr float kGroundFriction = 10.0f;   // 1/s, horizontal velocity decay while touching
+constexpr float kGroundFriction = 10.0f;  // 1/s, horizontal velocity decay while touching
 // Touchdown: the frame and legs stop the fall over about this long (a stiff micro-quad frame;
 // an assumption, not a measurement). The position stops at once; the accelerometer sees the
 // impulse spread over this time, as a real one sees the impact.
-constexpr float kTouchdownTime = 0.02f;    // s
+constexpr float kTouchdownTime = 0.02f;     // s
 constexpr float kCoulombSmoothing = 0.01f;  // rad/s, tanh width of the joint's Coulomb friction
 
 }  // namespace
 
 QuadModel::QuadModel(const Vehicle& v, float dt) : v_(v), dt_(dt) {
-  inertia_ = {v.inertia[0], v.inertia[1],
-              v.inertia[2]};
+  inertia_ = {v.inertia[0], v.inertia[1], v.inertia[2]};
   inv_inertia_ = {1.0f / inertia_.x, 1.0f / inertia_.y, 1.0f / inertia_.z};
   alpha_up_ = 1.0f - std::exp(-dt / v.motor_tau_up);
   alpha_down_ = 1.0f - std::exp(-dt / v.motor_tau_down);
   const auto delay_steps = static_cast<std::size_t>(std::lround(v.esc_delay / dt));
   esc_queue_.assign(delay_steps + 1, MotorOutputs::stopped());
   voltage_ = v.battery.enabled ? static_cast<float>(v.battery.cells) * v.battery.full_cell_voltage
-                                : v.battery.reference_voltage;
+                               : v.battery.reference_voltage;
   on_ground_ = true;
   set_mount(Mount::kFree);
 }
@@ -54,8 +53,7 @@ void QuadModel::set_mount(Mount m, const RigSpec& rig) {
 }
 
 float QuadModel::hover_omega() const {
-  return std::sqrt(v_.mass * kGravity /
-                   (4.0f * v_.thrust_coefficient));
+  return std::sqrt(v_.mass * kGravity / (4.0f * v_.thrust_coefficient));
 }
 
 float QuadModel::total_thrust() const {
@@ -83,9 +81,10 @@ void QuadModel::update_motors(const MotorOutputs& commands) {
     const BatterySpec& b = v_.battery;
     current_ = shaft_power / (b.efficiency * std::max(voltage_, 0.1f));
     charge_ = std::max(0.0f, charge_ - current_ * dt_ / (3600.0f * b.capacity_ah));
-    const float cell = b.empty_cell_voltage + (b.full_cell_voltage - b.empty_cell_voltage) * charge_;
-    voltage_ = std::max(0.0f, cell * static_cast<float>(b.cells) -
-                                  current_ * b.internal_resistance);
+    const float cell =
+        b.empty_cell_voltage + (b.full_cell_voltage - b.empty_cell_voltage) * charge_;
+    voltage_ =
+        std::max(0.0f, cell * static_cast<float>(b.cells) - current_ * b.internal_resistance);
   }
 }
 
@@ -109,13 +108,14 @@ QuadModel::Derivative QuadModel::free_derivative(const BodyState& s, const Loads
 QuadModel::Derivative QuadModel::rig_derivative(const BodyState& s, const Loads& l) const {
   Derivative d;  // dp = dv = 0: the pivot holds the vehicle in place
   const Vec3 com{0.0f, 0.0f, rig_.pivot_offset};  // CoM below the pivot, from the pivot
-  const Vec3 gravity_body =
-      rotate_inverse(s.attitude, Vec3{0.0f, 0.0f, v_.mass * kGravity});
+  const Vec3 gravity_body = rotate_inverse(s.attitude, Vec3{0.0f, 0.0f, v_.mass * kGravity});
   const Vec3 point = l.point_body + Vec3{0.0f, 0.0f, rig_.pivot_offset};
-  const Vec3 friction{
-      rig_.friction_viscous * s.rate.x + rig_.friction_coulomb * std::tanh(s.rate.x / kCoulombSmoothing),
-      rig_.friction_viscous * s.rate.y + rig_.friction_coulomb * std::tanh(s.rate.y / kCoulombSmoothing),
-      rig_.friction_viscous * s.rate.z + rig_.friction_coulomb * std::tanh(s.rate.z / kCoulombSmoothing)};
+  const Vec3 friction{rig_.friction_viscous * s.rate.x +
+                          rig_.friction_coulomb * std::tanh(s.rate.x / kCoulombSmoothing),
+                      rig_.friction_viscous * s.rate.y +
+                          rig_.friction_coulomb * std::tanh(s.rate.y / kCoulombSmoothing),
+                      rig_.friction_viscous * s.rate.z +
+                          rig_.friction_coulomb * std::tanh(s.rate.z / kCoulombSmoothing)};
   // Rotor thrust acts along body z, so its moment about the pivot equals that about the CoM.
   const Vec3 torque = l.torque_body + cross(com, gravity_body) +
                       cross(point, rotate_inverse(s.attitude, l.force_world)) - friction;
@@ -136,8 +136,7 @@ void QuadModel::integrate(const Loads& l) {
   const float w = h / 6.0f;
   state_.position += (k1.dp + (k2.dp + k3.dp) * 2.0f + k4.dp) * w;
   state_.velocity += (k1.dv + (k2.dv + k3.dv) * 2.0f + k4.dv) * w;
-  state_.attitude =
-      normalized(state_.attitude + (k1.dq + (k2.dq + k3.dq) * 2.0f + k4.dq) * w);
+  state_.attitude = normalized(state_.attitude + (k1.dq + (k2.dq + k3.dq) * 2.0f + k4.dq) * w);
   state_.rate += (k1.dw + (k2.dw + k3.dw) * 2.0f + k4.dw) * w;
   angular_accel_ = (k1.dw + (k2.dw + k3.dw) * 2.0f + k4.dw) * (1.0f / 6.0f);
 
@@ -149,8 +148,8 @@ void QuadModel::integrate(const Loads& l) {
   } else {
     const Vec3 air = state_.velocity - wind_;
     const Vec3 drag = air * -(v_.drag_linear + v_.drag_quadratic * norm(air));
-    specific_force_ = (l.force_body + rotate_inverse(state_.attitude, l.force_world + drag)) *
-                      (1.0f / v_.mass);
+    specific_force_ =
+        (l.force_body + rotate_inverse(state_.attitude, l.force_world + drag)) * (1.0f / v_.mass);
   }
 }
 
@@ -178,7 +177,8 @@ void QuadModel::ground_contact() {
   on_ground_ = !lifting;
   if (on_ground_) {
     const Quaternion& q = state_.attitude;
-    const float yaw = std::atan2(2.0f * (q.w * q.z + q.x * q.y), 1.0f - 2.0f * (q.y * q.y + q.z * q.z));
+    const float yaw =
+        std::atan2(2.0f * (q.w * q.z + q.x * q.y), 1.0f - 2.0f * (q.y * q.y + q.z * q.z));
     state_.attitude = from_axis_angle({0.0f, 0.0f, 1.0f}, yaw);
     state_.velocity = {};
     state_.rate = {};
@@ -201,8 +201,8 @@ void QuadModel::step(const MotorOutputs& commands, const Vec3& force_world, cons
     const float t = v_.thrust_coefficient * w2;
     const Rotor& r = v_.rotors[i];
     thrust += t;
-    l.torque_body += Vec3{-r.y * t, r.x * t,
-                          static_cast<float>(r.spin) * v_.torque_coefficient * w2};
+    l.torque_body +=
+        Vec3{-r.y * t, r.x * t, static_cast<float>(r.spin) * v_.torque_coefficient * w2};
   }
   l.force_body = {0.0f, 0.0f, -thrust};
   l.torque_body += torque_body;

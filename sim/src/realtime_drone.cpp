@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <pthread.h>
-#include <sched.h>
 #include <thread>
 
+#include <pthread.h>
+#include <sched.h>
+
 #include "hmac_authenticator.h"
-#include "swiftlet/runtime/comms_task.h"
-#include "swiftlet/sim/sim_board.h"
 #include "key_file.h"
+#include "swiftlet/runtime/comms_task.h"
 #include "swiftlet/sim/jitter_histogram.h"
+#include "swiftlet/sim/sim_board.h"
 #include "udp_socket.h"
 
 namespace swiftlet::sim {
@@ -19,7 +20,8 @@ namespace swiftlet::sim {
 std::uint64_t monotonic_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull + static_cast<std::uint64_t>(ts.tv_nsec);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull +
+         static_cast<std::uint64_t>(ts.tv_nsec);
 }
 
 namespace {
@@ -84,18 +86,22 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   ls.ground = o.ground;
   ls.counter_start = ports::host_counter_start();
   ls.session = ports::random_link_id();  // a new boot: replays of the last run's commands fail
-  link::DroneLink drone_link(udp, mac, sim.command_input(), sim.telemetry_output(), requests, replies, ls);
+  link::DroneLink drone_link(udp, mac, sim.command_input(), sim.telemetry_output(), requests,
+                             replies, ls);
   ParameterService parameter_service(sim.parameter_channel(), requests, replies);
 
-  const std::uint64_t period_ns = static_cast<std::uint64_t>(1e9 / static_cast<double>(sim.control_rate_hz()));
-  const std::uint64_t end_ns = o.duration_s > 0.0 ? t0 + static_cast<std::uint64_t>(o.duration_s * 1e9) : ~0ull;
+  const std::uint64_t period_ns =
+      static_cast<std::uint64_t>(1e9 / static_cast<double>(sim.control_rate_hz()));
+  const std::uint64_t end_ns =
+      o.duration_s > 0.0 ? t0 + static_cast<std::uint64_t>(o.duration_s * 1e9) : ~0ull;
   JitterHistogram jitter;
   JitterHistogram sample_age;  // ImuTiming other than kAtTick
   // The series per tick only on request, for a bounded run (the link bench).
   std::vector<std::uint32_t> series;
-  const std::size_t series_cap = o.keep_jitter_series && o.duration_s > 0.0
-                                     ? static_cast<std::size_t>(o.duration_s * sim.control_rate_hz()) + 16
-                                     : 0;
+  const std::size_t series_cap =
+      o.keep_jitter_series && o.duration_s > 0.0
+          ? static_cast<std::size_t>(o.duration_s * sim.control_rate_hz()) + 16
+          : 0;
   series.reserve(series_cap);
   // The model belongs to the control thread; the comms side's battery pin and height sensor
   // read it through the board's triple buffer.
@@ -121,8 +127,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
   cs.battery.divider = 1.0f;  // SimBoard::read_mv
   cs.camera_name = o.camera ? "simulated" : "none";
   cs.video_to = o.video_to;
-  CommsTask comms(CommsTaskPorts{drone_link, parameter_service, o.camera ? &streamer : nullptr, &board, &board, board,
-                                 board, board, console},
+  CommsTask comms(CommsTaskPorts{drone_link, parameter_service, o.camera ? &streamer : nullptr,
+                                 &board, &board, board, board, board, console},
                   cs);
 
   auto comms_step = [&] {
@@ -148,7 +154,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
     sim.tick();
     if (o.sim.imu_clock.timing != ImuTiming::kAtTick) sample_age.add(sim.last_sample_age_us());
     publish_board();
-    if (o.camera) camera.pose_input().write({sim.model().state().position, sim.model().state().attitude});
+    if (o.camera)
+      camera.pose_input().write({sim.model().state().position, sim.model().state().attitude});
     if (o.on_tick) o.on_tick(sim.controller().telemetry().command_sequence, monotonic_ns());
     if (o.observe) o.observe(sim);
     if (monotonic_ns() > deadline + period_ns) ++summary.overruns;
@@ -209,7 +216,8 @@ RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::at
 
   summary.ticks = sim.ticks();
   summary.seconds = static_cast<double>(monotonic_ns() - t0) * 1e-9;
-  summary.achieved_rate_hz = summary.seconds > 0 ? static_cast<double>(summary.ticks) / summary.seconds : 0.0;
+  summary.achieved_rate_hz =
+      summary.seconds > 0 ? static_cast<double>(summary.ticks) / summary.seconds : 0.0;
   summary.jitter_p50_us = jitter.percentile(0.50);
   summary.jitter_p99_us = jitter.percentile(0.99);
   summary.jitter_max_us = jitter.max();

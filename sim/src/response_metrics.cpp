@@ -48,7 +48,8 @@ StepMetrics step_metrics(const Series& s, double t0, double t_end, double y0, do
     m.itae += (s.t[i] - t0) * e * dt;
   }
   m.rise_time = (t10 >= 0 && t90 >= 0) ? t90 - t10 : t_end - t0;
-  m.overshoot_pct = std::fabs(a) > 0 ? std::max(0.0, 100.0 * (peak - yf * dir) / std::fabs(a)) : 0.0;
+  m.overshoot_pct =
+      std::fabs(a) > 0 ? std::max(0.0, 100.0 * (peak - yf * dir) / std::fabs(a)) : 0.0;
   m.settling_2pct = last_outside(s, lo, hi, yf, 0.02 * std::fabs(a), t0);
   m.settling_5pct = last_outside(s, lo, hi, yf, 0.05 * std::fabs(a), t0);
   m.steady_state_error = std::fabs(r - yf);

@@ -7,16 +7,22 @@ namespace swiftlet::sim {
 namespace {
 const char* prefix(hal::LogLevel level) {
   switch (level) {
-    case hal::LogLevel::kError: return "error";
-    case hal::LogLevel::kWarning: return "warning";
-    case hal::LogLevel::kInfo: return "info";
+    case hal::LogLevel::kError:
+      return "error";
+    case hal::LogLevel::kWarning:
+      return "warning";
+    case hal::LogLevel::kInfo:
+      return "info";
   }
   return "?";
 }
 }  // namespace
 
 SimBoard::SimBoard(LogSink log) : log_(std::move(log)) {
-  if (!log_) log_ = [](hal::LogLevel level, const char* text) { std::fprintf(stderr, "drone %s: %s\n", prefix(level), text); };
+  if (!log_)
+    log_ = [](hal::LogLevel level, const char* text) {
+      std::fprintf(stderr, "drone %s: %s\n", prefix(level), text);
+    };
 }
 
 void SimBoard::refresh() { readings_.read(latest_); }
@@ -34,7 +40,8 @@ bool SimBoard::read_m(float& height_m) {
 }
 
 void SimBoard::reboot() {
-  log_(hal::LogLevel::kWarning, "reboot requested: the simulator keeps running (restart `swiftlet sim`)");
+  log_(hal::LogLevel::kWarning,
+       "reboot requested: the simulator keeps running (restart `swiftlet sim`)");
 }
 
 }  // namespace swiftlet::sim

@@ -7,7 +7,9 @@
 namespace swiftlet::sim {
 
 SimCamera::SimCamera(SimCameraSettings settings)
-    : settings_(settings), renderer_(settings.mount), buffers_(static_cast<std::size_t>(std::max(1, settings.buffers))) {}
+    : settings_(settings),
+      renderer_(settings.mount),
+      buffers_(static_cast<std::size_t>(std::max(1, settings.buffers))) {}
 
 SimCamera::~SimCamera() { stop(); }
 
@@ -41,7 +43,8 @@ void SimCamera::capture_loop() {
     renderer_.render(pose.position, pose.attitude, image, settings_.width, settings_.height);
     // A frame counter in the corner, like an FPV camera's OSD: the picture changes even when
     // the drone sits still, so a viewer (and the browser test) can tell the stream is live.
-    if (settings_.frame_counter) draw_counter(image, static_cast<int>(sequence_ % 10000), 8, settings_.height - 44);
+    if (settings_.frame_counter)
+      draw_counter(image, static_cast<int>(sequence_ % 10000), 8, settings_.height - 44);
     const std::uint64_t t1 = monotonic_ns();
     std::vector<std::uint8_t> jpeg = jpeg::encode(image, encode);
     const std::uint64_t t2 = monotonic_ns();

@@ -45,16 +45,20 @@ double control_period_s(float rate_hz, const ImuClockConfig& c) {
 float physics_dt(const Vehicle& v, const SimConfig& c) {
   const float rate = control_rate(v);
   const int n = substeps_for(rate, c.physics_hz);
-  if (c.imu_clock.timing == ImuTiming::kDataReady) return static_cast<float>(control_period_s(rate, c.imu_clock) / n);
+  if (c.imu_clock.timing == ImuTiming::kDataReady)
+    return static_cast<float>(control_period_s(rate, c.imu_clock) / n);
   return 1.0f / (rate * static_cast<float>(n));
 }
 }  // namespace
 
 const char* to_string(ImuTiming t) {
   switch (t) {
-    case ImuTiming::kAtTick: return "at-tick";
-    case ImuTiming::kTimer: return "timer";
-    case ImuTiming::kDataReady: return "data-ready";
+    case ImuTiming::kAtTick:
+      return "at-tick";
+    case ImuTiming::kTimer:
+      return "timer";
+    case ImuTiming::kDataReady:
+      return "data-ready";
   }
   return "?";
 }
@@ -63,7 +67,8 @@ void apply_vehicle_parameters(const Vehicle& v, ParameterTable& p) {
   for (const auto& [name, value] : v.parameters) {
     const ParamError e = p.set(name.c_str(), static_cast<float>(value));
     if (e != ParamError::kOk) {
-      throw std::runtime_error("vehicle '" + v.name + "': parameter '" + name + "': " + to_string(e));
+      throw std::runtime_error("vehicle '" + v.name + "': parameter '" + name +
+                               "': " + to_string(e));
     }
   }
 }
@@ -71,7 +76,8 @@ void apply_vehicle_parameters(const Vehicle& v, ParameterTable& p) {
 Simulation::Simulation(const Vehicle& vehicle, const SimConfig& config)
     : config_(config),
       model_(vehicle, physics_dt(vehicle, config)),
-      imu_model_(spec_for(vehicle, config.sensor_noise), model_.dt(), control_rate(vehicle), config.seed),
+      imu_model_(spec_for(vehicle, config.sensor_noise), model_.dt(), control_rate(vehicle),
+                 config.seed),
       control_(imu_, motors_, clock_, controller_, commands_, telemetry_, parameter_channel_),
       wind_rng_(config.seed, 0x3a7) {
   apply_vehicle_parameters(vehicle, controller_.parameters());
@@ -120,7 +126,8 @@ std::uint64_t Simulation::now_us() const {
   if (time_source_) return time_source_();
   const ImuClockConfig& c = config_.imu_clock;
   if (c.timing != ImuTiming::kDataReady) return kStartUs + tick_count_ * control_period_us_;
-  const double t = c.phase_us + c.wake_latency_us + static_cast<double>(tick_count_) * imu_period_us_;
+  const double t =
+      c.phase_us + c.wake_latency_us + static_cast<double>(tick_count_) * imu_period_us_;
   return kStartUs + static_cast<std::uint64_t>(std::llround(t));
 }
 
@@ -139,15 +146,17 @@ void Simulation::tick() {
     // Lockstep on the timer: the newest sample advance_physics() took at its instant (the first
     // tick takes one at the instant before it).
     if (next_capture_us_ == 0) {
-      imu_.current = imu_model_.sample(std::min(now, imu_instant_at_or_before(now)), model_.state().attitude);
+      imu_.current =
+          imu_model_.sample(std::min(now, imu_instant_at_or_before(now)), model_.state().attitude);
       imu_.current.measured = true;
       next_capture_us_ = imu_instant_after(now);
     }
   } else {
     // The tick itself, or the IMU clock's newest instant: woken by data-ready that is the tick
     // less the wake latency; in real time on the timer the content is the state at the tick.
-    const bool on_imu_clock = config_.imu_clock.timing != ImuTiming::kAtTick &&
-                              (wake_source() == WakeSource::kDataReady || config_.imu_clock.timing == ImuTiming::kTimer);
+    const bool on_imu_clock =
+        config_.imu_clock.timing != ImuTiming::kAtTick &&
+        (wake_source() == WakeSource::kDataReady || config_.imu_clock.timing == ImuTiming::kTimer);
     const std::uint64_t instant = on_imu_clock ? std::min(now, imu_instant_at_or_before(now)) : now;
     imu_.current = imu_model_.sample(instant, model_.state().attitude);
     imu_.current.measured = on_imu_clock;
@@ -163,7 +172,9 @@ void Simulation::tick() {
   advance_physics(now);
 }
 
-bool Simulation::captures_samples() const { return !time_source_ && config_.imu_clock.timing == ImuTiming::kTimer; }
+bool Simulation::captures_samples() const {
+  return !time_source_ && config_.imu_clock.timing == ImuTiming::kTimer;
+}
 
 void Simulation::advance_physics(std::uint64_t tick_us) {
   if (config_.wind.gust_sigma > 0.0f) {
@@ -184,7 +195,8 @@ void Simulation::advance_physics(std::uint64_t tick_us) {
     // On the timer the IMU samples at its own instants: taken at the first sub-step that reaches
     // one (at most 1 / physics_hz after it), stamped with the instant.
     if (!captures_samples() || tick_us == 0) continue;
-    const auto step_end = tick_us + static_cast<std::uint64_t>(std::llround(static_cast<double>(i + 1) * static_cast<double>(h) * 1e6));
+    const auto step_end = tick_us + static_cast<std::uint64_t>(std::llround(
+                                        static_cast<double>(i + 1) * static_cast<double>(h) * 1e6));
     while (next_capture_us_ != 0 && next_capture_us_ <= step_end) {
       imu_.current = imu_model_.sample(next_capture_us_, model_.state().attitude);
       imu_.current.measured = true;

@@ -24,7 +24,7 @@ struct Reader {
     throw std::runtime_error(file + ": '" + field + "': " + what);
   }
   float number(const json& obj, const std::string& field, const std::string& where, bool required,
-                double fallback, double min, double max) const {
+               double fallback, double min, double max) const {
     const std::string name = where.empty() ? field : where + "." + field;
     if (!obj.contains(field)) {
       if (required) fail(name, "missing");
@@ -43,7 +43,8 @@ struct Reader {
     if (!j.at(field).is_string()) fail(field, "must be a string");
     return j.at(field).get<std::string>();
   }
-  bool flag(const json& obj, const std::string& field, const std::string& where, bool fallback) const {
+  bool flag(const json& obj, const std::string& field, const std::string& where,
+            bool fallback) const {
     if (!obj.contains(field)) return fallback;
     if (!obj.at(field).is_boolean()) fail(where + "." + field, "must be true or false");
     return obj.at(field).get<bool>();
@@ -101,17 +102,19 @@ Vehicle load_vehicle(const std::string& path) {
   v.esc_delay = r.number(j, "esc_delay", "", false, v.esc_delay, 0, 0.1);
   v.drag_linear = r.number(j, "drag_linear", "", false, v.drag_linear, 0, 100);
   v.drag_quadratic = r.number(j, "drag_quadratic", "", false, v.drag_quadratic, 0, 100);
-  v.rotational_damping =
-      r.number(j, "rotational_damping", "", false, v.rotational_damping, 0, 10);
+  v.rotational_damping = r.number(j, "rotational_damping", "", false, v.rotational_damping, 0, 10);
   if (j.contains("battery")) {
     const json& b = r.section("battery");
     BatterySpec& s = v.battery;
     s.enabled = r.flag(b, "enabled", "battery", true);
     s.cells = static_cast<int>(r.number(b, "cells", "battery", true, 1, 1, 12));
     s.capacity_ah = r.number(b, "capacity_ah", "battery", true, 0, 0.01, 100);
-    s.internal_resistance = r.number(b, "internal_resistance", "battery", false, s.internal_resistance, 0, 10);
-    s.full_cell_voltage = r.number(b, "full_cell_voltage", "battery", false, s.full_cell_voltage, 1, 5);
-    s.empty_cell_voltage = r.number(b, "empty_cell_voltage", "battery", false, s.empty_cell_voltage, 1, 5);
+    s.internal_resistance =
+        r.number(b, "internal_resistance", "battery", false, s.internal_resistance, 0, 10);
+    s.full_cell_voltage =
+        r.number(b, "full_cell_voltage", "battery", false, s.full_cell_voltage, 1, 5);
+    s.empty_cell_voltage =
+        r.number(b, "empty_cell_voltage", "battery", false, s.empty_cell_voltage, 1, 5);
     s.reference_voltage = r.number(b, "reference_voltage", "battery", false,
                                    s.full_cell_voltage * static_cast<float>(s.cells), 0.5, 60);
     s.efficiency = r.number(b, "efficiency", "battery", false, s.efficiency, 0.05, 1);
@@ -119,12 +122,17 @@ Vehicle load_vehicle(const std::string& path) {
   if (j.contains("imu")) {
     const json& m = r.section("imu");
     ImuSpec& s = v.imu;
-    s.gyro_noise_density = r.number(m, "gyro_noise_density", "imu", false, s.gyro_noise_density, 0, 1);
-    s.accel_noise_density = r.number(m, "accel_noise_density", "imu", false, s.accel_noise_density, 0, 10);
-    s.gyro_bias_random_walk = r.number(m, "gyro_bias_random_walk", "imu", false, s.gyro_bias_random_walk, 0, 1);
-    s.accel_bias_random_walk = r.number(m, "accel_bias_random_walk", "imu", false, s.accel_bias_random_walk, 0, 10);
+    s.gyro_noise_density =
+        r.number(m, "gyro_noise_density", "imu", false, s.gyro_noise_density, 0, 1);
+    s.accel_noise_density =
+        r.number(m, "accel_noise_density", "imu", false, s.accel_noise_density, 0, 10);
+    s.gyro_bias_random_walk =
+        r.number(m, "gyro_bias_random_walk", "imu", false, s.gyro_bias_random_walk, 0, 1);
+    s.accel_bias_random_walk =
+        r.number(m, "accel_bias_random_walk", "imu", false, s.accel_bias_random_walk, 0, 10);
     s.gyro_turn_on_bias = r.number(m, "gyro_turn_on_bias", "imu", false, s.gyro_turn_on_bias, 0, 1);
-    s.accel_turn_on_bias = r.number(m, "accel_turn_on_bias", "imu", false, s.accel_turn_on_bias, 0, 10);
+    s.accel_turn_on_bias =
+        r.number(m, "accel_turn_on_bias", "imu", false, s.accel_turn_on_bias, 0, 10);
     s.gyro_range = r.number(m, "gyro_range", "imu", false, s.gyro_range, 1, 100);
     s.accel_range = r.number(m, "accel_range", "imu", false, s.accel_range, 10, 1000);
     s.bits = static_cast<int>(r.number(m, "bits", "imu", false, s.bits, 8, 24));

@@ -1,11 +1,11 @@
 // The real flight core flying the simulated micro quad, in lockstep.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
@@ -20,8 +20,12 @@ Vehicle micro() { return load_vehicle(preset_path("micro_s3_cam")); }
 
 using Pilot = ScriptedPilot;
 
-float roll_deg(const Simulation& s) { return rad_to_deg(euler_from_quaternion(s.model().state().attitude).roll); }
-float pitch_deg(const Simulation& s) { return rad_to_deg(euler_from_quaternion(s.model().state().attitude).pitch); }
+float roll_deg(const Simulation& s) {
+  return rad_to_deg(euler_from_quaternion(s.model().state().attitude).roll);
+}
+float pitch_deg(const Simulation& s) {
+  return rad_to_deg(euler_from_quaternion(s.model().state().attitude).pitch);
+}
 
 TEST(ClosedLoop, HybridControllerHoldsHoverForAMinuteWithSensorNoise) {
   Simulation sim(micro(), SimConfig{});
@@ -31,7 +35,9 @@ TEST(ClosedLoop, HybridControllerHoldsHoverForAMinuteWithSensorNoise) {
   pilot.fly(3.0);  // take off
   ASSERT_EQ(sim.controller().state(), FlightState::kArmed);
   float worst = 0.0f;
-  pilot.fly(60.0, [&] { worst = std::max({worst, std::fabs(roll_deg(sim)), std::fabs(pitch_deg(sim))}); });
+  pilot.fly(60.0, [&] {
+    worst = std::max({worst, std::fabs(roll_deg(sim)), std::fabs(pitch_deg(sim))});
+  });
   EXPECT_LT(worst, 2.0f);
   EXPECT_NEAR(sim.model().state().position.z, -1.5f, 0.3f);
   EXPECT_FALSE(sim.model().on_ground());
@@ -100,9 +106,11 @@ TEST(ClosedLoop, LinkLossAtARandomMomentAlwaysEndsLandedAndUpright) {
     float tilt_after_half_second = 0.0f;
     bool landed = false;
     sim.run(30.0, [&](const Simulation& s) {
-      if (failsafe_at < 0 && s.controller().state() == FlightState::kFailsafe) failsafe_at = s.time();
+      if (failsafe_at < 0 && s.controller().state() == FlightState::kFailsafe)
+        failsafe_at = s.time();
       if (failsafe_at > 0 && s.time() > failsafe_at + 0.5 && !s.model().on_ground()) {
-        tilt_after_half_second = std::max(tilt_after_half_second, rad_to_deg(tilt_angle(s.model().state().attitude)));
+        tilt_after_half_second =
+            std::max(tilt_after_half_second, rad_to_deg(tilt_angle(s.model().state().attitude)));
       }
       landed = landed || s.model().on_ground();
     });
@@ -113,11 +121,13 @@ TEST(ClosedLoop, LinkLossAtARandomMomentAlwaysEndsLandedAndUpright) {
     worst_tilt = std::max(worst_tilt, tilt_after_half_second);
     EXPECT_TRUE(landed) << "seed " << seed;
     EXPECT_EQ(sim.controller().state(), FlightState::kDisarmed) << "seed " << seed;
-    EXPECT_EQ(sim.controller().state_machine().last_disarm(), DisarmReason::kLanded) << "seed " << seed;
+    EXPECT_EQ(sim.controller().state_machine().last_disarm(), DisarmReason::kLanded)
+        << "seed " << seed;
     EXPECT_LT(rad_to_deg(tilt_angle(sim.model().state().attitude)), 1.0f) << "seed " << seed;
   }
   RecordProperty("worst_tilt_after_0_5s_deg", std::to_string(worst_tilt));
-  std::printf("worst tilt 0.5 s into failsafe over 20 seeds: %.2f deg\n", static_cast<double>(worst_tilt));
+  std::printf("worst tilt 0.5 s into failsafe over 20 seeds: %.2f deg\n",
+              static_cast<double>(worst_tilt));
 }
 
 TEST(ClosedLoop, OnTheRigTheControllerHoldsLevelAgainstAnImpulse) {
@@ -132,7 +142,9 @@ TEST(ClosedLoop, OnTheRigTheControllerHoldsLevelAgainstAnImpulse) {
   cmd.throttle = 0.5f;
   sim.set_pilot(cmd);
   float peak = 0.0f;
-  sim.run(3.0, [&](const Simulation& s) { if (s.time() > 3.0) peak = std::max(peak, std::fabs(pitch_deg(s))); });
+  sim.run(3.0, [&](const Simulation& s) {
+    if (s.time() > 3.0) peak = std::max(peak, std::fabs(pitch_deg(s)));
+  });
   EXPECT_GT(peak, 1.0f);
   EXPECT_LT(std::fabs(pitch_deg(sim)), 1.0f);
   EXPECT_EQ(sim.model().state().position, (Vec3{0.0f, 0.0f, -1.0f}));

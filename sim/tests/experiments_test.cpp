@@ -1,9 +1,10 @@
-#include <gtest/gtest.h>
+#include "swiftlet/sim/experiments.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "swiftlet/params/parameters.h"
-#include "swiftlet/sim/experiments.h"
 
 namespace swiftlet::sim {
 namespace {

@@ -1,9 +1,9 @@
 // The simulated IMU clock and the control loop's wake-up (SimConfig::imu_clock), in lockstep:
 // how old the sample is when the step uses it, on the timer and on data-ready, and the fall-back
 // when data-ready stops.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
@@ -67,7 +67,8 @@ TEST(ImuClock, WhenDataReadyStopsTheLoopFallsBackToTheTimerAndKeepsFlying) {
   ScriptedPilot pilot(s);
   pilot.arm();
   pilot.fly(6.0);  // 7.25 s with the arming
-  ASSERT_EQ(s.controller().state(), FlightState::kArmed) << to_string(s.controller().telemetry().arm_refusal);
+  ASSERT_EQ(s.controller().state(), FlightState::kArmed)
+      << to_string(s.controller().telemetry().arm_refusal);
   EXPECT_EQ(s.wake_source(), WakeSource::kDataReady);
   float worst = 0.0f;
   pilot.fly(10.0, [&] {

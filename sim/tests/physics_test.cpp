@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
@@ -196,7 +196,8 @@ TEST(Physics, ImpulseAtAnArmRollsTheVehicle) {
   s.position = {0.0f, 0.0f, -100.0f};
   m.set_state(s);
   // Pull M1's arm (front right) down for 50 ms: right side down = positive roll, nose down.
-  for (int i = 0; i < 50; ++i) m.step(all(0.0f), Vec3{0.0f, 0.0f, 1.0f}, Vec3{0.0424f, 0.0424f, 0.0f});
+  for (int i = 0; i < 50; ++i)
+    m.step(all(0.0f), Vec3{0.0f, 0.0f, 1.0f}, Vec3{0.0424f, 0.0424f, 0.0f});
   EXPECT_GT(m.state().rate.x, 0.5f);
   EXPECT_LT(m.state().rate.y, -0.5f);
 }
@@ -231,8 +232,8 @@ TEST(ImuModel, QuantisesAndClipsToTheChipsRange) {
   imu.observe({100.0f, 0.01234f, 0.0f}, {0.0f, 0.0f, -200.0f}, {});
   const ImuSample s = imu.sample(1, {});
   const float lsb = spec.gyro_range / 32768.0f;
-  EXPECT_NEAR(s.gyro_rad_s.x, spec.gyro_range - lsb, 1e-6f);  // clipped
-  EXPECT_NEAR(std::fmod(s.gyro_rad_s.y / lsb, 1.0f), 0.0f, 1e-3f);                // whole LSBs
+  EXPECT_NEAR(s.gyro_rad_s.x, spec.gyro_range - lsb, 1e-6f);        // clipped
+  EXPECT_NEAR(std::fmod(s.gyro_rad_s.y / lsb, 1.0f), 0.0f, 1e-3f);  // whole LSBs
   EXPECT_NEAR(s.accel_m_s2.z, -spec.accel_range, 1e-4f);
 }
 

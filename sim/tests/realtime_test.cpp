@@ -1,22 +1,22 @@
 // The simulated drone on the network, in real time (a few seconds each).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <string>
-#include <vector>
 #include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include "hmac_authenticator.h"
 #include "key_file.h"
 #include "swiftlet/ground/ground_link.h"
-#include "swiftlet/sim/realtime_drone.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/sim/random.h"
+#include "swiftlet/sim/realtime_drone.h"
 #include "udp_socket.h"
 
 namespace swiftlet::sim {
@@ -68,7 +68,8 @@ TEST(Realtime, GarbageFloodDoesNotSlowTheControlLoop) {
     std::uint8_t junk[300];
     std::uint32_t x = 12345;
     while (flooding.load()) {
-      for (std::uint8_t& b : junk) b = static_cast<std::uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+      for (std::uint8_t& b : junk)
+        b = static_cast<std::uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
       junk[0] = 'S';
       junk[1] = 'W';  // half of them get past the magic check
       if (udp.send(o.bind, junk, 16 + (x % 200))) garbage_sent.fetch_add(1);
@@ -148,7 +149,8 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
 
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     RealtimeOptions o;
-    o.bind = {0x7f000001, static_cast<std::uint16_t>(41000 + static_cast<std::uint64_t>(getpid() % 10000) + seed)};
+    o.bind = {0x7f000001, static_cast<std::uint16_t>(
+                              41000 + static_cast<std::uint64_t>(getpid() % 10000) + seed)};
     o.duration_s = 40.0;
     o.key_path = key_path;
     o.sim.seed = seed;
@@ -183,7 +185,8 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
       const double t = seconds();
       c.arm = t > 1.2;
       c.throttle = t < 1.5 ? 0.0f
-                           : std::clamp(hover_stick + 0.3f * (z.load() + 1.5f) + 0.2f * vz.load(), 0.0f, 1.0f);
+                           : std::clamp(hover_stick + 0.3f * (z.load() + 1.5f) + 0.2f * vz.load(),
+                                        0.0f, 1.0f);
       client.send_command(c, monotonic_ns() / 1000);
       client.poll(monotonic_ns() / 1000);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -195,7 +198,8 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
     double failsafe_at = -1.0;
     float worst_tilt = 0.0f;
     while (seconds() < cut_at + 30.0 && state.load() != static_cast<int>(FlightState::kDisarmed)) {
-      if (failsafe_at < 0 && state.load() == static_cast<int>(FlightState::kFailsafe)) failsafe_at = seconds();
+      if (failsafe_at < 0 && state.load() == static_cast<int>(FlightState::kFailsafe))
+        failsafe_at = seconds();
       if (failsafe_at > 0 && seconds() > failsafe_at + 0.5 && !on_ground.load()) {
         worst_tilt = std::max(worst_tilt, tilt.load());
       }
@@ -229,7 +233,8 @@ TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
   o.ready = &ready;
   o.observe = [&](const Simulation& s) { state.store(static_cast<int>(s.controller().state())); };
   RealtimeSummary summary;
-  std::thread drone([&] { summary = run_realtime(load_vehicle(preset_path("micro_s3_cam")), o, stop); });
+  std::thread drone(
+      [&] { summary = run_realtime(load_vehicle(preset_path("micro_s3_cam")), o, stop); });
   while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const ports::HmacAuthenticator mac(key);
 
@@ -269,7 +274,8 @@ TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
       intruder.link->send_command(hijack, monotonic_ns() / 1000);
       if (static_cast<int>(t * 50) % 25 == 0) recorder.link->send_heartbeat(monotonic_ns() / 1000);
       for (Program* p : {&status, &recorder, &intruder}) p->link->poll(monotonic_ns() / 1000);
-      for (const auto& text : intruder.link->take_status_texts()) intruder_heard.emplace_back(text.text);
+      for (const auto& text : intruder.link->take_status_texts())
+        intruder_heard.emplace_back(text.text);
       EXPECT_NE(state.load(), static_cast<int>(FlightState::kDisarmed)) << "at " << t << " s";
     }
     page.link->poll(monotonic_ns() / 1000);
@@ -314,7 +320,8 @@ TEST(Realtime, BootOnlyParameterWaitsForTheNextStartAndIsRefusedArmed) {
     running_rate.store(s.controller().parameters().get(ParamId::kCtlRateHz));
   };
   RealtimeSummary summary;
-  std::thread drone([&] { summary = run_realtime(load_vehicle(preset_path("micro_s3_cam")), o, stop); });
+  std::thread drone(
+      [&] { summary = run_realtime(load_vehicle(preset_path("micro_s3_cam")), o, stop); });
   while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ports::PosixUdp udp;
   ASSERT_TRUE(udp.open({0x7f000001, 0}));
@@ -335,7 +342,8 @@ TEST(Realtime, BootOnlyParameterWaitsForTheNextStartAndIsRefusedArmed) {
     c.arm = t > 1.2;
     client.send_command(c, now);
     if (!asked_armed && state.load() == static_cast<int>(FlightState::kArmed) && t > 2.5) {
-      asked_armed = client.set_param("ctl.rate_hz", 600.0f, now) && client.set_param("ang.roll.kp", 4.5f, now);
+      asked_armed = client.set_param("ctl.rate_hz", 600.0f, now) &&
+                    client.set_param("ang.roll.kp", 4.5f, now);
     }
     udp.wait_readable(20);
     client.poll(monotonic_ns() / 1000);
@@ -380,7 +388,8 @@ TEST(Realtime, DataReadyWakeKeepsTheSampleFreshAndFallsBackWhenItStops) {
   const RealtimeSummary timer = run(ImuTiming::kTimer, -1.0);
   const RealtimeSummary ready = run(ImuTiming::kDataReady, -1.0);
   const RealtimeSummary lost = run(ImuTiming::kDataReady, 1.5);
-  for (const RealtimeSummary* s : {&timer, &ready, &lost}) ASSERT_TRUE(s->error.empty()) << s->error;
+  for (const RealtimeSummary* s : {&timer, &ready, &lost})
+    ASSERT_TRUE(s->error.empty()) << s->error;
   ASSERT_TRUE(timer.sample_age_known && ready.sample_age_known);
   EXPECT_GT(timer.sample_age_p50_us, 800u);  // half a 2.5 ms period, give or take the beat
   EXPECT_LT(ready.sample_age_p50_us * 4, timer.sample_age_p50_us);
@@ -430,7 +439,8 @@ TEST(Realtime, CommandsCapturedBeforeARestartAreRefusedAfterIt) {
     const std::lock_guard<std::mutex> lock(relay.recorded_mutex);
     for (const auto& d : relay.recorded) {
       link::Header h;
-      if (link::parse_header(d.data(), d.size(), h) == link::LinkError::kOk && h.type == link::MessageType::kCommand) {
+      if (link::parse_header(d.data(), d.size(), h) == link::LinkError::kOk &&
+          h.type == link::MessageType::kCommand) {
         captured.push_back(d);
       }
     }
@@ -440,7 +450,9 @@ TEST(Realtime, CommandsCapturedBeforeARestartAreRefusedAfterIt) {
   std::atomic<bool> ready{false}, stop{false};
   std::atomic<int> state{0};
   o.ready = &ready;
-  o.observe = [&](const Simulation& s) { state.store(std::max(state.load(), static_cast<int>(s.controller().state()))); };
+  o.observe = [&](const Simulation& s) {
+    state.store(std::max(state.load(), static_cast<int>(s.controller().state())));
+  };
   RealtimeSummary second;
   std::thread drone([&] { second = run_realtime(v, o, stop); });
   while (!ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -455,9 +467,11 @@ TEST(Realtime, CommandsCapturedBeforeARestartAreRefusedAfterIt) {
   drone.join();
   ASSERT_TRUE(second.error.empty()) << second.error;
   EXPECT_EQ(second.link.received, 0u);
-  EXPECT_EQ(second.link.by_reason[static_cast<std::size_t>(link::LinkError::kWrongSession)], captured.size());
+  EXPECT_EQ(second.link.by_reason[static_cast<std::size_t>(link::LinkError::kWrongSession)],
+            captured.size());
   EXPECT_EQ(second.link.rejected, captured.size());
-  EXPECT_EQ(state.load(), static_cast<int>(FlightState::kDisarmed));  // never armed, not for one tick
+  EXPECT_EQ(state.load(),
+            static_cast<int>(FlightState::kDisarmed));  // never armed, not for one tick
   std::filesystem::remove_all(std::filesystem::path(key_path).parent_path());
 }
 

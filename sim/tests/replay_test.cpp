@@ -1,16 +1,15 @@
-#include <gtest/gtest.h>
-
-#include "swiftlet/testing/temp_file.h"
+#include "swiftlet/sim/replay.h"
 
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "swiftlet/sim/replay.h"
+#include <gtest/gtest.h>
+
+#include "swiftlet/testing/temp_file.h"
 
 namespace swiftlet::sim {
 namespace {
-
 
 TEST(Replay, FullThrottleClimbsAndZeroFalls) {
   std::string csv = "t,m1,m2,m3,m4\n";
@@ -39,17 +38,19 @@ TEST(Replay, FullThrottleClimbsAndZeroFalls) {
     for (int c = 0; c <= 3; ++c) std::getline(f, cell, ',');
     return std::stod(cell);
   };
-  EXPECT_LT(z_of(mid), -0.05);         // climbed (NED z negative)
-  EXPECT_GT(z_of(last), z_of(mid));     // and came back down once the motors stopped
+  EXPECT_LT(z_of(mid), -0.05);       // climbed (NED z negative)
+  EXPECT_GT(z_of(last), z_of(mid));  // and came back down once the motors stopped
 }
 
 TEST(Replay, BadLogsAreRejectedWithTheLine) {
   auto error = [](const std::string& body) {
-    return testing::load_error("bad.csv", body, [](const std::string& path) { load_motor_csv(path); });
+    return testing::load_error("bad.csv", body,
+                               [](const std::string& path) { load_motor_csv(path); });
   };
   EXPECT_NE(error("time,a,b\n").find("header must be"), std::string::npos);
   EXPECT_NE(error("t,m1,m2,m3,m4\n0,0.1,0.1\n").find(":2: expected 5 fields"), std::string::npos);
-  EXPECT_NE(error("t,m1,m2,m3,m4\n0,0.1,x,0.1,0.1\n").find("not a finite number"), std::string::npos);
+  EXPECT_NE(error("t,m1,m2,m3,m4\n0,0.1,x,0.1,0.1\n").find("not a finite number"),
+            std::string::npos);
   EXPECT_NE(error("t,m1,m2,m3,m4\n0,1.5,0,0,0\n").find("outside [0, 1]"), std::string::npos);
   EXPECT_NE(error("t,m1,m2,m3,m4\n0,0,0,0,0\n0,0,0,0,0\n").find("time does not increase"),
             std::string::npos);

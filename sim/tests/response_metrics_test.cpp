@@ -1,11 +1,11 @@
-#include <gtest/gtest.h>
+#include "swiftlet/sim/response_metrics.h"
 
 #include <cmath>
-
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "swiftlet/sim/jitter_histogram.h"
-#include "swiftlet/sim/response_metrics.h"
 
 namespace swiftlet::sim {
 namespace {
@@ -35,7 +35,8 @@ TEST(ResponseMetrics, SecondOrderOvershootAndNegativeSteps) {
   Series s;
   for (int i = 0; i <= 40000; ++i) {
     const double t = i * 1e-4;
-    const double y = 1 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t));
+    const double y =
+        1 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t));
     s.t.push_back(t);
     s.y.push_back(-5.0 * y);  // a step to -5
   }

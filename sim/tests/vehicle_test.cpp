@@ -1,18 +1,17 @@
-#include <gtest/gtest.h>
-
-#include "swiftlet/testing/temp_file.h"
+#include "swiftlet/sim/vehicle.h"
 
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
+
 #include "swiftlet/params/parameters.h"
 #include "swiftlet/sim/simulation.h"
-#include "swiftlet/sim/vehicle.h"
+#include "swiftlet/testing/temp_file.h"
 
 namespace swiftlet::sim {
 namespace {
-
 
 class Presets : public ::testing::TestWithParam<const char*> {};
 
@@ -44,23 +43,29 @@ TEST(VehicleFile, ErrorsNameTheFileAndField) {
   EXPECT_NE(message("{}").find("'mass': missing"), std::string::npos);
   EXPECT_NE(message(R"({"mass": -1})").find("'mass': out of range"), std::string::npos);
   EXPECT_NE(message(R"({"mass": 0.1, "inertia": [1, 2]})").find("'inertia'"), std::string::npos);
-  EXPECT_NE(message(R"({"mass": 0.1, "inertia": [1e-4, 1e-4, 2e-4], "rotors": []})").find("four rotors"),
-            std::string::npos);
+  EXPECT_NE(
+      message(R"({"mass": 0.1, "inertia": [1e-4, 1e-4, 2e-4], "rotors": []})").find("four rotors"),
+      std::string::npos);
   EXPECT_NE(message(R"({"mass": 0.1, "inertia": [1e-4, 1e-4, 2e-4], "rotors": [
       {"x": 1, "y": 1, "spin": 2}, {"x": 1, "y": 1, "spin": 1}, {"x": 1, "y": 1, "spin": 1},
-      {"x": 1, "y": 1, "spin": 1}]})").find("rotors[0].spin"), std::string::npos);
+      {"x": 1, "y": 1, "spin": 1}]})")
+                .find("rotors[0].spin"),
+            std::string::npos);
   // Fields of another JSON type (found by fuzz_vehicle_json: nlohmann's type_error escaped).
   EXPECT_NE(message(R"({"name": 5})").find("'name': must be a string"), std::string::npos);
   // A shipped vehicle with one section replaced (a later duplicate key wins in nlohmann).
   std::ifstream preset(preset_path("micro_s3_cam"));
-  const std::string whole((std::istreambuf_iterator<char>(preset)), std::istreambuf_iterator<char>());
+  const std::string whole((std::istreambuf_iterator<char>(preset)),
+                          std::istreambuf_iterator<char>());
   const auto with = [&](const std::string& extra) {
     return whole.substr(0, whole.rfind('}')) + ", " + extra + "}";
   };
   ASSERT_EQ(message(with(R"("note": 1)")), "no error");  // loads as it is
-  EXPECT_NE(message(with(R"("battery": 3)")).find("'battery': must be an object"), std::string::npos);
+  EXPECT_NE(message(with(R"("battery": 3)")).find("'battery': must be an object"),
+            std::string::npos);
   EXPECT_NE(message(with(R"("imu": [])")).find("'imu': must be an object"), std::string::npos);
-  EXPECT_NE(message(with(R"("battery": {"enabled": 1, "cells": 1, "capacity_ah": 0.45})")).find("'battery.enabled'"),
+  EXPECT_NE(message(with(R"("battery": {"enabled": 1, "cells": 1, "capacity_ah": 0.45})"))
+                .find("'battery.enabled'"),
             std::string::npos);
   EXPECT_THROW(load_vehicle("/nonexistent.json"), std::runtime_error);
   EXPECT_THROW(preset_path("no_such_preset"), std::runtime_error);

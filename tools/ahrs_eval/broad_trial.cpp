@@ -12,8 +12,8 @@ namespace swiftlet::ahrs {
 
 namespace {
 
-constexpr std::array<const char*, 15> kColumns = {"t",  "gx", "gy", "gz", "ax", "ay", "az", "mx",
-                                                  "my", "mz", "qw", "qx", "qy", "qz", "movement"};
+constexpr std::array<const char*, 15> kColumns = {
+    "t", "gx", "gy", "gz", "ax", "ay", "az", "mx", "my", "mz", "qw", "qx", "qy", "qz", "movement"};
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> fields;
@@ -136,7 +136,8 @@ LoadResult load_broad_csv(const std::string& path) {
     for (std::size_t i = 1; i < r.trial.samples.size(); ++i) {
       dts.push_back(r.trial.samples[i].t - r.trial.samples[i - 1].t);
     }
-    std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
+    std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2),
+                     dts.end());
     const double median = dts[dts.size() / 2];
     if (!(median > 0.0)) {
       r.error = path + ": no sampling rate in the comment and 't' does not increase";

@@ -16,11 +16,11 @@ struct ReferenceQuaternion {
 };
 
 struct BroadSample {
-  double t = 0.0;  // s
-  Vec3 gyro;       // rad/s, IMU frame
-  Vec3 accel;      // m/s^2 (specific force), IMU frame
-  Vec3 mag;        // uT, IMU frame
-  bool imu_valid = true;       // false: a NaN in gyro/accel/mag; the row is not fed to filters
+  double t = 0.0;                // s
+  Vec3 gyro;                     // rad/s, IMU frame
+  Vec3 accel;                    // m/s^2 (specific force), IMU frame
+  Vec3 mag;                      // uT, IMU frame
+  bool imu_valid = true;         // false: a NaN in gyro/accel/mag; the row is not fed to filters
   bool reference_valid = false;  // optical markers tracked
   ReferenceQuaternion reference;
   bool movement = false;  // scored

@@ -14,14 +14,14 @@ ReferenceQuaternion normalised(const ReferenceQuaternion& q) {
 }
 
 ReferenceQuaternion multiply(const ReferenceQuaternion& a, const ReferenceQuaternion& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 }  // namespace
 
-ErrorAngles orientation_error(const ReferenceQuaternion& estimate, const ReferenceQuaternion& reference) {
+ErrorAngles orientation_error(const ReferenceQuaternion& estimate,
+                              const ReferenceQuaternion& reference) {
   const ReferenceQuaternion r = normalised(reference);
   const ReferenceQuaternion e = multiply(normalised(estimate), {r.w, -r.x, -r.y, -r.z});
   const double w = std::min(1.0, std::fabs(e.w));

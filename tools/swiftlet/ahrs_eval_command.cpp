@@ -21,7 +21,7 @@ struct Options {
   std::string filter = "inertial";
   float tau_acc = 3.0f;
   float bias_gain = -1.0f;  // < 0: the estimator's default
-  double beta = 0.12;  // double so the JSON echoes what was typed
+  double beta = 0.12;       // double so the JSON echoes what was typed
   bool mag = true;
   bool no_mag = false;
   std::string mag_reference = "published";

@@ -37,7 +37,9 @@ template <typename Size>
 bool parse_frame_size(const std::string& text, Size& out) {
   unsigned w = 0, h = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || x != 'x' || w > 8192 || h > 8192) return false;
+  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || x != 'x' || w > 8192 ||
+      h > 8192)
+    return false;
   if ((w == 0) != (h == 0)) return false;
   out.width = static_cast<decltype(out.width)>(w);
   out.height = static_cast<decltype(out.height)>(h);

@@ -34,7 +34,6 @@ struct Options {
   bool skip_jitter = false;
 };
 
-
 struct Run {
   sim::RealtimeSummary drone;
   std::vector<std::uint64_t> latency_us;
@@ -101,7 +100,8 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
     }
     udp.wait_readable(1);
     client.poll(sim::monotonic_ns() / 1000);
-    if (telemetry_from == 0 && now > start + 1'000'000'000ull) telemetry_from = client.stats().telemetry;
+    if (telemetry_from == 0 && now > start + 1'000'000'000ull)
+      telemetry_from = client.stats().telemetry;
   }
   out.telemetry = client.stats().telemetry - static_cast<std::uint32_t>(telemetry_from);
   drone.join();
@@ -114,7 +114,8 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
 
 void run(const Options& o) {
   const sim::Vehicle v = sim::load_vehicle(sim::preset_path(o.vehicle));
-  const std::string dir = std::filesystem::temp_directory_path() / ("swiftlet-bench-" + std::to_string(getpid()));
+  const std::string dir =
+      std::filesystem::temp_directory_path() / ("swiftlet-bench-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string key = dir + "/key";
   ports::LinkKey k{};
@@ -126,21 +127,31 @@ void run(const Options& o) {
   const Run lat = fly(v, key, port, true, 50.0f, 0.0, o.seconds, 100.0, false);
   const double telemetry_hz = lat.telemetry / (o.seconds - 1.0);
   nlohmann::json j;
-  j["latency_us"] = {{"p50", sim::nearest_rank(lat.latency_us, 0.5)}, {"p99", sim::nearest_rank(lat.latency_us, 0.99)},
-                     {"max", sim::nearest_rank(lat.latency_us, 1.0)}, {"samples", lat.latency_us.size()}};
+  j["latency_us"] = {{"p50", sim::nearest_rank(lat.latency_us, 0.5)},
+                     {"p99", sim::nearest_rank(lat.latency_us, 0.99)},
+                     {"max", sim::nearest_rank(lat.latency_us, 1.0)},
+                     {"samples", lat.latency_us.size()}};
   j["telemetry_hz"] = telemetry_hz;
 
   // 2. Jitter: dual vs single, with and without telemetry at 200 Hz + 25 FPS x 20 KB of video.
-  struct Case { const char* name; bool dual; bool loaded; };
-  const Case cases[] = {{"dual", true, false}, {"single", false, false},
-                        {"dual_loaded", true, true}, {"single_loaded", false, true}};
+  struct Case {
+    const char* name;
+    bool dual;
+    bool loaded;
+  };
+  const Case cases[] = {{"dual", true, false},
+                        {"single", false, false},
+                        {"dual_loaded", true, true},
+                        {"single_loaded", false, true}};
   std::vector<std::pair<std::string, sim::RealtimeSummary>> results;
   for (const Case& c : cases) {
     if (o.skip_jitter) break;
     const Run r = fly(v, key, static_cast<std::uint16_t>(port + 1 + results.size()), c.dual,
                       c.loaded ? 200.0f : 50.0f, c.loaded ? 500'000.0 : 0.0, o.seconds, 50.0, true);
-    j["jitter"][c.name] = {{"p50_us", r.drone.jitter_p50_us}, {"p99_us", r.drone.jitter_p99_us},
-                           {"max_us", r.drone.jitter_max_us}, {"rate_hz", r.drone.achieved_rate_hz},
+    j["jitter"][c.name] = {{"p50_us", r.drone.jitter_p50_us},
+                           {"p99_us", r.drone.jitter_p99_us},
+                           {"max_us", r.drone.jitter_max_us},
+                           {"rate_hz", r.drone.achieved_rate_hz},
                            {"overruns", r.drone.overruns}};
     results.emplace_back(c.name, r.drone);
   }
@@ -154,16 +165,21 @@ void run(const Options& o) {
     for (const auto& r : results) n = std::max(n, r.second.jitter_series.size());
     for (std::size_t i = 0; i < n; ++i) {
       csv << i;
-      for (const auto& [name, s] : results) csv << ',' << (i < s.jitter_series.size() ? std::to_string(s.jitter_series[i]) : "");
+      for (const auto& [name, s] : results)
+        csv << ',' << (i < s.jitter_series.size() ? std::to_string(s.jitter_series[i]) : "");
       csv << '\n';
     }
     csv.close();
     std::ofstream gp(o.out + "/jitter.gp");
-    gp << "set terminal pngcairo size 1000,500 noenhanced\nset output '" << o.out << "/jitter.png'\n"
-       << "set datafile separator ','\nset key top right\nset grid\nset logscale y\nset yrange [1:*]\n"
+    gp << "set terminal pngcairo size 1000,500 noenhanced\nset output '" << o.out
+       << "/jitter.png'\n"
+       << "set datafile separator ','\nset key top right\nset grid\nset logscale y\nset yrange "
+          "[1:*]\n"
        << "set xlabel 'control iteration'\nset ylabel '|period - 2500 us| (us)'\n"
        << "set title 'loop jitter with telemetry 200 Hz + 25 FPS x 20 KB video load'\n"
-       << "plot '" << o.out << "/jitter.csv' using 1:($4+1) with points pt 7 ps 0.5 lc rgb '#1f77b4' title 'dual (control on CPU 1)', "
+       << "plot '" << o.out
+       << "/jitter.csv' using 1:($4+1) with points pt 7 ps 0.5 lc rgb '#1f77b4' title 'dual "
+          "(control on CPU 1)', "
        << "'' using 1:($5+1) with points pt 7 ps 0.5 lc rgb '#d62728' title 'single thread'\n";
     gp.close();
     if (std::system(("gnuplot '" + o.out + "/jitter.gp' 2>/dev/null").c_str()) != 0) {
@@ -176,15 +192,20 @@ void run(const Options& o) {
     std::cout << j.dump() << '\n';
     return;
   }
-  std::printf("command -> motors latency over loopback: p50 %llu us, p99 %llu us, max %llu us (%zu commands)\n",
-              static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 0.5)),
-              static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 0.99)),
-              static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 1.0)), lat.latency_us.size());
+  std::printf(
+      "command -> motors latency over loopback: p50 %llu us, p99 %llu us, max %llu us (%zu "
+      "commands)\n",
+      static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 0.5)),
+      static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 0.99)),
+      static_cast<unsigned long long>(sim::nearest_rank(lat.latency_us, 1.0)),
+      lat.latency_us.size());
   std::printf("telemetry: %.2f Hz (target 50)\n", telemetry_hz);
-  std::printf("| control loop | rate Hz | jitter p50 us | p99 us | max us | overruns |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| control loop | rate Hz | jitter p50 us | p99 us | max us | overruns "
+      "|\n|---|---|---|---|---|---|\n");
   for (const auto& [name, s] : results) {
-    std::printf("| %s | %.2f | %u | %u | %u | %u |\n", name.c_str(), s.achieved_rate_hz, s.jitter_p50_us,
-                s.jitter_p99_us, s.jitter_max_us, s.overruns);
+    std::printf("| %s | %.2f | %u | %u | %u | %u |\n", name.c_str(), s.achieved_rate_hz,
+                s.jitter_p50_us, s.jitter_p99_us, s.jitter_max_us, s.overruns);
   }
 }
 
@@ -193,8 +214,10 @@ void run(const Options& o) {
 void add_link_bench_command(CLI::App& app) {
   CLI::App* bench = group(app, "bench", "benchmarks");
   auto o = std::make_shared<Options>();
-  auto* cmd = bench->add_subcommand("link", "link latency, telemetry rate and loop jitter dual vs single");
-  cmd->add_option("--seconds", o->seconds, "seconds per run (5 runs)")->check(CLI::Range(2.0, 600.0));
+  auto* cmd =
+      bench->add_subcommand("link", "link latency, telemetry rate and loop jitter dual vs single");
+  cmd->add_option("--seconds", o->seconds, "seconds per run (5 runs)")
+      ->check(CLI::Range(2.0, 600.0));
   cmd->add_option("--out", o->out, "directory for jitter.csv, jitter.png and summary.json");
   cmd->add_option("--vehicle", o->vehicle, "vehicle file or preset name");
   cmd->add_flag("--json", o->json, "print the summary as JSON");

@@ -15,12 +15,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "swiftlet/ground/flight_log.h"
-#include "swiftlet/ground/json_text.h"
-#include "swiftlet/ground/telemetry_json.h"
 #include "hmac_authenticator.h"
 #include "key_file.h"
+#include "swiftlet/ground/flight_log.h"
 #include "swiftlet/ground/ground_link.h"
+#include "swiftlet/ground/json_text.h"
+#include "swiftlet/ground/telemetry_json.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
 #include "swiftlet/sim/realtime_drone.h"
@@ -68,8 +68,10 @@ sim::ImuTiming imu_timing_from(const std::string& name) {
 
 void run_sim(const SimOptions& o) {
   sim::RealtimeOptions r;
-  if (!ports::parse_endpoint(o.address, 14650, r.bind)) fail_with("bad --address '" + o.address + "'");
-  if (!o.ground.empty() && !ports::parse_endpoint(o.ground, 14650, r.ground)) fail_with("bad --ground '" + o.ground + "'");
+  if (!ports::parse_endpoint(o.address, 14650, r.bind))
+    fail_with("bad --address '" + o.address + "'");
+  if (!o.ground.empty() && !ports::parse_endpoint(o.ground, 14650, r.ground))
+    fail_with("bad --ground '" + o.ground + "'");
   r.dual_threads = o.threads == "dual";
   r.telemetry_hz = o.telemetry_hz;
   r.duration_s = o.duration;
@@ -84,7 +86,8 @@ void run_sim(const SimOptions& o) {
   r.camera_settings.quality = o.video_quality;
   r.camera_settings.fps = o.video_fps;
   r.chunker.parity_chunks = static_cast<std::uint8_t>(o.video_parity);
-  if (!o.video_to.empty() && !ports::parse_endpoint(o.video_to, video::kDefaultVideoPort, r.video_to)) {
+  if (!o.video_to.empty() &&
+      !ports::parse_endpoint(o.video_to, video::kDefaultVideoPort, r.video_to)) {
     fail_with("bad --video-to '" + o.video_to + "'");
   }
   sim::Vehicle v = sim::load_vehicle(sim::preset_path(o.vehicle));
@@ -105,8 +108,10 @@ void run_sim(const SimOptions& o) {
                       {"threads", o.threads},
                       {"imu_timing", o.imu_timing},
                       {"woken_by_at_end", to_string(s.wake)},
-                      {"sample_age_p50_us", s.sample_age_known ? nlohmann::json(s.sample_age_p50_us) : nlohmann::json()},
-                      {"sample_age_p99_us", s.sample_age_known ? nlohmann::json(s.sample_age_p99_us) : nlohmann::json()},
+                      {"sample_age_p50_us",
+                       s.sample_age_known ? nlohmann::json(s.sample_age_p50_us) : nlohmann::json()},
+                      {"sample_age_p99_us",
+                       s.sample_age_known ? nlohmann::json(s.sample_age_p99_us) : nlohmann::json()},
                       {"received", s.link.received},
                       {"rejected", s.link.rejected},
                       {"telemetry_sent", s.link.telemetry_sent},
@@ -118,18 +123,21 @@ void run_sim(const SimOptions& o) {
   if (o.json) {
     std::cout << j.dump() << "\n";
   } else {
-    std::printf("ran %.1f s: %.2f Hz, jitter p50 %u us, p99 %u us, max %u us, %u overruns; link: %u "
-                "accepted, %u rejected, %u telemetry sent\n",
-                s.seconds, s.achieved_rate_hz, s.jitter_p50_us, s.jitter_p99_us, s.jitter_max_us,
-                s.overruns, s.link.received, s.link.rejected, s.link.telemetry_sent);
+    std::printf(
+        "ran %.1f s: %.2f Hz, jitter p50 %u us, p99 %u us, max %u us, %u overruns; link: %u "
+        "accepted, %u rejected, %u telemetry sent\n",
+        s.seconds, s.achieved_rate_hz, s.jitter_p50_us, s.jitter_p99_us, s.jitter_max_us,
+        s.overruns, s.link.received, s.link.rejected, s.link.telemetry_sent);
     if (s.sample_age_known) {
-      std::printf("IMU %s: sample age p50 %u us, p99 %u us; loop woken by the %s at the end\n", o.imu_timing.c_str(),
-                  s.sample_age_p50_us, s.sample_age_p99_us, to_string(s.wake));
+      std::printf("IMU %s: sample age p50 %u us, p99 %u us; loop woken by the %s at the end\n",
+                  o.imu_timing.c_str(), s.sample_age_p50_us, s.sample_age_p99_us,
+                  to_string(s.wake));
     }
     if (o.camera) {
-      std::printf("video: %u frames captured, %u sent (%u chunks), %u dropped; last frame %zu bytes\n",
-                  s.camera.captured, s.video.frames_sent, s.video.chunks_sent,
-                  s.video.frames_dropped + s.camera.skipped, s.camera.last_bytes);
+      std::printf(
+          "video: %u frames captured, %u sent (%u chunks), %u dropped; last frame %zu bytes\n",
+          s.camera.captured, s.video.frames_sent, s.video.chunks_sent,
+          s.video.frames_dropped + s.camera.skipped, s.camera.last_bytes);
     }
   }
 }
@@ -155,7 +163,8 @@ struct Client {
 
   explicit Client(const LinkOptions& o) {
     hal::Endpoint drone;
-    if (!ports::parse_endpoint(o.address, 14650, drone)) fail_with("bad --address '" + o.address + "'");
+    if (!ports::parse_endpoint(o.address, 14650, drone))
+      fail_with("bad --address '" + o.address + "'");
     std::string error;
     if (!ports::load_key(o.key, false, key, error)) fail_with(error);
     if (!udp.open({0, 0})) fail_with(udp.error());
@@ -190,9 +199,9 @@ struct Client {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%g s", o.timeout);
     fail_with("no answer from " + o.address + " within " + seconds +
-         (s.by_reason[static_cast<std::size_t>(link::LinkError::kBadSignature)] > 0
-              ? " (its packets fail the signature check: wrong key?)"
-              : " (is it running, and paired with this key?)"));
+              (s.by_reason[static_cast<std::size_t>(link::LinkError::kBadSignature)] > 0
+                   ? " (its packets fail the signature check: wrong key?)"
+                   : " (is it running, and paired with this key?)"));
   }
 };
 
@@ -203,12 +212,13 @@ void print_status(const link::TelemetryMessage& t, bool json) {
     std::cout << ground::json_text(ground::telemetry_to_json(t)) << "\n";
     return;
   }
-  std::printf("%s%s%s  roll %.1f  pitch %.1f  yaw %.1f deg  loop %.1f Hz (jitter p99 %u us)  "
-              "battery %.2f V  rejected %u\n",
-              to_string(f.state), f.state == FlightState::kDisarmed ? ", refusal: " : "",
-              f.state == FlightState::kDisarmed ? to_string(f.arm_refusal) : "", rad_to_deg(e.roll),
-              rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.loop.rate_hz, f.loop.jitter_p99_us,
-              t.port.battery_v, t.link.rejected);
+  std::printf(
+      "%s%s%s  roll %.1f  pitch %.1f  yaw %.1f deg  loop %.1f Hz (jitter p99 %u us)  "
+      "battery %.2f V  rejected %u\n",
+      to_string(f.state), f.state == FlightState::kDisarmed ? ", refusal: " : "",
+      f.state == FlightState::kDisarmed ? to_string(f.arm_refusal) : "", rad_to_deg(e.roll),
+      rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.loop.rate_hz, f.loop.jitter_p99_us,
+      t.port.battery_v, t.link.rejected);
 }
 
 void run_status(const LinkOptions& o) {
@@ -241,7 +251,8 @@ void run_param(const LinkOptions& o, const std::string& action) {
                                       : c.link->list_params(t);
   if (!sent && c.link->stats().send_failures > 0) fail_with("could not send to " + o.address);
   if (!sent) {
-    fail_with("'" + o.name + "': parameter names are at most " + std::to_string(link::kMaxNameLength) +
+    fail_with("'" + o.name + "': parameter names are at most " +
+              std::to_string(link::kMaxNameLength) +
               " characters (swiftlet link param list shows them)");
   }
   std::vector<link::ParamValueMessage> got;
@@ -278,15 +289,17 @@ std::vector<ScriptRow> load_script(const std::string& path) {
     char sep = 0;
     int arm = 0;
     std::string mode;
-    if (!(f >> r.t >> sep >> r.c.throttle >> sep >> r.c.roll >> sep >> r.c.pitch >> sep >> r.c.yaw >>
-          sep >> arm >> sep) ||
+    if (!(f >> r.t >> sep >> r.c.throttle >> sep >> r.c.roll >> sep >> r.c.pitch >> sep >>
+          r.c.yaw >> sep >> arm >> sep) ||
         !std::getline(f, mode)) {
       fail_with(path + ":" + std::to_string(n) + ": expected t,throttle,roll,pitch,yaw,arm,mode");
     }
     if (r.c.throttle < 0 || r.c.throttle > 1 || std::abs(r.c.roll) > 1 || std::abs(r.c.pitch) > 1 ||
         std::abs(r.c.yaw) > 1 || (arm != 0 && arm != 1) || (mode != "angle" && mode != "rate") ||
         (!rows.empty() && r.t < rows.back().t)) {
-      fail_with(path + ":" + std::to_string(n) + ": value out of range (sticks -1..1, throttle 0..1, arm 0/1, mode angle/rate, t increasing)");
+      fail_with(path + ":" + std::to_string(n) +
+                ": value out of range (sticks -1..1, throttle 0..1, arm 0/1, mode angle/rate, t "
+                "increasing)");
     }
     r.c.arm = arm == 1;
     r.c.mode = mode == "rate" ? FlightMode::kRate : FlightMode::kAngle;
@@ -311,7 +324,9 @@ struct TelemetryRecorder {
   void add(ground::GroundLink& link) {
     for (const ground::ReceivedTelemetry& r : link.take_telemetry()) {
       if (!file || r.received_us < start_us) continue;
-      file << ground::flight_log_row(static_cast<double>(r.received_us - start_us) * 1e-6, r.message) << '\n';
+      file << ground::flight_log_row(static_cast<double>(r.received_us - start_us) * 1e-6,
+                                     r.message)
+           << '\n';
     }
   }
 };
@@ -332,7 +347,8 @@ void run_record(const LinkOptions& o) {
     rec.add(*c.link);
   }
   if (!c.link->has_telemetry()) c.no_answer(o);
-  std::cerr << "recorded " << c.link->stats().telemetry << " telemetry packets to " << o.record << "\n";
+  std::cerr << "recorded " << c.link->stats().telemetry << " telemetry packets to " << o.record
+            << "\n";
 }
 
 void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
@@ -354,13 +370,15 @@ void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
     }
     c.udp.wait_readable(2);
     c.link->poll(now_us());
-    for (const auto& text : c.link->take_status_texts()) std::cerr << "drone: " << text.text << "\n";
+    for (const auto& text : c.link->take_status_texts())
+      std::cerr << "drone: " << text.text << "\n";
     rec.add(*c.link);
   }
   if (!c.link->has_telemetry()) c.no_answer(o);
   print_status(c.link->telemetry(), o.json);
   if (g_stop.load()) {  // Ctrl-C: the script did not run to its end
-    std::cerr << "swiftlet link fly: interrupted; commands stopped, the drone's failsafe takes over\n";
+    std::cerr
+        << "swiftlet link fly: interrupted; commands stopped, the drone's failsafe takes over\n";
     throw CLI::RuntimeError(130);
   }
 }
@@ -374,30 +392,43 @@ void add_link_commands(CLI::App& app) {
   auto so = std::make_shared<SimOptions>();
   sim->add_option("--address", so->address, "UDP address to listen on (ip[:port])");
   sim->add_option("--vehicle", so->vehicle, "vehicle file or preset name");
-  sim->add_option("--ground", so->ground, "send telemetry to this ground station (ip:port) instead of the last authenticated sender");
+  sim->add_option(
+      "--ground", so->ground,
+      "send telemetry to this ground station (ip:port) instead of the last authenticated sender");
   sim->add_option("--threads", so->threads, "dual (control on CPU 1, comms on CPU 0) or single")
       ->check(CLI::IsMember({"dual", "single"}));
-  sim->add_option("--key", so->key, "link key file (default ~/.config/swiftlet/link.key, created if absent)");
+  sim->add_option("--key", so->key,
+                  "link key file (default ~/.config/swiftlet/link.key, created if absent)");
   sim->add_option("--mount", so->mount, "hover or rig")->check(CLI::IsMember({"hover", "rig"}));
-  sim->add_option("--telemetry-hz", so->telemetry_hz, "telemetry rate")->check(CLI::Range(1.0f, 200.0f));
-  sim->add_option("--duration", so->duration, "stop after S seconds (default: Ctrl-C)")->check(CLI::Range(0.0, 1e7));
+  sim->add_option("--telemetry-hz", so->telemetry_hz, "telemetry rate")
+      ->check(CLI::Range(1.0f, 200.0f));
+  sim->add_option("--duration", so->duration, "stop after S seconds (default: Ctrl-C)")
+      ->check(CLI::Range(0.0, 1e7));
   sim->add_option("--comms-load", so->load, "synthetic video-like load on the comms side, bytes/s")
       ->check(CLI::Range(0.0, 1e8));
   sim->add_option("--seed", so->seed, "sensor noise seed");
-  sim->add_option("--rate", so->rate_hz, "control loop rate, Hz (default 400)")->check(CLI::Range(100.0f, 2000.0f));
+  sim->add_option("--rate", so->rate_hz, "control loop rate, Hz (default 400)")
+      ->check(CLI::Range(100.0f, 2000.0f));
   sim->add_flag("--json", so->json, "print the exit summary as JSON");
   sim->add_option("--imu-timing", so->imu_timing,
-                  "what wakes the control loop: timer (the IMU samples on its own clock; default), data-ready "
+                  "what wakes the control loop: timer (the IMU samples on its own clock; default), "
+                  "data-ready "
                   "(the IMU's interrupt), at-tick (sampled at the tick, age 0)")
       ->check(CLI::IsMember({"timer", "data-ready", "at-tick"}));
-  sim->add_option("--imu-drift-ppm", so->imu_drift_ppm, "the IMU's clock against the timer")->check(CLI::Range(-20000.0, 20000.0));
-  sim->add_option("--data-ready-lost", so->data_ready_lost, "data-ready stops after S seconds (the loop falls back to its timer)")
+  sim->add_option("--imu-drift-ppm", so->imu_drift_ppm, "the IMU's clock against the timer")
+      ->check(CLI::Range(-20000.0, 20000.0));
+  sim->add_option("--data-ready-lost", so->data_ready_lost,
+                  "data-ready stops after S seconds (the loop falls back to its timer)")
       ->check(CLI::Range(0.0, 1e7));
   sim->add_flag("--camera,!--no-camera", so->camera, "render and stream the camera (default on)");
-  sim->add_option("--video-to", so->video_to, "send video here (ip[:port]; default: the ground station's address, port 14651)");
-  sim->add_option("--video-quality", so->video_quality, "JPEG quality of the simulated camera")->check(CLI::Range(5, 95));
-  sim->add_option("--video-parity", so->video_parity, "erasure-code parity chunks per frame")->check(CLI::Range(0, 8));
-  sim->add_option("--video-fps", so->video_fps, "camera frame rate")->check(CLI::Range(1.0f, 60.0f));
+  sim->add_option("--video-to", so->video_to,
+                  "send video here (ip[:port]; default: the ground station's address, port 14651)");
+  sim->add_option("--video-quality", so->video_quality, "JPEG quality of the simulated camera")
+      ->check(CLI::Range(5, 95));
+  sim->add_option("--video-parity", so->video_parity, "erasure-code parity chunks per frame")
+      ->check(CLI::Range(0, 8));
+  sim->add_option("--video-fps", so->video_fps, "camera frame rate")
+      ->check(CLI::Range(1.0f, 60.0f));
   sim->callback(guarded([sim, so] {
     if (sim->get_subcommands().empty()) run_sim(*so);
   }));
@@ -407,7 +438,8 @@ void add_link_commands(CLI::App& app) {
   auto common = [lo](CLI::App* c) {
     c->add_option("--address", lo->address, "drone address (ip[:port], default 127.0.0.1:14650)");
     c->add_option("--key", lo->key, "link key file");
-    c->add_option("--timeout", lo->timeout, "seconds to wait for an answer")->check(CLI::Range(0.1, 60.0));
+    c->add_option("--timeout", lo->timeout, "seconds to wait for an answer")
+        ->check(CLI::Range(0.1, 60.0));
     c->add_flag("--json", lo->json, "JSON output");
   };
   auto* status = link->add_subcommand("status", "state, attitude and loop rate");
@@ -435,10 +467,14 @@ void add_link_commands(CLI::App& app) {
   auto* record = link->add_subcommand("record", "record telemetry to CSV without sending commands");
   common(record);
   record->add_option("--out", lo->record, "telemetry CSV")->required();
-  record->add_option("--seconds", lo->value, "how long")->required()->check(CLI::Range(0.1f, 86400.0f));
+  record->add_option("--seconds", lo->value, "how long")
+      ->required()
+      ->check(CLI::Range(0.1f, 86400.0f));
   record->callback([lo] { run_record(*lo); });
   for (const char* which : {"arm", "disarm"}) {
-    auto* cmd = link->add_subcommand(which, std::string(which) + ", then stop sending (the drone's failsafe lands an armed drone)");
+    auto* cmd = link->add_subcommand(
+        which,
+        std::string(which) + ", then stop sending (the drone's failsafe lands an armed drone)");
     common(cmd);
     const bool arming = std::string(which) == "arm";
     cmd->callback([lo, arming] {

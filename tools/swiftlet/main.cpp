@@ -1,10 +1,10 @@
 // swiftlet: the command-line front door (simulator, link, ground station and tools register
 // their subcommands here as they arrive).
-#include <CLI/CLI.hpp>
-
 #include <cstring>
 #include <iostream>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 
@@ -35,7 +35,8 @@ std::string unknown_command(CLI::App& app, int argc, char** argv) {
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"Swiftlet: open quadcopter flight stack for the ESP32-S3, simulator and ground station"};
+  CLI::App app{
+      "Swiftlet: open quadcopter flight stack for the ESP32-S3, simulator and ground station"};
   app.set_version_flag("--version", std::string("swiftlet ") + SWIFTLET_VERSION);
   app.require_subcommand(1);
   app.option_defaults()->always_capture_default();  // --help shows every option's default

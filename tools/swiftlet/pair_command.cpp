@@ -3,13 +3,13 @@
 // WPA2 password, which both sides derive from the key.
 //   swiftlet pair --port /dev/ttyACM0      # USB (Serial/JTAG or a UART adapter at 115200 8N1)
 //   swiftlet pair --print                  # just the line to paste into `idf.py monitor`
-#include <fcntl.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <iostream>
 #include <memory>
 #include <string>
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include "commands.h"
 #include "hmac_authenticator.h"
@@ -51,13 +51,17 @@ void run_pair(const PairOptions& o) {
   char password[17];
   link::wifi_password(mac, password);
   if (!o.print && o.port.empty()) {
-    fail_with("pair needs --port (the drone's USB serial port, e.g. /dev/ttyACM0); --print shows the line instead");
+    fail_with(
+        "pair needs --port (the drone's USB serial port, e.g. /dev/ttyACM0); --print shows the "
+        "line instead");
   }
   if (o.print) {
     std::cout << line;
   } else {
     const int fd = ::open(o.port.c_str(), O_WRONLY | O_NOCTTY);
-    if (fd < 0) fail_with("cannot open " + o.port + " (is the drone plugged in, and are you in the dialout group?)");
+    if (fd < 0)
+      fail_with("cannot open " + o.port +
+                " (is the drone plugged in, and are you in the dialout group?)");
     configure_serial(fd);
     const bool ok = ::write(fd, "\n", 1) == 1 &&
                     ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size());
@@ -65,16 +69,18 @@ void run_pair(const PairOptions& o) {
     if (!ok) fail_with("writing to " + o.port + " failed");
     std::cerr << "swiftlet pair: key sent to " << o.port << "; the drone stores it and reboots\n";
   }
-  std::cerr << "drone access point: swiftlet-xxxx (the last 4 hex digits of its MAC, in its boot log), "
-               "WPA2 password "
-            << password << "\n";
+  std::cerr
+      << "drone access point: swiftlet-xxxx (the last 4 hex digits of its MAC, in its boot log), "
+         "WPA2 password "
+      << password << "\n";
 }
 
 }  // namespace
 
 void add_pair_command(CLI::App& app) {
   auto o = std::make_shared<PairOptions>();
-  CLI::App* cmd = app.add_subcommand("pair", "give a drone this ground station's link key over its serial console");
+  CLI::App* cmd = app.add_subcommand(
+      "pair", "give a drone this ground station's link key over its serial console");
   cmd->add_option("--port", o->port, "the drone's serial port, e.g. /dev/ttyACM0");
   cmd->add_option("--key", o->key, "link key file (default ~/.config/swiftlet/link.key)");
   cmd->add_flag("--print", o->print, "print the console line instead of sending it");

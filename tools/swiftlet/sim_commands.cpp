@@ -66,7 +66,8 @@ void run_bench(const BenchOptions& o) {
     pilot.fly(2.0);  // airborne before timing
     const auto t0 = std::chrono::steady_clock::now();
     pilot.fly(o.seconds);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     factors.push_back(o.seconds / wall);
     substeps = s.substeps();
     control_hz = s.control_rate_hz();
@@ -90,9 +91,10 @@ void run_bench(const BenchOptions& o) {
                      .dump()
               << "\n";
   } else {
-    std::printf("%s: %.0f s of flight (estimator, cascade, mixer, %.0f Hz physics, sensors) "
-                "x%d: median %.0fx real time (min %.0f, max %.0f)\n",
-                v.name.c_str(), o.seconds, physics_hz, o.repeat, median, sorted.front(), sorted.back());
+    std::printf(
+        "%s: %.0f s of flight (estimator, cascade, mixer, %.0f Hz physics, sensors) "
+        "x%d: median %.0fx real time (min %.0f, max %.0f)\n",
+        v.name.c_str(), o.seconds, physics_hz, o.repeat, median, sorted.front(), sorted.back());
   }
 }
 
@@ -101,19 +103,24 @@ void run_bench(const BenchOptions& o) {
 void add_sim_commands(CLI::App& app) {
   CLI::App* sim = group(app, "sim", "the simulator");
   auto ro = std::make_shared<ReplayOptions>();
-  auto* replay = sim->add_subcommand("replay", "open-loop replay of a motor-command log through the physics");
+  auto* replay =
+      sim->add_subcommand("replay", "open-loop replay of a motor-command log through the physics");
   replay->add_option("--vehicle", ro->vehicle, "vehicle file or preset name");
   replay->add_option("--motors", ro->motors, "CSV with t,m1,m2,m3,m4 (commands 0..1)")->required();
   replay->add_option("--out", ro->out, "state CSV (default: standard output)");
-  replay->add_option("--physics-hz", ro->physics_hz, "physics rate")->check(CLI::Range(100.0f, 100000.0f));
-  replay->add_option("--altitude", ro->altitude, "start this high above the ground, m")->check(CLI::Range(0.0f, 10000.0f));
+  replay->add_option("--physics-hz", ro->physics_hz, "physics rate")
+      ->check(CLI::Range(100.0f, 100000.0f));
+  replay->add_option("--altitude", ro->altitude, "start this high above the ground, m")
+      ->check(CLI::Range(0.0f, 10000.0f));
   replay->callback(guarded([ro] { run_replay(*ro); }));
 
   CLI::App* bench = group(app, "bench", "benchmarks");
   auto bo = std::make_shared<BenchOptions>();
   auto* sitl = bench->add_subcommand("sitl", "real-time factor of the full stack in lockstep");
-  sitl->add_option("--seconds", bo->seconds, "simulated seconds per run")->check(CLI::Range(1.0, 3600.0));
-  sitl->add_option("--repeat", bo->repeat, "runs (the median is reported)")->check(CLI::Range(1, 100));
+  sitl->add_option("--seconds", bo->seconds, "simulated seconds per run")
+      ->check(CLI::Range(1.0, 3600.0));
+  sitl->add_option("--repeat", bo->repeat, "runs (the median is reported)")
+      ->check(CLI::Range(1, 100));
   sitl->add_option("--vehicle", bo->vehicle, "vehicle file or preset name");
   sitl->add_flag("--json", bo->json, "print one JSON object");
   sitl->callback(guarded([bo] { run_bench(*bo); }));

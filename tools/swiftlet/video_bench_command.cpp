@@ -56,34 +56,47 @@ Result mean_of(const std::vector<Result>& runs) {
 }
 
 nlohmann::json to_json(const Result& r) {
-  return {{"receiver", r.receiver}, {"loss", r.loss}, {"slots", r.slots}, {"frames_shown", r.frames_shown},
-          {"frames_exact", r.frames_exact}, {"display_psnr_db", r.display_psnr}, {"worst_psnr_db", r.worst_psnr},
-          {"concealed_percent", r.concealed_percent}, {"packets", r.packets},
-          {"packets_delivered", r.packets_delivered}, {"airtime_overhead", r.airtime_overhead},
-          {"frames_per_second", r.frames_per_second}, {"latency_p50_ms", r.latency_p50_ms}};
+  return {{"receiver", r.receiver},
+          {"loss", r.loss},
+          {"slots", r.slots},
+          {"frames_shown", r.frames_shown},
+          {"frames_exact", r.frames_exact},
+          {"display_psnr_db", r.display_psnr},
+          {"worst_psnr_db", r.worst_psnr},
+          {"concealed_percent", r.concealed_percent},
+          {"packets", r.packets},
+          {"packets_delivered", r.packets_delivered},
+          {"airtime_overhead", r.airtime_overhead},
+          {"frames_per_second", r.frames_per_second},
+          {"latency_p50_ms", r.latency_p50_ms}};
 }
 
 std::string markdown(const std::vector<Result>& rows, const videobench::Sequence& seq, int seeds) {
   std::ostringstream o;
   o << "Sequence: " << seq.name << ", " << seq.jpegs.size() << " frames; " << seeds
     << " loss seed(s) per row (means; worst = lowest over seeds).\n\n";
-  o << "| loss | receiver | frames shown | exact | display PSNR dB | worst dB | MCUs concealed | airtime | receiver FPS |\n";
+  o << "| loss | receiver | frames shown | exact | display PSNR dB | worst dB | MCUs concealed | "
+       "airtime | receiver FPS |\n";
   o << "|---|---|---|---|---|---|---|---|---|\n";
   o << std::fixed;
   for (const Result& r : rows) {
     o << "| " << r.loss << " | " << r.receiver << " | " << r.frames_shown << "/" << r.slots << " | "
-      << r.frames_exact << " | " << std::setprecision(2) << r.display_psnr << " | " << r.worst_psnr << " | "
-      << std::setprecision(1) << r.concealed_percent << " % | +" << r.airtime_overhead * 100.0 << " % | "
-      << std::setprecision(0) << r.frames_per_second << " |\n";
+      << r.frames_exact << " | " << std::setprecision(2) << r.display_psnr << " | " << r.worst_psnr
+      << " | " << std::setprecision(1) << r.concealed_percent << " % | +"
+      << r.airtime_overhead * 100.0 << " % | " << std::setprecision(0) << r.frames_per_second
+      << " |\n";
   }
   return o.str();
 }
 
 void run(const Options& opt) {
-  const videobench::Sequence seq =
-      opt.input.empty() ? videobench::synthetic_sequence(opt.frames, opt.quality) : videobench::load_sequence(opt.input);
+  const videobench::Sequence seq = opt.input.empty()
+                                       ? videobench::synthetic_sequence(opt.frames, opt.quality)
+                                       : videobench::load_sequence(opt.input);
   const bool gst = !opt.no_gstreamer && videobench::gstreamer_available();
-  if (!opt.no_gstreamer && !gst) std::cerr << "note: GStreamer (rtpjpegpay/rtpstreampay/jpegparse) not found: its rows are skipped\n";
+  if (!opt.no_gstreamer && !gst)
+    std::cerr
+        << "note: GStreamer (rtpjpegpay/rtpstreampay/jpegparse) not found: its rows are skipped\n";
 
   std::vector<Scenario> scenarios;
   for (double l : opt.losses) {
@@ -126,7 +139,8 @@ void run(const Options& opt) {
       s.concealment = ground::Concealment::kPrevious;
       add(videobench::run_swiftlet(seq, m, s));
       s.resync_points = true;
-      for (ground::Concealment c : {ground::Concealment::kPaper, ground::Concealment::kPrevious, ground::Concealment::kMotion}) {
+      for (ground::Concealment c : {ground::Concealment::kPaper, ground::Concealment::kPrevious,
+                                    ground::Concealment::kMotion}) {
         s.concealment = c;
         add(videobench::run_swiftlet(seq, m, s));
       }
@@ -165,10 +179,14 @@ void run(const Options& opt) {
 void add_video_bench_command(CLI::App& app) {
   CLI::App* bench = group(app, "bench", "Benchmarks");
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = bench->add_subcommand("video", "Swiftlet's video path vs GStreamer RTP/JPEG under the same losses");
-  cmd->add_option("--frames", opt->frames, "synthetic frames (without --input)")->check(CLI::Range(2, 10000));
-  cmd->add_option("--quality", opt->quality, "JPEG quality of the synthetic frames")->check(CLI::Range(1, 100));
-  cmd->add_option("--input", opt->input, "a folder of JPEG frames (one size) instead of the synthetic sequence")
+  CLI::App* cmd = bench->add_subcommand(
+      "video", "Swiftlet's video path vs GStreamer RTP/JPEG under the same losses");
+  cmd->add_option("--frames", opt->frames, "synthetic frames (without --input)")
+      ->check(CLI::Range(2, 10000));
+  cmd->add_option("--quality", opt->quality, "JPEG quality of the synthetic frames")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--input", opt->input,
+                  "a folder of JPEG frames (one size) instead of the synthetic sequence")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--seeds", opt->seeds, "loss patterns per row")->check(CLI::Range(1, 100));
   cmd->add_option("--loss", opt->losses, "random loss rates in percent")->delimiter(',');

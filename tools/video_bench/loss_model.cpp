@@ -46,7 +46,8 @@ std::vector<std::size_t> relay_order(const LossModel& model, std::size_t packets
     for (std::size_t i = 0; i + 1 < kept.size(); ++i) {
       if (static_cast<double>(reorder_rng.uniform()) > model.reorder) continue;
       const std::size_t to = std::min(kept.size() - 1, i + model.reorder_depth);
-      std::rotate(kept.begin() + static_cast<std::ptrdiff_t>(i), kept.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+      std::rotate(kept.begin() + static_cast<std::ptrdiff_t>(i),
+                  kept.begin() + static_cast<std::ptrdiff_t>(i) + 1,
                   kept.begin() + static_cast<std::ptrdiff_t>(to) + 1);
       i = to;  // each packet moves at most once
     }

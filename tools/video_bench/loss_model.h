@@ -15,9 +15,9 @@ namespace swiftlet::videobench {
 
 struct LossModel {
   enum class Kind { kRandom, kBurst } kind = Kind::kRandom;
-  double loss = 0.0;           // stationary loss probability
-  double mean_burst = 4.0;     // packets, for kBurst
-  double reorder = 0.0;        // probability a packet is delayed
+  double loss = 0.0;        // stationary loss probability
+  double mean_burst = 4.0;  // packets, for kBurst
+  double reorder = 0.0;     // probability a packet is delayed
   std::size_t reorder_depth = 3;
   std::uint64_t seed = 1;
   std::string label() const;

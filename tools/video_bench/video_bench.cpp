@@ -65,7 +65,8 @@ std::vector<std::uint8_t> read_file(const fs::path& p) {
 }
 void write_file(const fs::path& p, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(p, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   if (!out) throw std::runtime_error("cannot write " + p.string());
 }
 
@@ -126,7 +127,8 @@ Sequence load_sequence(const std::string& dir) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".jpg" || ext == ".jpeg" || ext == ".JPG")) files.push_back(e.path());
+    if (e.is_regular_file() && (ext == ".jpg" || ext == ".jpeg" || ext == ".JPG"))
+      files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw std::runtime_error("no .jpg files in " + dir);
@@ -134,8 +136,10 @@ Sequence load_sequence(const std::string& dir) {
     std::vector<std::uint8_t> bytes = read_file(p);
     jpeg::Image im;
     std::string error;
-    if (!jpeg::decode(bytes.data(), bytes.size(), im, &error)) throw std::runtime_error(p.string() + ": " + error);
-    if (!s.originals.empty() && (im.width != s.originals[0].width || im.height != s.originals[0].height)) {
+    if (!jpeg::decode(bytes.data(), bytes.size(), im, &error))
+      throw std::runtime_error(p.string() + ": " + error);
+    if (!s.originals.empty() &&
+        (im.width != s.originals[0].width || im.height != s.originals[0].height)) {
       throw std::runtime_error(p.string() + ": frames of one sequence must share one size");
     }
     s.jpegs.push_back(std::move(bytes));
@@ -146,8 +150,10 @@ Sequence load_sequence(const std::string& dir) {
 
 Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOptions& options) {
   Result r;
-  r.receiver = std::string("swiftlet ") + (options.resync_points ? ground::to_string(options.concealment) : "first-gap");
-  if (options.parity_chunks > 0) r.receiver += " +" + std::to_string(options.parity_chunks) + " parity";
+  r.receiver = std::string("swiftlet ") +
+               (options.resync_points ? ground::to_string(options.concealment) : "first-gap");
+  if (options.parity_chunks > 0)
+    r.receiver += " +" + std::to_string(options.parity_chunks) + " parity";
   r.loss = loss.label();
 
   // The drone side: every frame's datagrams, paced evenly over its 40 ms slot.
@@ -169,8 +175,8 @@ Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOp
     const std::size_t n = std::size_t{chunker.data_chunks()} + options.parity_chunks;
     for (std::size_t j = 0; !chunker.done(); ++j) {
       const std::size_t p = chunker.next_chunk(payload, sizeof payload);
-      const std::size_t size = video::frame_chunk(static_cast<std::uint32_t>(datagrams.size()), 0, payload, p, packet,
-                                                  sizeof packet);
+      const std::size_t size = video::frame_chunk(static_cast<std::uint32_t>(datagrams.size()), 0,
+                                                  payload, p, packet, sizeof packet);
       datagrams.emplace_back(packet, packet + size);
       send_us.push_back(f * kFramePeriodUs + j * kFramePeriodUs / n);
       sent_bytes += size;
@@ -187,8 +193,8 @@ Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOp
   for (int rep = 0; rep < std::max(1, options.repeats); ++rep) {
     ground::VideoReceiverSettings rs;
     rs.concealment = options.concealment;
-    rs.size = {0, 0};   // any: the input files set the size
-    rs.max_fps = 0.0;   // frames arrive faster than real time here
+    rs.size = {0, 0};  // any: the input files set the size
+    rs.max_fps = 0.0;  // frames arrive faster than real time here
     ground::VideoReceiver rx(rs);
     double busy = 0.0;
     std::uint64_t now = 0;
@@ -226,14 +232,16 @@ Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOp
 }
 
 bool gstreamer_available() {
-  return run("gst-inspect-1.0 rtpjpegpay >/dev/null 2>&1 && gst-inspect-1.0 rtpstreampay >/dev/null 2>&1 && "
+  return run("gst-inspect-1.0 rtpjpegpay >/dev/null 2>&1 && gst-inspect-1.0 rtpstreampay "
+             ">/dev/null 2>&1 && "
              "gst-inspect-1.0 jpegparse >/dev/null 2>&1") == 0;
 }
 
 Result run_gstreamer(const Sequence& seq, const LossModel& loss, const GstreamerOptions& options) {
   if (!gstreamer_available()) {
-    throw std::runtime_error("GStreamer with rtpjpegpay, rtpstreampay and jpegparse is needed "
-                             "(scripts/install-deps.sh installs gstreamer1.0-plugins-good/-bad)");
+    throw std::runtime_error(
+        "GStreamer with rtpjpegpay, rtpstreampay and jpegparse is needed "
+        "(scripts/install-deps.sh installs gstreamer1.0-plugins-good/-bad)");
   }
   Result r;
   r.receiver = "gstreamer rtpjpegdepay";
@@ -247,11 +255,14 @@ Result run_gstreamer(const Sequence& seq, const LossModel& loss, const Gstreamer
       std::snprintf(name, sizeof name, "f%05zu.jpg", i);
       write_file(dir / "src" / name, seq.jpegs[i]);
     }
-    const std::string pay = "gst-launch-1.0 -q multifilesrc location=" + quote(dir / "src" / "f%05d.jpg") +
-                            " index=0 stop-index=" + std::to_string(seq.jpegs.size() - 1) +
-                            " caps=image/jpeg,framerate=25/1 ! jpegparse ! rtpjpegpay mtu=1020 ! "
-                            "rtpstreampay ! filesink location=" + quote(tx) + " >" + quote(dir / "pay.log") + " 2>&1";
-    if (run(pay) != 0) throw std::runtime_error("gst-launch (rtpjpegpay) failed: see " + (dir / "pay.log").string());
+    const std::string pay =
+        "gst-launch-1.0 -q multifilesrc location=" + quote(dir / "src" / "f%05d.jpg") +
+        " index=0 stop-index=" + std::to_string(seq.jpegs.size() - 1) +
+        " caps=image/jpeg,framerate=25/1 ! jpegparse ! rtpjpegpay mtu=1020 ! "
+        "rtpstreampay ! filesink location=" +
+        quote(tx) + " >" + quote(dir / "pay.log") + " 2>&1";
+    if (run(pay) != 0)
+      throw std::runtime_error("gst-launch (rtpjpegpay) failed: see " + (dir / "pay.log").string());
   }
   // RFC 4571 framing: a 16-bit big-endian length before each RTP packet.
   const std::vector<std::uint8_t> stream = read_file(tx);
@@ -259,7 +270,8 @@ Result run_gstreamer(const Sequence& seq, const LossModel& loss, const Gstreamer
   std::size_t payload_bytes = 0;
   for (std::size_t at = 0; at + 2 <= stream.size();) {
     const std::size_t n = (std::size_t{stream[at]} << 8) | stream[at + 1];
-    if (at + 2 + n > stream.size()) throw std::runtime_error("truncated RTP stream from rtpstreampay");
+    if (at + 2 + n > stream.size())
+      throw std::runtime_error("truncated RTP stream from rtpstreampay");
     packets.emplace_back(at, n + 2);
     payload_bytes += n;
     at += n + 2;
@@ -272,8 +284,9 @@ Result run_gstreamer(const Sequence& seq, const LossModel& loss, const Gstreamer
   r.airtime_overhead = static_cast<double>(payload_bytes) / static_cast<double>(jpeg_bytes) - 1.0;
   std::vector<std::uint8_t> relayed;
   for (std::size_t i : order) {
-    relayed.insert(relayed.end(), stream.begin() + static_cast<std::ptrdiff_t>(packets[i].first),
-                   stream.begin() + static_cast<std::ptrdiff_t>(packets[i].first + packets[i].second));
+    relayed.insert(
+        relayed.end(), stream.begin() + static_cast<std::ptrdiff_t>(packets[i].first),
+        stream.begin() + static_cast<std::ptrdiff_t>(packets[i].first + packets[i].second));
   }
   const fs::path rx = dir / "rx.rtp";
   write_file(rx, relayed);
@@ -285,9 +298,12 @@ Result run_gstreamer(const Sequence& seq, const LossModel& loss, const Gstreamer
   const fs::path out = dir / "out";
   fs::remove_all(out);
   fs::create_directories(out);
-  const std::string save = source + quote(rx) + depay + " ! multifilesink location=" + quote(out / "%05d.jpg") +
-                           " >" + quote(dir / "depay.log") + " 2>&1";
-  if (run(save) != 0) throw std::runtime_error("gst-launch (rtpjpegdepay) failed: see " + (dir / "depay.log").string());
+  const std::string save = source + quote(rx) + depay +
+                           " ! multifilesink location=" + quote(out / "%05d.jpg") + " >" +
+                           quote(dir / "depay.log") + " 2>&1";
+  if (run(save) != 0)
+    throw std::runtime_error("gst-launch (rtpjpegdepay) failed: see " +
+                             (dir / "depay.log").string());
 
   // Which frames came out: match each delivered scan to a sent one.
   std::unordered_map<std::string_view, std::size_t> by_scan;
@@ -315,11 +331,14 @@ Result run_gstreamer(const Sequence& seq, const LossModel& loss, const Gstreamer
     write_file(rx6, six);
     auto timed = [&](const fs::path& file) {
       // The seed anchors' receiver: decoded and converted to RGB, the pixels Swiftlet delivers.
-      const std::string cmd = pin_prefix() + source + quote(file) + depay +
-                              " ! jpegdec ! videoconvert ! video/x-raw,format=RGB ! fakesink sync=false >" +
-                              quote(dir / "decode.log") + " 2>&1";
+      const std::string cmd =
+          pin_prefix() + source + quote(file) + depay +
+          " ! jpegdec ! videoconvert ! video/x-raw,format=RGB ! fakesink sync=false >" +
+          quote(dir / "decode.log") + " 2>&1";
       const auto t0 = std::chrono::steady_clock::now();
-      if (run(cmd) != 0) throw std::runtime_error("gst-launch (jpegdec) failed: see " + (dir / "decode.log").string());
+      if (run(cmd) != 0)
+        throw std::runtime_error("gst-launch (jpegdec) failed: see " +
+                                 (dir / "decode.log").string());
       return seconds_since(t0);
     };
     std::vector<double> fps;

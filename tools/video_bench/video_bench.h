@@ -31,8 +31,8 @@ Sequence load_sequence(const std::string& dir);
 double psnr_rgb(const jpeg::Image& a, const jpeg::Image& b);
 
 struct Result {
-  std::string receiver;        // e.g. "swiftlet motion", "gstreamer rtpjpegdepay"
-  std::string loss;            // LossModel::label()
+  std::string receiver;  // e.g. "swiftlet motion", "gstreamer rtpjpegdepay"
+  std::string loss;      // LossModel::label()
   std::size_t slots = 0;
   std::size_t frames_shown = 0;  // distinct frames displayed
   std::size_t frames_exact = 0;  // shown with nothing concealed
@@ -40,9 +40,9 @@ struct Result {
   double worst_psnr = 0.0;
   double concealed_percent = 0.0;
   std::size_t packets = 0, packets_delivered = 0;
-  double airtime_overhead = 0.0;  // bytes sent / JPEG bytes - 1
-  double frames_per_second = 0.0; // receiver throughput, one core, median of the repeats
-  double latency_p50_ms = 0.0;    // receive-to-display, Swiftlet only
+  double airtime_overhead = 0.0;   // bytes sent / JPEG bytes - 1
+  double frames_per_second = 0.0;  // receiver throughput, one core, median of the repeats
+  double latency_p50_ms = 0.0;     // receive-to-display, Swiftlet only
 };
 
 struct SwiftletOptions {
@@ -55,7 +55,7 @@ struct SwiftletOptions {
 Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOptions& options);
 
 struct GstreamerOptions {
-  std::string work_dir;   // scratch files (JPEGs, RTP streams, delivered frames)
+  std::string work_dir;  // scratch files (JPEGs, RTP streams, delivered frames)
   int repeats = 3;
   bool measure_throughput = true;
 };

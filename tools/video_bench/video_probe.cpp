@@ -14,12 +14,15 @@
 namespace swiftlet::videobench {
 
 // noinline + external linkage so callgrind's --toggle-collect can find them by name.
-__attribute__((noinline)) std::uint32_t measure_resync_index(const std::vector<std::uint8_t>& f,
-                                                              video::JpegHeader& h,
-                                                              std::vector<video::ResyncPoint>& points) {
-  return build_resync_index(f.data(), f.size(), video::kDefaultChunkSize, h, points.data(), points.size()).mcus;
+__attribute__((noinline)) std::uint32_t measure_resync_index(
+    const std::vector<std::uint8_t>& f, video::JpegHeader& h,
+    std::vector<video::ResyncPoint>& points) {
+  return build_resync_index(f.data(), f.size(), video::kDefaultChunkSize, h, points.data(),
+                            points.size())
+      .mcus;
 }
-__attribute__((noinline)) std::size_t measure_chunk_frame(video::VideoChunker& c, const std::vector<std::uint8_t>& f,
+__attribute__((noinline)) std::size_t measure_chunk_frame(video::VideoChunker& c,
+                                                          const std::vector<std::uint8_t>& f,
                                                           std::uint32_t id) {
   std::uint8_t out[link::kMaxPacket];
   std::size_t bytes = 0;
@@ -62,6 +65,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: unknown mode '%s'\n", mode);
     return 2;
   }
-  std::printf("%s x%ld frames, mean %zu bytes (%zu)\n", mode, n, bytes / static_cast<std::size_t>(n), sink);
+  std::printf("%s x%ld frames, mean %zu bytes (%zu)\n", mode, n,
+              bytes / static_cast<std::size_t>(n), sink);
   return 0;
 }

@@ -63,8 +63,8 @@ void AttitudeController::reset() {
   for (AxisTerms& t : terms_) t = {};
 }
 
-TorqueCommand AttitudeController::update(const AttitudeTarget& target,
-                                         const AttitudeMeasurement& m, const ControlFlags& flags) {
+TorqueCommand AttitudeController::update(const AttitudeTarget& target, const AttitudeMeasurement& m,
+                                         const ControlFlags& flags) {
   return s_.fixed_point ? run(fixed_bank_, 1.0f / kFixedTorqueScale, target, m, flags)
                         : run(float_bank_, 1.0f, target, m, flags);
 }

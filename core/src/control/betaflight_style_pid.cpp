@@ -49,7 +49,7 @@ float BetaflightStylePid::update(const BetaflightStyleInput& in) {
     relax_filter_.reset(in.setpoint);
     has_previous_ = true;
   }
-  const float gyro_accel = (gyro_filtered - previous_gyro_) * rate_hz_;      // deg/s^2
+  const float gyro_accel = (gyro_filtered - previous_gyro_) * rate_hz_;        // deg/s^2
   const float setpoint_accel = (in.setpoint - previous_setpoint_) * rate_hz_;  // deg/s^2
   previous_gyro_ = gyro_filtered;
   previous_setpoint_ = in.setpoint;
@@ -59,8 +59,8 @@ float BetaflightStylePid::update(const BetaflightStyleInput& in) {
   // D-max boost: whichever of the two motion signals is larger, capped at 1 and smoothed.
   float boost = 0.0f;
   if (s_.d_max > s_.kd) {
-    boost = max_of(abs_of(gyro_accel) * inv_gyro_ref_,
-                   abs_of(setpoint_derivative) * inv_setpoint_ref_);
+    boost =
+        max_of(abs_of(gyro_accel) * inv_gyro_ref_, abs_of(setpoint_derivative) * inv_setpoint_ref_);
     boost = min_of(boost, 1.0f);
   }
   terms_.d_boost = boost_filter_.apply(boost);
@@ -77,8 +77,8 @@ float BetaflightStylePid::update(const BetaflightStyleInput& in) {
   }
   terms_.i = integral_;
 
-  terms_.output = clamp_of(terms_.p + terms_.i + terms_.d + terms_.ff, -s_.pidsum_limit,
-                           s_.pidsum_limit);
+  terms_.output =
+      clamp_of(terms_.p + terms_.i + terms_.d + terms_.ff, -s_.pidsum_limit, s_.pidsum_limit);
   return terms_.output;
 }
 

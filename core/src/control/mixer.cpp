@@ -13,10 +13,10 @@ constexpr MotorFactors kQuadX[kMotorCount] = {
     {+1.0f, +1.0f, -1.0f},  // M4 front left, CW
 };
 constexpr MotorFactors kQuadPlus[kMotorCount] = {
-    {0.0f, +1.0f, +1.0f},   // M1 front, CCW
-    {-1.0f, 0.0f, -1.0f},   // M2 right, CW
-    {0.0f, -1.0f, +1.0f},   // M3 rear, CCW
-    {+1.0f, 0.0f, -1.0f},   // M4 left, CW
+    {0.0f, +1.0f, +1.0f},  // M1 front, CCW
+    {-1.0f, 0.0f, -1.0f},  // M2 right, CW
+    {0.0f, -1.0f, +1.0f},  // M3 rear, CCW
+    {+1.0f, 0.0f, -1.0f},  // M4 left, CW
 };
 
 struct Spread {
@@ -55,7 +55,8 @@ MixerResult Mixer::mix(const MixerInput& in) const {
   const Spread rp = spread_of([&](int m) { return f[m].roll * in.roll + f[m].pitch * in.pitch; });
   const float rp_width = rp.high - rp.low;
   if (rp_width > range) {
-    r.attitude_scale = range / rp_width;  // rare (saturation only): the divide is off the usual path
+    // rare (saturation only): the divide is off the usual path
+    r.attitude_scale = range / rp_width;
     r.saturated = true;
   }
   const float roll = in.roll * r.attitude_scale;

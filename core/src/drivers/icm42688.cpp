@@ -11,20 +11,28 @@ namespace reg = icm42688;
 
 float gyro_lsb_per_dps(Icm42688GyroRange r) {
   switch (r) {
-    case Icm42688GyroRange::k2000dps: return 16.4f;
-    case Icm42688GyroRange::k1000dps: return 32.8f;
-    case Icm42688GyroRange::k500dps: return 65.5f;
-    case Icm42688GyroRange::k250dps: return 131.0f;
+    case Icm42688GyroRange::k2000dps:
+      return 16.4f;
+    case Icm42688GyroRange::k1000dps:
+      return 32.8f;
+    case Icm42688GyroRange::k500dps:
+      return 65.5f;
+    case Icm42688GyroRange::k250dps:
+      return 131.0f;
   }
   return 16.4f;
 }
 
 float accel_lsb_per_g(Icm42688AccelRange r) {
   switch (r) {
-    case Icm42688AccelRange::k16g: return 2048.0f;
-    case Icm42688AccelRange::k8g: return 4096.0f;
-    case Icm42688AccelRange::k4g: return 8192.0f;
-    case Icm42688AccelRange::k2g: return 16384.0f;
+    case Icm42688AccelRange::k16g:
+      return 2048.0f;
+    case Icm42688AccelRange::k8g:
+      return 4096.0f;
+    case Icm42688AccelRange::k4g:
+      return 8192.0f;
+    case Icm42688AccelRange::k2g:
+      return 16384.0f;
   }
   return 2048.0f;
 }
@@ -68,9 +76,13 @@ ImuStatus Icm42688::init() {
   bus_.delay_ms(reg::kModeWaitMs);
   const std::uint8_t odr = odr_code(s_.sample_rate_hz);
   if (odr == 0) return ImuStatus::kConfigMismatch;  // not one of the chip's rates
-  const struct { std::uint8_t reg, value; } writes[] = {
-      {reg::kGyroConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.gyro_range) << 5) | odr)},
-      {reg::kAccelConfig0, static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.accel_range) << 5) | odr)},
+  const struct {
+    std::uint8_t reg, value;
+  } writes[] = {
+      {reg::kGyroConfig0,
+       static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.gyro_range) << 5) | odr)},
+      {reg::kAccelConfig0,
+       static_cast<std::uint8_t>((static_cast<std::uint8_t>(s_.accel_range) << 5) | odr)},
       {reg::kIntConfig, reg::kInt1PulsedPushPullActiveHigh},
       {reg::kIntConfig1, reg::kIntConfig1ForPins},
       {reg::kIntSource0, reg::kUiDataReadyInt1},

@@ -6,9 +6,10 @@
 
 namespace swiftlet {
 
-void to_body(const RawInertial& raw, float gyro_rad_per_lsb, float accel_m_s2_per_lsb, const AxisRemap& remap,
-             const Vec3& gyro_bias_rad_s, ImuSample& out) {
-  const Vec3 gyro{raw.gyro[0] * gyro_rad_per_lsb, raw.gyro[1] * gyro_rad_per_lsb, raw.gyro[2] * gyro_rad_per_lsb};
+void to_body(const RawInertial& raw, float gyro_rad_per_lsb, float accel_m_s2_per_lsb,
+             const AxisRemap& remap, const Vec3& gyro_bias_rad_s, ImuSample& out) {
+  const Vec3 gyro{raw.gyro[0] * gyro_rad_per_lsb, raw.gyro[1] * gyro_rad_per_lsb,
+                  raw.gyro[2] * gyro_rad_per_lsb};
   const Vec3 accel{raw.accel[0] * accel_m_s2_per_lsb, raw.accel[1] * accel_m_s2_per_lsb,
                    raw.accel[2] * accel_m_s2_per_lsb};
   out.gyro_rad_s = apply(remap, gyro) - gyro_bias_rad_s;
@@ -27,18 +28,26 @@ void RestStatistics::add(const std::int16_t gyro[3], float lsb_per_dps) {
 
 const char* to_string(ImuStatus s) {
   switch (s) {
-    case ImuStatus::kOk: return "ok";
-    case ImuStatus::kNoAnswer: return "no answer on the bus (wiring, address, pull-ups)";
-    case ImuStatus::kWrongIdentity: return "WHO_AM_I is not the chip's (another chip or a clone)";
-    case ImuStatus::kConfigMismatch: return "configuration did not read back";
-    case ImuStatus::kNotAtRest: return "moved during gyro calibration";
-    case ImuStatus::kBiasTooLarge: return "gyro bias beyond its specification";
-    case ImuStatus::kNotInitialised: return "not initialised";
+    case ImuStatus::kOk:
+      return "ok";
+    case ImuStatus::kNoAnswer:
+      return "no answer on the bus (wiring, address, pull-ups)";
+    case ImuStatus::kWrongIdentity:
+      return "WHO_AM_I is not the chip's (another chip or a clone)";
+    case ImuStatus::kConfigMismatch:
+      return "configuration did not read back";
+    case ImuStatus::kNotAtRest:
+      return "moved during gyro calibration";
+    case ImuStatus::kBiasTooLarge:
+      return "gyro bias beyond its specification";
+    case ImuStatus::kNotInitialised:
+      return "not initialised";
   }
   return "?";
 }
 
-ImuStatus RestStatistics::result(const RestLimits& limits, const AxisRemap& remap, Vec3& bias_rad_s) const {
+ImuStatus RestStatistics::result(const RestLimits& limits, const AxisRemap& remap,
+                                 Vec3& bias_rad_s) const {
   for (int a = 0; a < 3; ++a) {
     if (std_dps(a) > limits.max_std_dps) return ImuStatus::kNotAtRest;
     if (std::fabs(mean_[a]) > limits.max_bias_dps) return ImuStatus::kBiasTooLarge;

@@ -18,10 +18,12 @@ float esc_pwm_pulse_us(float command) { return 1000.0f + 1000.0f * clamp01(comma
 float oneshot125_pulse_us(float command) { return 125.0f + 125.0f * clamp01(command); }
 
 std::uint32_t pulse_duty(float pulse_us, float frequency_hz, unsigned resolution_bits) {
-  if (resolution_bits == 0 || resolution_bits > 20 || !(frequency_hz > 0.0f) || !(pulse_us > 0.0f)) return 0;
+  if (resolution_bits == 0 || resolution_bits > 20 || !(frequency_hz > 0.0f) || !(pulse_us > 0.0f))
+    return 0;
   const float period_us = 1e6f / frequency_hz;
   const float fraction = pulse_us < period_us ? pulse_us / period_us : 1.0f;
-  return static_cast<std::uint32_t>(std::lround(fraction * static_cast<float>(1u << resolution_bits)));
+  return static_cast<std::uint32_t>(
+      std::lround(fraction * static_cast<float>(1u << resolution_bits)));
 }
 
 std::uint16_t dshot_throttle(float command, bool armed) {

@@ -11,20 +11,28 @@ namespace reg = mpu6050;
 
 float gyro_lsb_per_dps(GyroRange r) {
   switch (r) {
-    case GyroRange::k250dps: return 131.0f;
-    case GyroRange::k500dps: return 65.5f;
-    case GyroRange::k1000dps: return 32.8f;
-    case GyroRange::k2000dps: return 16.4f;
+    case GyroRange::k250dps:
+      return 131.0f;
+    case GyroRange::k500dps:
+      return 65.5f;
+    case GyroRange::k1000dps:
+      return 32.8f;
+    case GyroRange::k2000dps:
+      return 16.4f;
   }
   return 16.4f;
 }
 
 float accel_lsb_per_g(AccelRange r) {
   switch (r) {
-    case AccelRange::k2g: return 16384.0f;
-    case AccelRange::k4g: return 8192.0f;
-    case AccelRange::k8g: return 4096.0f;
-    case AccelRange::k16g: return 2048.0f;
+    case AccelRange::k2g:
+      return 16384.0f;
+    case AccelRange::k4g:
+      return 8192.0f;
+    case AccelRange::k8g:
+      return 4096.0f;
+    case AccelRange::k16g:
+      return 2048.0f;
   }
   return 2048.0f;
 }
@@ -70,17 +78,21 @@ ImuStatus Mpu6050::init() {
   // Reset, then reset the signal paths, as the register map's reset procedure asks [RM 4.28].
   if (!bus_.write_register(reg::kPwrMgmt1, reg::kDeviceReset)) return ImuStatus::kNoAnswer;
   bus_.delay_ms(reg::kResetWaitMs);
-  if (!bus_.write_register(reg::kSignalPathReset, reg::kSignalPathResetAll)) return ImuStatus::kNoAnswer;
+  if (!bus_.write_register(reg::kSignalPathReset, reg::kSignalPathResetAll))
+    return ImuStatus::kNoAnswer;
   bus_.delay_ms(reg::kResetWaitMs);
   float actual = 0.0f;
   const std::uint8_t div = sample_rate_divider(s_.low_pass, s_.sample_rate_hz, actual);
-  const struct { std::uint8_t reg, value; } writes[] = {
+  const struct {
+    std::uint8_t reg, value;
+  } writes[] = {
       {reg::kPwrMgmt1, reg::kClockPllGyroX},  // awake, PLL clock
       {reg::kPwrMgmt2, 0x00},                 // every axis on
       {reg::kConfig, static_cast<std::uint8_t>(s_.low_pass)},
       {reg::kSmplrtDiv, div},
       {reg::kGyroConfig, static_cast<std::uint8_t>(static_cast<std::uint8_t>(s_.gyro_range) << 3)},
-      {reg::kAccelConfig, static_cast<std::uint8_t>(static_cast<std::uint8_t>(s_.accel_range) << 3)},
+      {reg::kAccelConfig,
+       static_cast<std::uint8_t>(static_cast<std::uint8_t>(s_.accel_range) << 3)},
       {reg::kIntPinCfg, reg::kIntPinPulseActiveHigh},
       {reg::kIntEnable, reg::kDataReadyEnable},
   };

@@ -5,8 +5,8 @@ namespace swiftlet {
 void EstimatorBank::configure(const EstimatorBankSettings& s) {
   madgwick_.configure(s.madgwick);
   const InertialLowPassSettings& old = inertial_.settings();
-  const bool redesign = old.sample_rate_hz != s.inertial.sample_rate_hz ||
-                        old.tau_acc != s.inertial.tau_acc;
+  const bool redesign =
+      old.sample_rate_hz != s.inertial.sample_rate_hz || old.tau_acc != s.inertial.tau_acc;
   inertial_.configure(s.inertial);
   if (redesign && inertial_.ready()) inertial_.start_from(inertial_.attitude());
   if (s.kind != kind_) {

@@ -43,7 +43,7 @@ void InertialLowPassAhrs::configure(const InertialLowPassSettings& s) {
   accel_lp_.design(s.startup_tau_acc, rate);
   startup_alpha_ = accel_lp_.alpha;
   accel_lp_.alpha = since_start_s_ < s.startup_time ? startup_alpha_ : accel_alpha_;
-  rest_gyro_lp_.design(0.5f, rate);   // rest detection looks at the last ~0.5 s
+  rest_gyro_lp_.design(0.5f, rate);  // rest detection looks at the last ~0.5 s
   rest_accel_lp_.design(0.5f, rate);
   k_mag_ = s.tau_mag > 0.0f ? 1.0f / (s.tau_mag * rate) : 1.0f;
   k_bias_rest_ = s.tau_bias_rest > 0.0f ? 1.0f / (s.tau_bias_rest * rate) : 1.0f;
@@ -126,11 +126,10 @@ void InertialLowPassAhrs::update_rest(const ImuSample& sample, float dt_s) {
   const Vec3 gyro_lp = rest_gyro_lp_.apply(sample.gyro_rad_s);
   const Vec3 accel_lp = rest_accel_lp_.apply(sample.accel_m_s2);
   const float gyro_th = deg_to_rad(s_.rest_gyro_threshold);
-  const bool steady =
-      norm_squared(sample.gyro_rad_s - gyro_lp) < gyro_th * gyro_th &&
-      norm_squared(sample.gyro_rad_s - bias_) < 4.0f * gyro_th * gyro_th &&
-      norm_squared(sample.accel_m_s2 - accel_lp) <
-          s_.rest_accel_threshold * s_.rest_accel_threshold;
+  const bool steady = norm_squared(sample.gyro_rad_s - gyro_lp) < gyro_th * gyro_th &&
+                      norm_squared(sample.gyro_rad_s - bias_) < 4.0f * gyro_th * gyro_th &&
+                      norm_squared(sample.accel_m_s2 - accel_lp) <
+                          s_.rest_accel_threshold * s_.rest_accel_threshold;
   rest_s_ = steady ? rest_s_ + dt_s : 0.0f;
   if (at_rest()) {
     bias_ = clamp_norm(bias_ + (gyro_lp - bias_) * k_bias_rest_, deg_to_rad(s_.max_bias));

@@ -14,10 +14,8 @@ Quaternion gravity_gradient(const Quaternion& q, const Vec3& g) {
   const float f1 = 2.0f * (q.x * q.z - q.w * q.y) - g.x;
   const float f2 = 2.0f * (q.w * q.x + q.y * q.z) - g.y;
   const float f3 = 1.0f - 2.0f * (q.x * q.x + q.y * q.y) - g.z;
-  return {-2.0f * q.y * f1 + 2.0f * q.x * f2,
-          2.0f * q.z * f1 + 2.0f * q.w * f2 - 4.0f * q.x * f3,
-          -2.0f * q.w * f1 + 2.0f * q.z * f2 - 4.0f * q.y * f3,
-          2.0f * q.x * f1 + 2.0f * q.y * f2};
+  return {-2.0f * q.y * f1 + 2.0f * q.x * f2, 2.0f * q.z * f1 + 2.0f * q.w * f2 - 4.0f * q.x * f3,
+          -2.0f * q.w * f1 + 2.0f * q.z * f2 - 4.0f * q.y * f3, 2.0f * q.x * f1 + 2.0f * q.y * f2};
 }
 
 // grad(f) = J_b^T f_b for the magnetic reference (bx, 0, bz) and the unit observation m
@@ -45,8 +43,7 @@ void Madgwick::reset() {
 
 void Madgwick::update(const ImuSample& sample, float dt_s) {
   const bool have_accel = norm_squared(sample.accel_m_s2) > 0.0f;
-  const bool use_mag =
-      s_.use_magnetometer && sample.has_mag && norm_squared(sample.mag_ut) > 0.0f;
+  const bool use_mag = s_.use_magnetometer && sample.has_mag && norm_squared(sample.mag_ut) > 0.0f;
   if (!initialised_) {
     if (!have_accel) return;  // nothing to start from yet
     q_ = initial_attitude(sample.accel_m_s2, sample.mag_ut, use_mag);

@@ -60,18 +60,18 @@ AttitudeControllerSettings attitude_settings(const ParameterTable& p) {
   s.fixed_point = p.get_bool(P::kCtlFixedPoint);
 
   const float rate_limit = p.get(P::kCtlAngleRateLimit);
-  s.angle[kRoll] = pid_from(p, {P::kAngRollKp, P::kAngRollKi, P::kAngRollKd, P::kAngRollILimit},
-                            rate_limit);
-  s.angle[kPitch] = pid_from(
-      p, {P::kAngPitchKp, P::kAngPitchKi, P::kAngPitchKd, P::kAngPitchILimit}, rate_limit);
+  s.angle[kRoll] =
+      pid_from(p, {P::kAngRollKp, P::kAngRollKi, P::kAngRollKd, P::kAngRollILimit}, rate_limit);
+  s.angle[kPitch] =
+      pid_from(p, {P::kAngPitchKp, P::kAngPitchKi, P::kAngPitchKd, P::kAngPitchILimit}, rate_limit);
   s.single[kRoll] = pid_from(
       p, {P::kSingleRollKp, P::kSingleRollKi, P::kSingleRollKd, P::kSingleRollILimit}, 1.0f);
   s.single[kPitch] = pid_from(
       p, {P::kSinglePitchKp, P::kSinglePitchKi, P::kSinglePitchKd, P::kSinglePitchILimit}, 1.0f);
-  s.rate[kRoll] = pid_from(
-      p, {P::kRateRollKp, P::kRateRollKi, P::kRateRollKd, P::kRateRollILimit}, 1.0f);
-  s.rate[kPitch] = pid_from(
-      p, {P::kRatePitchKp, P::kRatePitchKi, P::kRatePitchKd, P::kRatePitchILimit}, 1.0f);
+  s.rate[kRoll] =
+      pid_from(p, {P::kRateRollKp, P::kRateRollKi, P::kRateRollKd, P::kRateRollILimit}, 1.0f);
+  s.rate[kPitch] =
+      pid_from(p, {P::kRatePitchKp, P::kRatePitchKi, P::kRatePitchKd, P::kRatePitchILimit}, 1.0f);
   s.rate[kYaw] =
       pid_from(p, {P::kRateYawKp, P::kRateYawKi, P::kRateYawKd, P::kRateYawILimit}, 1.0f);
   for (PidSettings& r : s.rate) r.kff = p.get(P::kRateFeedforward);

@@ -31,7 +31,8 @@ void FlightController::apply_parameters() {
   // A bench test starts only from a change made while running, never from the values the
   // table holds at start-up (a stored mot.test_motor must not spin a motor at power-on).
   motor_test_requested_ = tick_ != 0;
-  if (tick_ == 0 && params_.get_int(ParamId::kMotTestMotor) != 0) params_.set(ParamId::kMotTestMotor, 0.0f);
+  if (tick_ == 0 && params_.get_int(ParamId::kMotTestMotor) != 0)
+    params_.set(ParamId::kMotTestMotor, 0.0f);
   controller_.configure(attitude_settings(params_));
   mixer_.configure(mixer_settings(params_));
   state_machine_.configure(flight_state_settings(params_));
@@ -121,11 +122,13 @@ MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& co
     const MixerResult mix = mixer_.mix({throttle, torque.roll, torque.pitch, torque.yaw});
     motors = mix.motors;
     saturated = mix.saturated;
-    if (motor_test_.running()) motor_test_.request(0, 0.0f, 0.0f, now_us);  // arming ends a bench test
+    if (motor_test_.running())
+      motor_test_.request(0, 0.0f, 0.0f, now_us);  // arming ends a bench test
   } else {
     controller_.reset();  // integrators, filters and braking state start clean on every arm
     if (motor_test_requested_) {
-      motor_test_.request(params_.get_int(ParamId::kMotTestMotor), params_.get(ParamId::kMotTestThrottle),
+      motor_test_.request(params_.get_int(ParamId::kMotTestMotor),
+                          params_.get(ParamId::kMotTestThrottle),
                           params_.get(ParamId::kMotTestTime), now_us);
     }
     motors = motor_test_.outputs(now_us, state_machine_.link_fresh());

@@ -4,54 +4,73 @@ namespace swiftlet {
 
 namespace {
 // Learning the hover throttle: PT1 time constant and the flying time before it is trusted.
-constexpr float kHoverLearnTau = 2.0f;      // s
-constexpr float kHoverTrustAfter = 2.0f;    // s
-constexpr float kHoverMin = 0.15f;          // clamp of the learnt value (stick units)
+constexpr float kHoverLearnTau = 2.0f;    // s
+constexpr float kHoverTrustAfter = 2.0f;  // s
+constexpr float kHoverMin = 0.15f;        // clamp of the learnt value (stick units)
 constexpr float kHoverMax = 0.85f;
-constexpr float kMaxTickGap = 0.1f;         // s; a longer gap is treated as 0.1 s
+constexpr float kMaxTickGap = 0.1f;  // s; a longer gap is treated as 0.1 s
 
 float clamp01(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 }  // namespace
 
 const char* to_string(FlightState s) {
   switch (s) {
-    case FlightState::kDisarmed: return "DISARMED";
-    case FlightState::kArmed: return "ARMED";
-    case FlightState::kFailsafe: return "FAILSAFE";
+    case FlightState::kDisarmed:
+      return "DISARMED";
+    case FlightState::kArmed:
+      return "ARMED";
+    case FlightState::kFailsafe:
+      return "FAILSAFE";
   }
   return "?";
 }
 
 const char* to_string(ArmRefusal r) {
   switch (r) {
-    case ArmRefusal::kNone: return "none";
-    case ArmRefusal::kNoLink: return "no command link";
-    case ArmRefusal::kArmNotReleased: return "release arm first";
-    case ArmRefusal::kThrottleNotLow: return "throttle not low";
-    case ArmRefusal::kImuUnhealthy: return "IMU unhealthy";
-    case ArmRefusal::kEstimatorNotReady: return "attitude estimate not ready";
-    case ArmRefusal::kTiltTooHigh: return "tilted too far";
-    case ArmRefusal::kLoopRateLow: return "control loop below rate";
+    case ArmRefusal::kNone:
+      return "none";
+    case ArmRefusal::kNoLink:
+      return "no command link";
+    case ArmRefusal::kArmNotReleased:
+      return "release arm first";
+    case ArmRefusal::kThrottleNotLow:
+      return "throttle not low";
+    case ArmRefusal::kImuUnhealthy:
+      return "IMU unhealthy";
+    case ArmRefusal::kEstimatorNotReady:
+      return "attitude estimate not ready";
+    case ArmRefusal::kTiltTooHigh:
+      return "tilted too far";
+    case ArmRefusal::kLoopRateLow:
+      return "control loop below rate";
   }
   return "?";
 }
 
 const char* to_string(FailsafePhase p) {
   switch (p) {
-    case FailsafePhase::kNone: return "none";
-    case FailsafePhase::kHold: return "hold";
-    case FailsafePhase::kDescend: return "descend";
+    case FailsafePhase::kNone:
+      return "none";
+    case FailsafePhase::kHold:
+      return "hold";
+    case FailsafePhase::kDescend:
+      return "descend";
   }
   return "?";
 }
 
 const char* to_string(DisarmReason r) {
   switch (r) {
-    case DisarmReason::kNone: return "none";
-    case DisarmReason::kCommand: return "command";
-    case DisarmReason::kKill: return "kill";
-    case DisarmReason::kLanded: return "landed";
-    case DisarmReason::kFailsafeTimeout: return "failsafe timeout";
+    case DisarmReason::kNone:
+      return "none";
+    case DisarmReason::kCommand:
+      return "command";
+    case DisarmReason::kKill:
+      return "kill";
+    case DisarmReason::kLanded:
+      return "landed";
+    case DisarmReason::kFailsafeTimeout:
+      return "failsafe timeout";
   }
   return "?";
 }

@@ -47,7 +47,8 @@ LinkError admit(const std::uint8_t* packet, std::size_t size, const MessageAuthe
   std::uint8_t expected[kTagSize];
   mac.tag(packet, signed_part, expected);
   std::uint8_t diff = 0;  // constant time: no early exit on the first differing byte
-  for (std::size_t i = 0; i < kTagSize; ++i) diff |= static_cast<std::uint8_t>(expected[i] ^ packet[signed_part + i]);
+  for (std::size_t i = 0; i < kTagSize; ++i)
+    diff |= static_cast<std::uint8_t>(expected[i] ^ packet[signed_part + i]);
   if (diff != 0) return LinkError::kBadSignature;
   if (policy.session != 0 && header.session != policy.session) return LinkError::kWrongSession;
   return LinkError::kOk;

@@ -148,7 +148,8 @@ int DroneLink::admit_sender(const Header& h, const hal::Endpoint& from, std::uin
   return a.slot;
 }
 
-void DroneLink::take_command(const Header& h, const CommandMessage& c, int slot, std::uint64_t now_us) {
+void DroneLink::take_command(const Header& h, const CommandMessage& c, int slot,
+                             std::uint64_t now_us) {
   const bool pilot_live = has_pilot_ && now_us - last_command_us_ <= s_.pilot_timeout_us;
   if (c.kill) kill_until_us_ = now_us + kKillHoldUs;
   if (pilot_live && h.sender != pilot_ && !c.kill) {
@@ -161,7 +162,8 @@ void DroneLink::take_command(const Header& h, const CommandMessage& c, int slot,
       char who[16];
       name_sender(who, pilot_);
       char text[kMaxStatusText + 1];
-      compose(text, {"not the pilot: ", who, " is flying; you take over once its commands stop for fs.timeout"});
+      compose(text, {"not the pilot: ", who,
+                     " is flying; you take over once its commands stop for fs.timeout"});
       send_text(&p.endpoint, 4, text, now_us);
     }
     return;
@@ -333,8 +335,9 @@ void DroneLink::poll(std::uint64_t now_us, const PortReadings& port) {
     if (n > 0) send(nullptr, MessageType::kParamValue, payload, n, now_us);
   }
   if (now_us >= next_telemetry_us_) {
-    next_telemetry_us_ = now_us - next_telemetry_us_ > telemetry_period_us_ ? now_us + telemetry_period_us_
-                                                                              : next_telemetry_us_ + telemetry_period_us_;
+    next_telemetry_us_ = now_us - next_telemetry_us_ > telemetry_period_us_
+                             ? now_us + telemetry_period_us_
+                             : next_telemetry_us_ + telemetry_period_us_;
     telemetry_.read(latest_);
     if (has_recipients()) report_state_changes(now_us);
     TelemetryMessage t;

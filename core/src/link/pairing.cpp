@@ -55,10 +55,13 @@ ConsoleLine parse_console_line(const char* line, std::size_t length) {
   const std::size_t word_length = word_end - begin;
   std::size_t arg = word_end;
   while (arg < end && is_space(line[arg])) ++arg;
-  if (equals(word, word_length, "status") && arg == end) out.command = ConsoleCommand::kStatus;
-  else if (equals(word, word_length, "reboot") && arg == end) out.command = ConsoleCommand::kReboot;
+  if (equals(word, word_length, "status") && arg == end)
+    out.command = ConsoleCommand::kStatus;
+  else if (equals(word, word_length, "reboot") && arg == end)
+    out.command = ConsoleCommand::kReboot;
   else if (equals(word, word_length, "key")) {
-    out.command = parse_key_hex(line + arg, end - arg, out.key) ? ConsoleCommand::kKey : ConsoleCommand::kMalformed;
+    out.command = parse_key_hex(line + arg, end - arg, out.key) ? ConsoleCommand::kKey
+                                                                : ConsoleCommand::kMalformed;
   } else {
     out.command = ConsoleCommand::kUnknown;
   }

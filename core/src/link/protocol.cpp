@@ -21,7 +21,9 @@ std::uint16_t to_u16(float v, float scale) {
   if (x >= 65535.0f) return 65535;
   return static_cast<std::uint16_t>(std::lround(x));
 }
-std::uint16_t clamp_u16(std::uint32_t v) { return v > 65535u ? 65535u : static_cast<std::uint16_t>(v); }
+std::uint16_t clamp_u16(std::uint32_t v) {
+  return v > 65535u ? 65535u : static_cast<std::uint16_t>(v);
+}
 
 std::uint32_t float_bits(float v) {
   std::uint32_t b;
@@ -104,22 +106,38 @@ bool copy_name(char (&dst)[kMaxNameLength + 1], const char* name) {
 
 const char* to_string(LinkError e) {
   switch (e) {
-    case LinkError::kOk: return "ok";
-    case LinkError::kTooShort: return "datagram too short";
-    case LinkError::kTooLong: return "datagram too long";
-    case LinkError::kBadMagic: return "bad magic";
-    case LinkError::kBadVersion: return "unsupported protocol version";
-    case LinkError::kUnknownType: return "unknown message type";
-    case LinkError::kBadFlags: return "unknown flags or reserved byte set";
-    case LinkError::kBadLength: return "payload length does not fit the message";
-    case LinkError::kOutOfRange: return "field out of range";
-    case LinkError::kUnsigned: return "unsigned packet where signing is required";
-    case LinkError::kBadSignature: return "bad signature";
-    case LinkError::kReplayed: return "replayed packet";
-    case LinkError::kStale: return "stale packet (older than the replay window)";
-    case LinkError::kBufferTooSmall: return "output buffer too small";
-    case LinkError::kWrongDirection: return "wrong direction (a reflected datagram)";
-    case LinkError::kWrongSession: return "for another boot of the drone (replayed after a reboot?)";
+    case LinkError::kOk:
+      return "ok";
+    case LinkError::kTooShort:
+      return "datagram too short";
+    case LinkError::kTooLong:
+      return "datagram too long";
+    case LinkError::kBadMagic:
+      return "bad magic";
+    case LinkError::kBadVersion:
+      return "unsupported protocol version";
+    case LinkError::kUnknownType:
+      return "unknown message type";
+    case LinkError::kBadFlags:
+      return "unknown flags or reserved byte set";
+    case LinkError::kBadLength:
+      return "payload length does not fit the message";
+    case LinkError::kOutOfRange:
+      return "field out of range";
+    case LinkError::kUnsigned:
+      return "unsigned packet where signing is required";
+    case LinkError::kBadSignature:
+      return "bad signature";
+    case LinkError::kReplayed:
+      return "replayed packet";
+    case LinkError::kStale:
+      return "stale packet (older than the replay window)";
+    case LinkError::kBufferTooSmall:
+      return "output buffer too small";
+    case LinkError::kWrongDirection:
+      return "wrong direction (a reflected datagram)";
+    case LinkError::kWrongSession:
+      return "for another boot of the drone (replayed after a reboot?)";
   }
   return "?";
 }
@@ -130,8 +148,10 @@ bool sent_by_drone(MessageType t) {
     case MessageType::kParamValue:
     case MessageType::kHeartbeat:
     case MessageType::kStatusText:
-    case MessageType::kVideoChunk: return true;
-    default: return false;
+    case MessageType::kVideoChunk:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -141,8 +161,10 @@ bool sent_by_ground(MessageType t) {
     case MessageType::kParamGet:
     case MessageType::kParamSet:
     case MessageType::kParamList:
-    case MessageType::kHeartbeat: return true;
-    default: return false;
+    case MessageType::kHeartbeat:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -153,7 +175,8 @@ LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out) 
   if (r.u16() != kMagic) return LinkError::kBadMagic;
   if (r.u8() != kVersion) return LinkError::kBadVersion;
   const std::uint8_t type = r.u8();
-  if (type < 1 || type > static_cast<std::uint8_t>(MessageType::kVideoChunk)) return LinkError::kUnknownType;
+  if (type < 1 || type > static_cast<std::uint8_t>(MessageType::kVideoChunk))
+    return LinkError::kUnknownType;
   const std::uint8_t flags = r.u8();
   const std::uint8_t reserved = r.u8();
   if ((flags & ~(kFlagSigned | kFlagFromDrone)) != 0 || reserved != 0) return LinkError::kBadFlags;
@@ -248,7 +271,8 @@ LinkError decode(const std::uint8_t* p, std::size_t size, HeartbeatMessage& m) {
   h.role = r.u8();
   h.state = r.u8();
   h.uptime_ms = r.u32();
-  if (h.role > 1 || (h.role == 0 && h.state > 2) || (h.role == 1 && (h.state & ~kHeartbeatWantsVideo) != 0)) {
+  if (h.role > 1 || (h.role == 0 && h.state > 2) ||
+      (h.role == 1 && (h.state & ~kHeartbeatWantsVideo) != 0)) {
     return LinkError::kOutOfRange;
   }
   m = h;
@@ -360,9 +384,10 @@ LinkError decode(const std::uint8_t* p, std::size_t size, ParamValueMessage& m) 
   if (e != LinkError::kOk) return e;
   // index 0xFFFF answers a request for an unknown name (result says why).
   const bool unknown = v.index == 0xFFFF && result != 0;
-  if ((!unknown && v.index >= v.count) || type > 3 || result > static_cast<std::uint8_t>(ParamError::kBootOnlyArmed) ||
-      flags > 1 || !std::isfinite(v.running) || !std::isfinite(v.value) ||
-      !std::isfinite(v.default_value) || !std::isfinite(v.min) || !std::isfinite(v.max) || v.min > v.max) {
+  if ((!unknown && v.index >= v.count) || type > 3 ||
+      result > static_cast<std::uint8_t>(ParamError::kBootOnlyArmed) || flags > 1 ||
+      !std::isfinite(v.running) || !std::isfinite(v.value) || !std::isfinite(v.default_value) ||
+      !std::isfinite(v.min) || !std::isfinite(v.max) || v.min > v.max) {
     return LinkError::kOutOfRange;
   }
   v.type = static_cast<ParamType>(type);
@@ -384,10 +409,11 @@ constexpr std::uint8_t kTlmLinkFresh = 0x01, kTlmImuHealthy = 0x02, kTlmEstimato
 constexpr std::uint16_t kAgeUnknown = 0xFFFF;  // sample-age fields: the sample's time is not known
 std::uint16_t age_field(bool known, std::uint32_t us) {
   if (!known) return kAgeUnknown;
-  return us >= kAgeUnknown ? static_cast<std::uint16_t>(kAgeUnknown - 1) : static_cast<std::uint16_t>(us);
+  return us >= kAgeUnknown ? static_cast<std::uint16_t>(kAgeUnknown - 1)
+                           : static_cast<std::uint16_t>(us);
 }
 constexpr std::int16_t kNoHeight = -32768;  // height field: the drone has no height sensor
-}
+}  // namespace
 
 std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t capacity) {
   const FlightTelemetry& f = m.flight;
@@ -398,11 +424,11 @@ std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t cap
   w.u8(static_cast<std::uint8_t>(f.arm_refusal));
   w.u8(static_cast<std::uint8_t>(f.last_disarm));
   w.u8(static_cast<std::uint8_t>(f.mode));
-  w.u8(static_cast<std::uint8_t>((f.link_fresh ? kTlmLinkFresh : 0) | (f.imu_healthy ? kTlmImuHealthy : 0) |
-                                 (f.estimator_ready ? kTlmEstimatorReady : 0) |
-                                 (f.mixer_saturated ? kTlmMixerSaturated : 0) |
-                                 (f.target.angle_mode ? kTlmAngleMode : 0) |
-                                 (f.loop.wake == WakeSource::kDataReady ? kTlmDataReady : 0)));
+  w.u8(static_cast<std::uint8_t>(
+      (f.link_fresh ? kTlmLinkFresh : 0) | (f.imu_healthy ? kTlmImuHealthy : 0) |
+      (f.estimator_ready ? kTlmEstimatorReady : 0) | (f.mixer_saturated ? kTlmMixerSaturated : 0) |
+      (f.target.angle_mode ? kTlmAngleMode : 0) |
+      (f.loop.wake == WakeSource::kDataReady ? kTlmDataReady : 0)));
   w.i16(to_i16(f.attitude.w, 32767.0f));
   w.i16(to_i16(f.attitude.x, 32767.0f));
   w.i16(to_i16(f.attitude.y, 32767.0f));
@@ -495,7 +521,8 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   f.command_sequence = r.u32();
   t.port.battery_v = r.u16() * 1e-3f;
   const std::int16_t height_cm = r.i16();
-  t.port.height_m = height_cm == kNoHeight ? std::numeric_limits<float>::quiet_NaN() : height_cm * 0.01f;
+  t.port.height_m =
+      height_cm == kNoHeight ? std::numeric_limits<float>::quiet_NaN() : height_cm * 0.01f;
   t.link.received = r.u32();
   t.link.rejected = r.u32();
   t.link.command_age_ms = r.u16();

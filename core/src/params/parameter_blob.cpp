@@ -21,7 +21,8 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
   return ~crc;
 }
 
-std::size_t encode_parameters(const ParameterTable& table, std::uint8_t* out, std::size_t capacity) {
+std::size_t encode_parameters(const ParameterTable& table, std::uint8_t* out,
+                              std::size_t capacity) {
   link::ByteWriter w(out, capacity);
   w.bytes(kMagic, sizeof kMagic);
   w.u16(static_cast<std::uint16_t>(kParamCount));
@@ -37,7 +38,8 @@ std::size_t encode_parameters(const ParameterTable& table, std::uint8_t* out, st
   return w.ok() ? w.size() : 0;
 }
 
-ParameterRestore decode_parameters(const std::uint8_t* blob, std::size_t size, ParameterTable& table) {
+ParameterRestore decode_parameters(const std::uint8_t* blob, std::size_t size,
+                                   ParameterTable& table) {
   ParameterRestore r;
   if (size < 4 + 2 + 4 || std::memcmp(blob, kMagic, sizeof kMagic) != 0) return r;
   link::ByteReader header(blob + 4, 2);
@@ -56,8 +58,10 @@ ParameterRestore decode_parameters(const std::uint8_t* blob, std::size_t size, P
       ++r.unknown;
       continue;
     }
-    if (table.set(name, value) == ParamError::kOk) ++r.restored;
-    else ++r.refused;
+    if (table.set(name, value) == ParamError::kOk)
+      ++r.restored;
+    else
+      ++r.refused;
   }
   return r;
 }

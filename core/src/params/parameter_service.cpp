@@ -23,7 +23,8 @@ void ParameterUpdates::apply(ParameterTable& table, bool disarmed, int budget) {
   int n = 0;
   // A change is taken only when its result has room: none is ever lost.
   const std::size_t room = channel_.results.writable();
-  const int limit = static_cast<int>(room < static_cast<std::size_t>(kMaxBudget) ? room : kMaxBudget);
+  const int limit =
+      static_cast<int>(room < static_cast<std::size_t>(kMaxBudget) ? room : kMaxBudget);
   ParamChange c;
   while (n < budget && n < limit && channel_.changes.pop(c)) {
     const bool refused = param_def(c.id).boot_only && !disarmed && c.value != table.stored(c.id);
@@ -58,7 +59,8 @@ link::ParamValueMessage describe(int index, float stored, float running, ParamEr
 }
 }  // namespace
 
-link::ParamValueMessage describe_parameter(const ParameterTable& table, int index, ParamError result) {
+link::ParamValueMessage describe_parameter(const ParameterTable& table, int index,
+                                           ParamError result) {
   const auto id = static_cast<ParamId>(index);
   return describe(index, table.stored(id), table.get(id), result);
 }
@@ -71,7 +73,9 @@ void ParameterService::refresh() {
   if (channel_.published.read(table_)) has_table_ = true;
 }
 
-void ParameterService::answer(int index, ParamError result) { replies_.push(describe_parameter(table_, index, result)); }
+void ParameterService::answer(int index, ParamError result) {
+  replies_.push(describe_parameter(table_, index, result));
+}
 
 bool ParameterService::serve(const link::ParamRequest& r) {
   if (!replies_.can_push()) return false;

@@ -15,8 +15,14 @@ constexpr bool is_boot_only(ParamId id) {
 }
 
 constexpr ParamDef kDefs[] = {
-#define SWIFTLET_PARAM_DEF(id, name, type, def, lo, hi, unit, desc)                                             \
-  {name, ParamType::type, static_cast<float>(def), static_cast<float>(lo), static_cast<float>(hi), unit, desc, \
+#define SWIFTLET_PARAM_DEF(id, name, type, def, lo, hi, unit, desc) \
+  {name,                                                            \
+   ParamType::type,                                                 \
+   static_cast<float>(def),                                         \
+   static_cast<float>(lo),                                          \
+   static_cast<float>(hi),                                          \
+   unit,                                                            \
+   desc,                                                            \
    is_boot_only(ParamId::id)},
     SWIFTLET_PARAMETERS(SWIFTLET_PARAM_DEF)
 #undef SWIFTLET_PARAM_DEF
@@ -34,22 +40,32 @@ static_assert(defaults_in_range(), "a parameter default lies outside its own ran
 
 const char* to_string(ParamError e) {
   switch (e) {
-    case ParamError::kOk: return "ok";
-    case ParamError::kUnknownName: return "unknown parameter";
-    case ParamError::kNotANumber: return "value is not a finite number";
-    case ParamError::kOutOfRange: return "value outside the parameter's range";
-    case ParamError::kNotWhole: return "value must be a whole number for this parameter";
-    case ParamError::kBootOnlyArmed: return "takes effect at the next start: disarm to change it";
+    case ParamError::kOk:
+      return "ok";
+    case ParamError::kUnknownName:
+      return "unknown parameter";
+    case ParamError::kNotANumber:
+      return "value is not a finite number";
+    case ParamError::kOutOfRange:
+      return "value outside the parameter's range";
+    case ParamError::kNotWhole:
+      return "value must be a whole number for this parameter";
+    case ParamError::kBootOnlyArmed:
+      return "takes effect at the next start: disarm to change it";
   }
   return "?";
 }
 
 const char* to_string(ParamType t) {
   switch (t) {
-    case ParamType::kFloat: return "float";
-    case ParamType::kInt: return "int";
-    case ParamType::kBool: return "bool";
-    case ParamType::kEnum: return "enum";
+    case ParamType::kFloat:
+      return "float";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kEnum:
+      return "enum";
   }
   return "?";
 }

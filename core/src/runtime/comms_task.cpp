@@ -9,7 +9,9 @@ namespace swiftlet {
 CommsTask::CommsTask(const CommsTaskPorts& ports, const CommsTaskSettings& settings)
     : p_(ports), s_(settings), battery_(settings.battery) {}
 
-bool CommsTask::disarmed() const { return p_.link.latest_telemetry().state == FlightState::kDisarmed; }
+bool CommsTask::disarmed() const {
+  return p_.link.latest_telemetry().state == FlightState::kDisarmed;
+}
 
 void CommsTask::read_battery(std::uint64_t now_us) {
   if (p_.battery == nullptr || now_us < next_battery_us_) return;
@@ -68,8 +70,9 @@ void CommsTask::follow_wake_source(std::uint64_t now_us) {
   }
   if (t.loop.wake == wake_) return;
   wake_ = t.loop.wake;
-  const char* text = wake_ == WakeSource::kTimer ? "IMU data-ready stopped: the control loop runs on its timer"
-                                                 : "control loop woken by the IMU data-ready";
+  const char* text = wake_ == WakeSource::kTimer
+                         ? "IMU data-ready stopped: the control loop runs on its timer"
+                         : "control loop woken by the IMU data-ready";
   p_.link.announce(wake_ == WakeSource::kTimer ? 4 : 6, text, now_us);
   p_.system.log(wake_ == WakeSource::kTimer ? hal::LogLevel::kWarning : hal::LogLevel::kInfo, text);
 }
@@ -80,13 +83,23 @@ void CommsTask::report_status() {
   char text[320];
   TextWriter w(text);
   w.put(to_string(t.state)).put(" (arming: ").put(to_string(t.arm_refusal)).put("), loop ");
-  w.put_fixed(t.loop.rate_hz, 1).put(" Hz, jitter p99 ").put_uint(t.loop.jitter_p99_us).put(" us, overruns ");
+  w.put_fixed(t.loop.rate_hz, 1)
+      .put(" Hz, jitter p99 ")
+      .put_uint(t.loop.jitter_p99_us)
+      .put(" us, overruns ");
   w.put_uint(t.loop.overruns).put(", woken by ").put(to_string(t.loop.wake));
   if (t.loop.sample_age_known) {
-    w.put(", sample age p50 ").put_uint(t.loop.sample_age_p50_us).put(" p99 ").put_uint(t.loop.sample_age_p99_us).put(" us");
+    w.put(", sample age p50 ")
+        .put_uint(t.loop.sample_age_p50_us)
+        .put(" p99 ")
+        .put_uint(t.loop.sample_age_p99_us)
+        .put(" us");
   }
   w.put(", IMU ").put(s_.imu_ok ? "ok" : "FAILED").put(", camera ").put(s_.camera_name);
-  w.put(", battery ").put_fixed(battery_.volts(), 2).put(" V (").put_uint(static_cast<std::uint32_t>(battery_.cells()));
+  w.put(", battery ")
+      .put_fixed(battery_.volts(), 2)
+      .put(" V (")
+      .put_uint(static_cast<std::uint32_t>(battery_.cells()));
   w.put(" cells), link received ").put_uint(l.received).put(" rejected ").put_uint(l.rejected);
   w.put(", video frames sent ").put_uint(p_.video != nullptr ? p_.video->stats().frames_sent : 0);
   p_.system.log(hal::LogLevel::kInfo, text);
@@ -106,7 +119,9 @@ void CommsTask::handle(const link::ConsoleLine& line) {
       p_.system.log(hal::LogLevel::kInfo, "link key stored; rebooting");
       p_.system.reboot();
       return;
-    case link::ConsoleCommand::kStatus: report_status(); return;
+    case link::ConsoleCommand::kStatus:
+      report_status();
+      return;
     case link::ConsoleCommand::kReboot:
       if (!disarmed()) {
         p_.system.log(hal::LogLevel::kWarning, "reboot refused: disarm first");
@@ -114,11 +129,14 @@ void CommsTask::handle(const link::ConsoleLine& line) {
       }
       p_.system.reboot();
       return;
-    case link::ConsoleCommand::kMalformed: p_.system.log(hal::LogLevel::kWarning, "usage: key <64 hex digits>"); return;
+    case link::ConsoleCommand::kMalformed:
+      p_.system.log(hal::LogLevel::kWarning, "usage: key <64 hex digits>");
+      return;
     case link::ConsoleCommand::kUnknown:
       p_.system.log(hal::LogLevel::kWarning, "commands: key <64 hex digits> | status | reboot");
       return;
-    case link::ConsoleCommand::kNone: return;
+    case link::ConsoleCommand::kNone:
+      return;
   }
 }
 

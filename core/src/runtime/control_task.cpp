@@ -2,9 +2,9 @@
 
 namespace swiftlet {
 
-ControlTask::ControlTask(hal::Imu& imu, hal::Motors& motors, const hal::Clock& clock, FlightController& controller,
-                         TripleBuffer<PilotCommand>& commands, TripleBuffer<FlightTelemetry>& telemetry,
-                         ParameterChannel& parameters)
+ControlTask::ControlTask(hal::Imu& imu, hal::Motors& motors, const hal::Clock& clock,
+                         FlightController& controller, TripleBuffer<PilotCommand>& commands,
+                         TripleBuffer<FlightTelemetry>& telemetry, ParameterChannel& parameters)
     : controller_(controller),
       loop_(imu, motors, clock, controller, commands, telemetry),
       parameters_(parameters) {}

@@ -2,7 +2,9 @@
 
 namespace swiftlet {
 
-TextWriter::TextWriter(char* buffer, std::size_t capacity) : buf_(buffer), capacity_(capacity) { buf_[0] = '\0'; }
+TextWriter::TextWriter(char* buffer, std::size_t capacity) : buf_(buffer), capacity_(capacity) {
+  buf_[0] = '\0';
+}
 
 TextWriter& TextWriter::put(const char* s) {
   for (; *s != '\0' && n_ + 1 < capacity_; ++s) buf_[n_++] = *s;

@@ -4,8 +4,10 @@ namespace swiftlet {
 
 const char* to_string(WakeSource s) {
   switch (s) {
-    case WakeSource::kTimer: return "timer";
-    case WakeSource::kDataReady: return "IMU data-ready";
+    case WakeSource::kTimer:
+      return "timer";
+    case WakeSource::kDataReady:
+      return "IMU data-ready";
   }
   return "?";
 }

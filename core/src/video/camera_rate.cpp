@@ -4,7 +4,8 @@
 
 namespace swiftlet::video {
 
-bool CameraRateMonitor::update(std::uint32_t frames, std::uint32_t now_us, char (&text)[link::kMaxStatusText + 1]) {
+bool CameraRateMonitor::update(std::uint32_t frames, std::uint32_t now_us,
+                               char (&text)[link::kMaxStatusText + 1]) {
   if (expected_ <= 0.0f) return false;
   if (!started_) {  // from the first frame: a camera that takes a second to start is not slow
     if (frames == 0) return false;
@@ -15,7 +16,8 @@ bool CameraRateMonitor::update(std::uint32_t frames, std::uint32_t now_us, char 
   }
   const std::uint32_t elapsed = now_us - window_start_us_;  // wraps with the 32-bit clock
   if (elapsed < kWindowUs) return false;
-  measured_ = static_cast<float>(frames - window_start_frames_) * 1e6f / static_cast<float>(elapsed);
+  measured_ =
+      static_cast<float>(frames - window_start_frames_) * 1e6f / static_cast<float>(elapsed);
   window_start_us_ = now_us;
   window_start_frames_ = frames;
   const bool was_slow = slow_;

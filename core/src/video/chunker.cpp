@@ -27,8 +27,9 @@ bool VideoChunker::begin_frame(const std::uint8_t* frame, std::size_t size, std:
   k_ = static_cast<std::uint16_t>(k);
   total_ = static_cast<std::uint16_t>(k + settings_.parity_chunks);
 
-  index_ = settings_.resync_points ? build_resync_index(frame, size, l, header_, points_, k)
-                                   : ResyncIndexResult{JpegError::kUnsupported, McuStatus::kEndOfScan, 0};
+  index_ = settings_.resync_points
+               ? build_resync_index(frame, size, l, header_, points_, k)
+               : ResyncIndexResult{JpegError::kUnsupported, McuStatus::kEndOfScan, 0};
   const bool indexed = index_.header == JpegError::kOk && header_.scan_offset < size &&
                        header_.scan_offset <= 0xFFFF;
   if (!indexed || !index_.ok()) ++stats_.unindexed;
@@ -60,7 +61,8 @@ bool VideoChunker::begin_frame(const std::uint8_t* frame, std::size_t size, std:
 // A data chunk's protected block, zero-padded to the full symbol size (the erasure code's
 // symbols are all chunk_size + kResyncFieldSize long).
 void VideoChunker::build_symbol(std::uint16_t index, std::uint8_t* symbol) const {
-  const std::size_t n = chunk_data_size(static_cast<std::uint32_t>(size_), settings_.chunk_size, index);
+  const std::size_t n =
+      chunk_data_size(static_cast<std::uint32_t>(size_), settings_.chunk_size, index);
   put_resync(points_[index], symbol);
   std::memcpy(symbol + kResyncFieldSize, frame_ + std::size_t{index} * settings_.chunk_size, n);
   std::memset(symbol + kResyncFieldSize + n, 0, settings_.chunk_size - n);

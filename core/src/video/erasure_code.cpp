@@ -62,7 +62,8 @@ std::uint8_t cauchy_coefficient(std::size_t k, std::size_t parity_row, std::size
 bool erasure_accumulate(const std::uint8_t* symbol, std::size_t i, std::size_t k,
                         std::uint8_t* const* parity, std::size_t m, std::size_t size) {
   if (!valid_shape(k, m) || i >= k) return false;
-  for (std::size_t j = 0; j < m; ++j) multiply_add(parity[j], symbol, cauchy_coefficient(k, j, i), size);
+  for (std::size_t j = 0; j < m; ++j)
+    multiply_add(parity[j], symbol, cauchy_coefficient(k, j, i), size);
   return true;
 }
 

@@ -7,22 +7,30 @@ namespace swiftlet::video {
 // T.81 Figure A.6, read row by row; the 16 trailing 63s make a corrupt run that overshoots
 // index 63 land on a harmless entry instead of outside the block.
 const std::uint8_t kZigZagToNatural[80] = {
-    0,  1,  8,  16, 9,  2,  3,  10, 17, 24, 32, 25, 18, 11, 4,  5,
-    12, 19, 26, 33, 40, 48, 41, 34, 27, 20, 13, 6,  7,  14, 21, 28,
-    35, 42, 49, 56, 57, 50, 43, 36, 29, 22, 15, 23, 30, 37, 44, 51,
-    58, 59, 52, 45, 38, 31, 39, 46, 53, 60, 61, 54, 47, 55, 62, 63,
-    63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63};
+    0,  1,  8,  16, 9,  2,  3,  10, 17, 24, 32, 25, 18, 11, 4,  5,  12, 19, 26, 33,
+    40, 48, 41, 34, 27, 20, 13, 6,  7,  14, 21, 28, 35, 42, 49, 56, 57, 50, 43, 36,
+    29, 22, 15, 23, 30, 37, 44, 51, 58, 59, 52, 45, 38, 31, 39, 46, 53, 60, 61, 54,
+    47, 55, 62, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63, 63};
 
 const char* to_string(JpegError e) {
   switch (e) {
-    case JpegError::kOk: return "ok";
-    case JpegError::kNotJpeg: return "not a JPEG (no SOI marker)";
-    case JpegError::kTruncated: return "truncated marker segment";
-    case JpegError::kBadSegment: return "malformed marker segment";
-    case JpegError::kBadTable: return "invalid Huffman or quantisation table";
-    case JpegError::kUnsupported: return "unsupported JPEG (only baseline Huffman, 8-bit, 1 or 3 components, one interleaved scan)";
-    case JpegError::kNoFrame: return "scan without a frame header or with a missing table";
-    case JpegError::kTooLarge: return "image has more MCUs than the resync index can address";
+    case JpegError::kOk:
+      return "ok";
+    case JpegError::kNotJpeg:
+      return "not a JPEG (no SOI marker)";
+    case JpegError::kTruncated:
+      return "truncated marker segment";
+    case JpegError::kBadSegment:
+      return "malformed marker segment";
+    case JpegError::kBadTable:
+      return "invalid Huffman or quantisation table";
+    case JpegError::kUnsupported:
+      return "unsupported JPEG (only baseline Huffman, 8-bit, 1 or 3 components, one interleaved "
+             "scan)";
+    case JpegError::kNoFrame:
+      return "scan without a frame header or with a missing table";
+    case JpegError::kTooLarge:
+      return "image has more MCUs than the resync index can address";
   }
   return "unknown JPEG error";
 }
@@ -55,7 +63,8 @@ bool build_huffman_table(const std::uint8_t counts[16], const std::uint8_t* symb
           const int symbol = out.symbols[index], run = symbol >> 4, magnitude = symbol & 15;
           const bool valid_ac = magnitude <= 10 && (magnitude != 0 || run == 0 || run == 15);
           const int advance = magnitude == 0 ? (run == 15 ? 16 : kSkipEndOfBlock) : run + 1;
-          const auto skip = static_cast<std::uint16_t>(valid_ac ? ((length + magnitude) << 8) | advance : 0);
+          const auto skip =
+              static_cast<std::uint16_t>(valid_ac ? ((length + magnitude) << 8) | advance : 0);
           for (int j = 0; j < (1 << shift); ++j) {
             out.lookup[first + j] = entry;
             out.skip[first + j] = skip;
@@ -144,7 +153,8 @@ JpegError parse_sof(SegmentReader r, std::size_t length, JpegHeader& h) {
     c.h = hv >> 4;
     c.v = hv & 15;
     c.quant_table = r.u8();
-    if (c.h < 1 || c.h > 2 || c.v < 1 || c.v > 2 || c.quant_table > 3) return JpegError::kUnsupported;
+    if (c.h < 1 || c.h > 2 || c.v < 1 || c.v > 2 || c.quant_table > 3)
+      return JpegError::kUnsupported;
     if (c.h > h.max_h) h.max_h = c.h;
     if (c.v > h.max_v) h.max_v = c.v;
   }
@@ -207,8 +217,8 @@ JpegError parse_jpeg_header(const std::uint8_t* data, std::size_t size, JpegHead
     while (pos < size && data[pos] == 0xFF) ++pos;
     if (pos >= size) return JpegError::kTruncated;
     const std::uint8_t marker = data[pos++];
-    if (marker == 0xD9) return JpegError::kNoFrame;                           // EOI before SOS
-    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;       // TEM, RSTn: no length
+    if (marker == 0xD9) return JpegError::kNoFrame;                      // EOI before SOS
+    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // TEM, RSTn: no length
     if (size - pos < 2) return JpegError::kTruncated;
     const std::size_t length = (std::size_t{data[pos]} << 8) | data[pos + 1];
     if (length < 2) return JpegError::kBadSegment;
@@ -222,11 +232,25 @@ JpegError parse_jpeg_header(const std::uint8_t* data, std::size_t size, JpegHead
         e = parse_sof(segment, length, out);
         have_frame = true;
         break;
-      case 0xC2: case 0xC3: case 0xC5: case 0xC6: case 0xC7: case 0xC9: case 0xCA:
-      case 0xCB: case 0xCC: case 0xCD: case 0xCE: case 0xCF:
+      case 0xC2:
+      case 0xC3:
+      case 0xC5:
+      case 0xC6:
+      case 0xC7:
+      case 0xC9:
+      case 0xCA:
+      case 0xCB:
+      case 0xCC:
+      case 0xCD:
+      case 0xCE:
+      case 0xCF:
         return JpegError::kUnsupported;  // progressive, lossless, hierarchical, arithmetic
-      case 0xC4: e = parse_dht(segment, out); break;
-      case 0xDB: e = parse_dqt(segment, out); break;
+      case 0xC4:
+        e = parse_dht(segment, out);
+        break;
+      case 0xDB:
+        e = parse_dqt(segment, out);
+        break;
       case 0xDD:
         if (length != 4) return JpegError::kBadSegment;
         out.restart_interval = segment.u16();
@@ -237,7 +261,8 @@ JpegError parse_jpeg_header(const std::uint8_t* data, std::size_t size, JpegHead
         if (e != JpegError::kOk) return e;
         out.scan_offset = static_cast<std::uint32_t>(pos + length);
         return JpegError::kOk;
-      default: break;  // APPn, COM, DNL-free others: skipped
+      default:
+        break;  // APPn, COM, DNL-free others: skipped
     }
     if (e != JpegError::kOk) return e;
     pos += length;

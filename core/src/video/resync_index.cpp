@@ -16,7 +16,7 @@ ResyncIndexResult build_resync_index(const std::uint8_t* frame, std::size_t size
 
   ScanDecoder decoder(header, frame, size);
   decoder.seek_to_scan_start();
-  std::size_t next_unset = 0;  // chunks before this one already have their point (or none)
+  std::size_t next_unset = 0;     // chunks before this one already have their point (or none)
   std::size_t next_boundary = 0;  // next_unset * chunk_size
   for (;;) {
     const std::uint32_t mcu = decoder.next_mcu();
@@ -27,7 +27,8 @@ ResyncIndexResult build_resync_index(const std::uint8_t* frame, std::size_t size
     if (may_start_new_chunk) {
       // The first MCU of a restart interval starts (after its marker) with zero predictors.
       const bool restarts = header.restart_interval != 0 && mcu % header.restart_interval == 0;
-      for (int c = 0; c < kMaxComponents; ++c) dc_before[c] = restarts ? 0 : decoder.dc_predictors()[c];
+      for (int c = 0; c < kMaxComponents; ++c)
+        dc_before[c] = restarts ? 0 : decoder.dc_predictors()[c];
     }
     ScanPosition start;
     const McuStatus status = decoder.decode_mcu(nullptr, may_start_new_chunk ? &start : nullptr);

@@ -204,7 +204,8 @@ McuStatus ScanDecoder::decode_blocks(CoefficientBlock* blocks) {
       }
       k += run;
       if (k > 63 || size > 10) return McuStatus::kCorrupt;
-      if constexpr (kKeep) out[kZigZagToNatural[k]] = static_cast<std::int16_t>(extend(peek(size), size));
+      if constexpr (kKeep)
+        out[kZigZagToNatural[k]] = static_cast<std::int16_t>(extend(peek(size), size));
       consume(size);
       ++k;
     }

@@ -25,7 +25,8 @@ ResyncPoint get_resync(const std::uint8_t in[kResyncFieldSize]) {
   return p;
 }
 
-std::size_t chunk_data_size(std::uint32_t frame_length, std::uint16_t chunk_size, std::uint16_t index) {
+std::size_t chunk_data_size(std::uint32_t frame_length, std::uint16_t chunk_size,
+                            std::uint16_t index) {
   const std::size_t offset = std::size_t{index} * chunk_size;
   if (offset >= frame_length) return 0;
   const std::size_t left = frame_length - offset;
@@ -84,9 +85,8 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, VideoChunkMessag
   const std::size_t k = (std::size_t{v.frame_length} + v.chunk_size - 1) / v.chunk_size;
   if (v.frame_length == 0 || k != v.data_chunks) return LinkError::kOutOfRange;
   if (v.scan_offset >= v.frame_length) return LinkError::kOutOfRange;
-  const std::size_t expected = v.is_parity()
-                                   ? v.chunk_size
-                                   : chunk_data_size(v.frame_length, v.chunk_size, v.chunk_index);
+  const std::size_t expected =
+      v.is_parity() ? v.chunk_size : chunk_data_size(v.frame_length, v.chunk_size, v.chunk_index);
   if (v.data_size() != expected) return LinkError::kBadLength;
   if (v.is_parity()) {
     if (v.byte_offset != 0) return LinkError::kOutOfRange;
@@ -99,8 +99,9 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, VideoChunkMessag
   return LinkError::kOk;
 }
 
-std::size_t frame_chunk(std::uint32_t sequence, std::uint32_t timestamp_us, const std::uint8_t* payload,
-                        std::size_t size, std::uint8_t* out, std::size_t capacity) {
+std::size_t frame_chunk(std::uint32_t sequence, std::uint32_t timestamp_us,
+                        const std::uint8_t* payload, std::size_t size, std::uint8_t* out,
+                        std::size_t capacity) {
   link::Header h;
   h.type = link::MessageType::kVideoChunk;
   h.flags = link::kFlagFromDrone;

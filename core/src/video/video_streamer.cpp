@@ -2,8 +2,13 @@
 
 namespace swiftlet::video {
 
-VideoStreamer::VideoStreamer(hal::Camera& camera, hal::Udp& udp, const VideoStreamerSettings& settings)
-    : camera_(camera), udp_(udp), settings_(settings), rate_(camera.expected_fps()), chunker_(settings.chunker) {}
+VideoStreamer::VideoStreamer(hal::Camera& camera, hal::Udp& udp,
+                             const VideoStreamerSettings& settings)
+    : camera_(camera),
+      udp_(udp),
+      settings_(settings),
+      rate_(camera.expected_fps()),
+      chunker_(settings.chunker) {}
 
 bool VideoStreamer::take_rate_notice(char (&text)[link::kMaxStatusText + 1]) {
   if (!rate_notice_) return false;
@@ -32,7 +37,8 @@ void VideoStreamer::poll(std::uint32_t now_us) {
     if (!sending_) {
       if (!fifo_.pop(current_)) return;
       sending_ = true;
-      if (!chunker_.begin_frame(current_.data, current_.size, next_frame_id_, current_.capture_us)) {
+      if (!chunker_.begin_frame(current_.data, current_.size, next_frame_id_,
+                                current_.capture_us)) {
         ++stats_.frames_rejected;
         finish_current();
         continue;
@@ -51,8 +57,7 @@ void VideoStreamer::poll(std::uint32_t now_us) {
     }
     ++sent;
     if (!settings_.destination.valid()) continue;
-    const std::size_t size = frame_chunk(++sequence_, now_us, payload_, n, packet_,
-                                           sizeof packet_);
+    const std::size_t size = frame_chunk(++sequence_, now_us, payload_, n, packet_, sizeof packet_);
     if (size != 0 && udp_.send(settings_.destination, packet_, size)) {
       ++stats_.chunks_sent;
     } else {

@@ -8,9 +8,9 @@
 #include "drone.h"
 #include "esp_log.h"
 #include "esp_random.h"
-#include "swiftlet/math/angle.h"
 #include "freertos/FreeRTOS.h"
 #include "freertos/task.h"
+#include "swiftlet/math/angle.h"
 #include "wifi.h"
 
 namespace swiftlet::firmware {
@@ -26,8 +26,9 @@ void print_key(const link::PairingKey& key) {
   char hex[65];
   link::key_to_hex(key, hex);
   ESP_LOGW(kTag, "new link key: %s", hex);
-  ESP_LOGW(kTag, "put it in ~/.config/swiftlet/link.key on the ground station (mode 0600), or send the "
-                 "ground station's key here with `swiftlet pair` (docs/firmware.md)");
+  ESP_LOGW(kTag,
+           "put it in ~/.config/swiftlet/link.key on the ground station (mode 0600), or send the "
+           "ground station's key here with `swiftlet pair` (docs/firmware.md)");
 }
 
 // Initialises the chosen IMU, then calibrates its gyro at rest (retrying while it is moved).
@@ -42,19 +43,21 @@ void init_and_calibrate(Drone& d, Chip& chip, const char* name) {
     const ImuStatus c = chip.calibrate_gyro();
     if (c == ImuStatus::kOk) {
       const Vec3& b = chip.gyro_bias();
-      ESP_LOGI(kTag, "%s ready, gyro bias %.2f %.2f %.2f deg/s", name, static_cast<double>(rad_to_deg(b.x)),
-               static_cast<double>(rad_to_deg(b.y)), static_cast<double>(rad_to_deg(b.z)));
+      ESP_LOGI(kTag, "%s ready, gyro bias %.2f %.2f %.2f deg/s", name,
+               static_cast<double>(rad_to_deg(b.x)), static_cast<double>(rad_to_deg(b.y)),
+               static_cast<double>(rad_to_deg(b.z)));
       d.imu_ok = true;
       return;
     }
-    ESP_LOGW(kTag, "gyro calibration: %s; keep the drone still (attempt %d of %d)", to_string(c), attempt,
-             kCalibrationAttempts);
+    ESP_LOGW(kTag, "gyro calibration: %s; keep the drone still (attempt %d of %d)", to_string(c),
+             attempt, kCalibrationAttempts);
     vTaskDelay(pdMS_TO_TICKS(1000));
   }
 }
 
 // Data-ready wakes the loop only with the INT pin wired and the chip able to sample at the
-// control rate itself (sample_at_control_rate, per chip); otherwise the timer, and the log says why.
+// control rate itself (sample_at_control_rate, per chip); otherwise the timer, and the log says
+// why.
 template <typename Chip>
 void choose_data_ready(Drone& d, Chip& chip, const char* name, const char* rates) {
   if (d.board.imu_int < 0) return;
@@ -62,19 +65,22 @@ void choose_data_ready(Drone& d, Chip& chip, const char* name, const char* rates
   auto s = chip.settings();
   d.data_ready = sample_at_control_rate(s, rate);
   if (!d.data_ready) {
-    ESP_LOGW(kTag, "%s cannot sample at ctl.rate_hz %.0f (its rates: %s): the loop runs on its timer", name,
-             static_cast<double>(rate), rates);
+    ESP_LOGW(kTag,
+             "%s cannot sample at ctl.rate_hz %.0f (its rates: %s): the loop runs on its timer",
+             name, static_cast<double>(rate), rates);
     return;
   }
   chip.reconfigure(s);
-  ESP_LOGI(kTag, "%s data-ready on GPIO %d at %.0f Hz", name, d.board.imu_int, static_cast<double>(rate));
+  ESP_LOGI(kTag, "%s data-ready on GPIO %d at %.0f Hz", name, d.board.imu_int,
+           static_cast<double>(rate));
 }
 
 void start_imu(Drone& d) {
   const BoardConfig& b = d.board;
   if (b.imu_chip == ImuChip::kIcm42688) {
     if (b.spi_sclk < 0 || b.spi_mosi < 0 || b.spi_miso < 0 || b.spi_cs < 0) {
-      ESP_LOGE(kTag, "ICM-42688-P chosen but its SPI pins are not set (menuconfig: Swiftlet > IMU)");
+      ESP_LOGE(kTag,
+               "ICM-42688-P chosen but its SPI pins are not set (menuconfig: Swiftlet > IMU)");
       return;
     }
     if (d.spi.open(b.spi_sclk, b.spi_mosi, b.spi_miso, b.spi_cs) != ESP_OK) {
@@ -103,10 +109,11 @@ void load_parameters(Drone& d) {
   ESP_LOGI(kTag, "%d parameters restored from NVS", restored);
   const float rate = p.get(ParamId::kCtlRateHz);
   if (rate != d.board.control_rate_hz) {
-    ESP_LOGW(kTag, "ctl.rate_hz %.0f Hz: the stored value wins over Kconfig's %.0f Hz", static_cast<double>(rate),
-             static_cast<double>(d.board.control_rate_hz));
+    ESP_LOGW(kTag, "ctl.rate_hz %.0f Hz: the stored value wins over Kconfig's %.0f Hz",
+             static_cast<double>(rate), static_cast<double>(d.board.control_rate_hz));
   } else {
-    ESP_LOGI(kTag, "ctl.rate_hz %.0f Hz (Kconfig, no other value stored)", static_cast<double>(rate));
+    ESP_LOGI(kTag, "ctl.rate_hz %.0f Hz (Kconfig, no other value stored)",
+             static_cast<double>(rate));
   }
 }
 
@@ -136,13 +143,17 @@ void boot() {
   d.nvs = nvs;
 
   const esp_err_t motors = d.motors.open(board);  // outputs at "stopped" from here on
-  if (motors != ESP_OK) ESP_LOGE(kTag, "motor outputs would not open (%s): check the motor pins", esp_err_to_name(motors));
+  if (motors != ESP_OK)
+    ESP_LOGE(kTag, "motor outputs would not open (%s): check the motor pins",
+             esp_err_to_name(motors));
   d.motors.write(MotorOutputs::stopped());
   load_parameters(d);
 
   d.led.open(board.led, board.led_active_low);
   d.battery_ok = d.battery.open(board.battery_adc);
-  if (!d.battery_ok) ESP_LOGW(kTag, "no battery measurement (GPIO %d is not an ADC1 pin, or none set)", board.battery_adc);
+  if (!d.battery_ok)
+    ESP_LOGW(kTag, "no battery measurement (GPIO %d is not an ADC1 pin, or none set)",
+             board.battery_adc);
   start_imu(d);
   if (!start_wifi(d.mac)) ESP_LOGE(kTag, "Wi-Fi did not start");
   if (!d.udp.open(14650)) ESP_LOGE(kTag, "UDP port 14650 would not open");
@@ -157,7 +168,8 @@ void boot() {
   cs.imu_ok = d.imu_ok;
   cs.camera_name = d.camera_ok ? d.camera.sensor_name() : "none";
   d.comms.emplace(CommsTaskPorts{d.link, d.parameter_service, d.camera_ok ? &d.streamer : nullptr,
-                                 d.battery_ok ? &d.battery : nullptr, nullptr, d.led, d.nvs, d.system, d.console},
+                                 d.battery_ok ? &d.battery : nullptr, nullptr, d.led, d.nvs,
+                                 d.system, d.console},
                   cs);
 
   // Core 1: control, above everything else the application runs. Core 0: Wi-Fi (pinned there by

@@ -77,11 +77,16 @@ BoardConfig board_config() {
 
 const char* to_string(MotorOutput m) {
   switch (m) {
-    case MotorOutput::kBrushed: return "brushed PWM";
-    case MotorOutput::kEscPwm: return "ESC PWM";
-    case MotorOutput::kOneShot125: return "OneShot125";
-    case MotorOutput::kDshot300: return "DShot300";
-    case MotorOutput::kDshot600: return "DShot600";
+    case MotorOutput::kBrushed:
+      return "brushed PWM";
+    case MotorOutput::kEscPwm:
+      return "ESC PWM";
+    case MotorOutput::kOneShot125:
+      return "OneShot125";
+    case MotorOutput::kDshot300:
+      return "DShot300";
+    case MotorOutput::kDshot600:
+      return "DShot600";
   }
   return "?";
 }

@@ -37,20 +37,24 @@ inline constexpr BoardPreset kXiaoEsp32s3Sense{
     "Seeed Studio XIAO ESP32S3 Sense",
     "SWIFTLET_BOARD_XIAO_ESP32S3_SENSE",
     {-1, -1, 10, 40, 39, {15, 17, 18, 16, 14, 12, 11, 48}, 38, 47, 13},
-    5, 6,             // D4 / D5, the board's I2C pins
-    {1, 2, 3, 4},     // D0-D3
-    7,                // D8: ADC1 channel 6, through a divider
-    21, true,         // the user LED, lit when low
+    5,
+    6,             // D4 / D5, the board's I2C pins
+    {1, 2, 3, 4},  // D0-D3
+    7,             // D8: ADC1 channel 6, through a divider
+    21,
+    true,  // the user LED, lit when low
 };
 
 inline constexpr BoardPreset kEsp32s3Eye{
     "ESP32-S3-EYE pinout (Freenove ESP32-S3-WROOM CAM)",
     "SWIFTLET_BOARD_ESP32S3_EYE",
     {-1, -1, 15, 4, 5, {11, 9, 8, 10, 12, 18, 17, 16}, 6, 7, 13},
-    41, 42,
+    41,
+    42,
     {14, 21, 47, 48},
-    1,                // ADC1 channel 0
-    2, false,
+    1,  // ADC1 channel 0
+    2,
+    false,
 };
 
 inline constexpr std::array<const BoardPreset*, 2> kBoardPresets{&kXiaoEsp32s3Sense, &kEsp32s3Eye};
@@ -59,8 +63,8 @@ inline constexpr std::array<const BoardPreset*, 2> kBoardPresets{&kXiaoEsp32s3Se
 // PSRAM) and 33-37 (octal PSRAM on the N8R8 modules), and 19/20 (USB, the console) [ESP32-S3
 // datasheet, section 2.3 "Pin Overview", and its notes on the octal-PSRAM modules].
 constexpr bool gpio_usable(int gpio) {
-  return gpio >= 0 && gpio <= 48 && !(gpio >= 19 && gpio <= 20) && !(gpio >= 26 && gpio <= 37) && gpio != 22 &&
-         gpio != 23 && gpio != 24 && gpio != 25;  // 22-25 do not exist on the S3
+  return gpio >= 0 && gpio <= 48 && !(gpio >= 19 && gpio <= 20) && !(gpio >= 26 && gpio <= 37) &&
+         gpio != 22 && gpio != 23 && gpio != 24 && gpio != 25;  // 22-25 do not exist on the S3
 }
 // ADC1 is GPIO 1-10 on the S3 (channels 0-9); ADC2 cannot be read while Wi-Fi runs.
 constexpr bool gpio_on_adc1(int gpio) { return gpio >= 1 && gpio <= 10; }

@@ -9,9 +9,9 @@
 // task watchdog is fed.
 #include <algorithm>
 
-#include "drone.h"
 #include "driver/gpio.h"
 #include "driver/gptimer.h"
+#include "drone.h"
 #include "esp_attr.h"
 #include "esp_intr_alloc.h"
 #include "esp_log.h"
@@ -42,8 +42,10 @@ bool IRAM_ATTR on_alarm(gptimer_handle_t, const gptimer_alarm_event_data_t*, voi
 // wake-up. 32-bit stores only: lock-free on the S3, where a 64-bit one is not.
 void IRAM_ATTR on_data_ready(void* arg) {
   Drone& d = *static_cast<Drone*>(arg);
-  d.data_ready_us.store(static_cast<std::uint32_t>(esp_timer_get_time()), std::memory_order_relaxed);
-  d.data_ready_edges.store(d.data_ready_edges.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+  d.data_ready_us.store(static_cast<std::uint32_t>(esp_timer_get_time()),
+                        std::memory_order_relaxed);
+  d.data_ready_edges.store(d.data_ready_edges.load(std::memory_order_relaxed) + 1,
+                           std::memory_order_release);
   if (!d.wake_on_data_ready.load(std::memory_order_relaxed)) return;
   BaseType_t woken = pdFALSE;
   vTaskNotifyGiveFromISR(g_control_task, &woken);
@@ -81,7 +83,8 @@ bool attach_data_ready(Drone& d) {
   if (gpio_config(&io) != ESP_OK) return false;
   const esp_err_t e = gpio_install_isr_service(ESP_INTR_FLAG_IRAM);
   if (e != ESP_OK && e != ESP_ERR_INVALID_STATE) return false;  // INVALID_STATE: installed already
-  return gpio_isr_handler_add(static_cast<gpio_num_t>(d.board.imu_int), on_data_ready, &d) == ESP_OK;
+  return gpio_isr_handler_add(static_cast<gpio_num_t>(d.board.imu_int), on_data_ready, &d) ==
+         ESP_OK;
 }
 }  // namespace
 
@@ -94,15 +97,16 @@ void control_task(void* arg) {
     if (attach_data_ready(d)) {
       d.wake_on_data_ready.store(true);
     } else {
-      ESP_LOGE(kTag, "INT GPIO %d would not take an interrupt: the loop runs on its timer", d.board.imu_int);
+      ESP_LOGE(kTag, "INT GPIO %d would not take an interrupt: the loop runs on its timer",
+               d.board.imu_int);
       while (!d.control.on_wait(false)) {
       }
     }
   }
   ESP_ERROR_CHECK(esp_task_wdt_add(nullptr));
   if (d.control.wake_source() == WakeSource::kTimer) ESP_ERROR_CHECK(gptimer_start(timer));
-  ESP_LOGI(kTag, "%.0f Hz on core %d, woken by the %s", static_cast<double>(rate_hz), xPortGetCoreID(),
-           to_string(d.control.wake_source()));
+  ESP_LOGI(kTag, "%.0f Hz on core %d, woken by the %s", static_cast<double>(rate_hz),
+           xPortGetCoreID(), to_string(d.control.wake_source()));
 
   std::uint32_t edges_seen = d.data_ready_edges.load();
   int back_to_back = 0;
@@ -110,7 +114,8 @@ void control_task(void* arg) {
     // Data-ready: a miss after two periods (at least two RTOS ticks). Timer: 100 ms without a
     // wake-up means the timer stopped; the motors then hold their last command only until the
     // watchdog resets the chip.
-    const TickType_t wait = std::max<TickType_t>(2, pdMS_TO_TICKS(d.control.wait_timeout_us() / 1000));
+    const TickType_t wait =
+        std::max<TickType_t>(2, pdMS_TO_TICKS(d.control.wait_timeout_us() / 1000));
     const std::uint32_t pending = ulTaskNotifyTake(pdTRUE, wait);
     if (d.control.on_wait(pending > 0)) {
       d.wake_on_data_ready.store(false);
@@ -123,9 +128,12 @@ void control_task(void* arg) {
     const std::uint32_t edges = d.data_ready_edges.load(std::memory_order_acquire);
     if (edges != edges_seen) {
       edges_seen = edges;
-      const std::uint64_t t = widen_us(d.clock.now_us(), d.data_ready_us.load(std::memory_order_relaxed));
-      if (d.board.imu_chip == ImuChip::kIcm42688) d.icm.stamp_next_read(t);
-      else d.mpu.stamp_next_read(t);
+      const std::uint64_t t =
+          widen_us(d.clock.now_us(), d.data_ready_us.load(std::memory_order_relaxed));
+      if (d.board.imu_chip == ImuChip::kIcm42688)
+        d.icm.stamp_next_read(t);
+      else
+        d.mpu.stamp_next_read(t);
     }
     d.control.step();
     esp_task_wdt_reset();

@@ -14,13 +14,16 @@
 // for the wake-up and call them.
 #pragma once
 
+#include <atomic>
+#include <optional>
+
 #include "board.h"
 #include "esp_battery.h"
 #include "esp_camera_source.h"
 #include "esp_clock.h"
 #include "esp_i2c_bus.h"
-#include "esp_spi_bus.h"
 #include "esp_motors.h"
+#include "esp_spi_bus.h"
 #include "esp_system_port.h"
 #include "esp_udp.h"
 #include "hmac_authenticator.h"
@@ -28,9 +31,6 @@
 #include "status_led.h"
 #include "swiftlet/drivers/icm42688.h"
 #include "swiftlet/drivers/mpu6050.h"
-#include <atomic>
-#include <optional>
-
 #include "swiftlet/exchange/triple_buffer.h"
 #include "swiftlet/link/drone_link.h"
 #include "swiftlet/link/pairing.h"
@@ -41,13 +41,15 @@
 namespace swiftlet::firmware {
 
 struct Drone {
-  Drone(const BoardConfig& b, const Mpu6050Settings& mpu_settings, const Icm42688Settings& icm_settings,
-        const link::PairingKey& key, const link::DroneLinkSettings& link_settings)
+  Drone(const BoardConfig& b, const Mpu6050Settings& mpu_settings,
+        const Icm42688Settings& icm_settings, const link::PairingKey& key,
+        const link::DroneLinkSettings& link_settings)
       : board(b),
         mpu(i2c, clock, mpu_settings),
         icm(spi, clock, icm_settings),
-        control(b.imu_chip == ImuChip::kIcm42688 ? static_cast<hal::Imu&>(icm) : static_cast<hal::Imu&>(mpu), motors,
-                clock, controller, commands, telemetry, parameters),
+        control(b.imu_chip == ImuChip::kIcm42688 ? static_cast<hal::Imu&>(icm)
+                                                 : static_cast<hal::Imu&>(mpu),
+                motors, clock, controller, commands, telemetry, parameters),
         mac(key),
         link(udp, mac, commands, telemetry, requests, replies, link_settings),
         parameter_service(parameters, requests, replies),
@@ -57,7 +59,7 @@ struct Drone {
   EspClock clock;
   EspI2cBus i2c;
   EspSpiBus spi;
-  Mpu6050 mpu;    // one of the two is flown: board.imu_chip
+  Mpu6050 mpu;  // one of the two is flown: board.imu_chip
   Icm42688 icm;
   bool imu_ok = false;
   EspMotors motors;

@@ -7,7 +7,8 @@ namespace swiftlet::firmware {
 bool EspBattery::open(int gpio) {
   if (gpio < 0) return false;
   adc_unit_t unit{};
-  if (adc_oneshot_io_to_channel(gpio, &unit, &channel_) != ESP_OK || unit != ADC_UNIT_1) return false;
+  if (adc_oneshot_io_to_channel(gpio, &unit, &channel_) != ESP_OK || unit != ADC_UNIT_1)
+    return false;
   adc_oneshot_unit_init_cfg_t init{};
   init.unit_id = ADC_UNIT_1;  // ADC2 is shared with Wi-Fi
   if (adc_oneshot_new_unit(&init, &unit_) != ESP_OK) return false;

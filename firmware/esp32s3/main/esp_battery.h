@@ -11,7 +11,7 @@ namespace swiftlet::firmware {
 
 class EspBattery final : public hal::BatterySensor {
  public:
-  bool open(int gpio);          // false: no pin configured, or not an ADC1 pin
+  bool open(int gpio);                   // false: no pin configured, or not an ADC1 pin
   bool read_mv(float& pin_mv) override;  // calibrated millivolts at the pin
 
  private:

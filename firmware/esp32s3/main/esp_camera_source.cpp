@@ -3,9 +3,9 @@
 #include "esp_camera.h"
 #include "esp_log.h"
 #include "esp_timer.h"
-#include "sdkconfig.h"
 #include "freertos/FreeRTOS.h"
 #include "freertos/task.h"
+#include "sdkconfig.h"
 
 namespace swiftlet::firmware {
 
@@ -15,17 +15,24 @@ constexpr const char* kTag = "camera";
 // 10-25 KB a frame: 10-25 chunks of 1000 bytes (docs/video.md).
 int quality_for(std::uint16_t pid) {
   switch (pid) {
-    case OV5640_PID: return 12;
-    case OV3660_PID: return 12;
-    default: return 14;  // OV2640: its JPEG engine is coarser at the same number
+    case OV5640_PID:
+      return 12;
+    case OV3660_PID:
+      return 12;
+    default:
+      return 14;  // OV2640: its JPEG engine is coarser at the same number
   }
 }
 const char* name_for(std::uint16_t pid) {
   switch (pid) {
-    case OV5640_PID: return "OV5640";
-    case OV3660_PID: return "OV3660";
-    case OV2640_PID: return "OV2640";
-    default: return "unknown sensor";
+    case OV5640_PID:
+      return "OV5640";
+    case OV3660_PID:
+      return "OV3660";
+    case OV2640_PID:
+      return "OV2640";
+    default:
+      return "unknown sensor";
   }
 }
 }  // namespace
@@ -97,7 +104,9 @@ void EspCameraSource::capture_task(void* arg) {
 
 bool EspCameraSource::grab(hal::CameraFrame& out) { return ready_.pop(out); }
 
-float EspCameraSource::expected_fps() const { return static_cast<float>(CONFIG_SWIFTLET_CAMERA_FPS); }
+float EspCameraSource::expected_fps() const {
+  return static_cast<float>(CONFIG_SWIFTLET_CAMERA_FPS);
+}
 
 void EspCameraSource::release(const hal::CameraFrame& frame) {
   esp_camera_fb_return(reinterpret_cast<camera_fb_t*>(frame.handle));

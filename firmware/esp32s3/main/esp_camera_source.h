@@ -4,11 +4,11 @@
 // each get their own quality setting.
 #pragma once
 
+#include <atomic>
+
 #include "board_presets.h"
 #include "swiftlet/exchange/spsc_queue.h"
 #include "swiftlet/hal/camera.h"
-
-#include <atomic>
 
 namespace swiftlet::firmware {
 

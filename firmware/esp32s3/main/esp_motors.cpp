@@ -9,19 +9,22 @@ namespace mp = motor_protocol;
 
 namespace {
 constexpr ledc_mode_t kLedcMode = LEDC_LOW_SPEED_MODE;  // the S3's LEDC has only this mode
-constexpr ledc_timer_t kLedcTimer = LEDC_TIMER_0;       // the only LEDC user: on the S3 the camera's XCLK comes from LCD_CAM
+// the only LEDC user: on the S3 the camera's XCLK comes from LCD_CAM
+constexpr ledc_timer_t kLedcTimer = LEDC_TIMER_0;
 constexpr std::uint32_t kRmtResolutionHz = 40'000'000;  // 80 MHz APB / 2: 25 ns ticks
 
 float pulse_us(MotorOutput o, float command) {
-  return o == MotorOutput::kOneShot125 ? mp::oneshot125_pulse_us(command) : mp::esc_pwm_pulse_us(command);
+  return o == MotorOutput::kOneShot125 ? mp::oneshot125_pulse_us(command)
+                                       : mp::esc_pwm_pulse_us(command);
 }
 }  // namespace
 
 esp_err_t EspMotors::open(const BoardConfig& board) {
   output_ = board.motor_output;
   if (output_ == MotorOutput::kDshot300 || output_ == MotorOutput::kDshot600) {
-    timing_ = mp::dshot_timing(output_ == MotorOutput::kDshot600 ? mp::DshotSpeed::kDshot600 : mp::DshotSpeed::kDshot300,
-                               kRmtResolutionHz);
+    timing_ = mp::dshot_timing(
+        output_ == MotorOutput::kDshot600 ? mp::DshotSpeed::kDshot600 : mp::DshotSpeed::kDshot300,
+        kRmtResolutionHz);
     rmt_copy_encoder_config_t copy{};
     esp_err_t e = rmt_new_copy_encoder(&copy, &encoder_);
     if (e != ESP_OK) return e;
@@ -61,7 +64,9 @@ esp_err_t EspMotors::open(const BoardConfig& board) {
     c.speed_mode = kLedcMode;
     c.channel = static_cast<ledc_channel_t>(LEDC_CHANNEL_0 + i);
     c.timer_sel = kLedcTimer;
-    c.duty = output_ == MotorOutput::kBrushed ? 0 : mp::pulse_duty(pulse_us(output_, 0.0f), frequency_hz_, resolution_bits_);
+    c.duty = output_ == MotorOutput::kBrushed
+                 ? 0
+                 : mp::pulse_duty(pulse_us(output_, 0.0f), frequency_hz_, resolution_bits_);
     c.hpoint = 0;
     if ((e = ledc_channel_config(&c)) != ESP_OK) return e;
   }
@@ -69,16 +74,19 @@ esp_err_t EspMotors::open(const BoardConfig& board) {
 }
 
 void EspMotors::write(const MotorOutputs& outputs) {
-  if (output_ == MotorOutput::kDshot300 || output_ == MotorOutput::kDshot600) write_dshot(outputs);
-  else write_ledc(outputs);
+  if (output_ == MotorOutput::kDshot300 || output_ == MotorOutput::kDshot600)
+    write_dshot(outputs);
+  else
+    write_ledc(outputs);
 }
 
 void EspMotors::write_ledc(const MotorOutputs& outputs) {
   for (int i = 0; i < 4; ++i) {
     const float c = outputs.command[i];
-    const std::uint32_t duty = output_ == MotorOutput::kBrushed
-                                   ? mp::brushed_duty(c, resolution_bits_)
-                                   : mp::pulse_duty(pulse_us(output_, c), frequency_hz_, resolution_bits_);
+    const std::uint32_t duty =
+        output_ == MotorOutput::kBrushed
+            ? mp::brushed_duty(c, resolution_bits_)
+            : mp::pulse_duty(pulse_us(output_, c), frequency_hz_, resolution_bits_);
     const auto channel = static_cast<ledc_channel_t>(LEDC_CHANNEL_0 + i);
     ledc_set_duty(kLedcMode, channel, duty);
     ledc_update_duty(kLedcMode, channel);
@@ -92,7 +100,8 @@ void EspMotors::write_dshot(const MotorOutputs& outputs) {
   tx.flags.queue_nonblocking = true;  // a frame still queued is dropped, never waited for
   for (int i = 0; i < 4; ++i) {
     const float c = outputs.command[i];
-    const std::uint16_t frame = mp::dshot_frame(c > 0.0f ? mp::dshot_throttle(c, true) : mp::kDshotStop, false);
+    const std::uint16_t frame =
+        mp::dshot_frame(c > 0.0f ? mp::dshot_throttle(c, true) : mp::kDshotStop, false);
     mp::PulseTicks pulses[16];
     mp::dshot_pulses(frame, timing_, pulses);
     for (int b = 0; b < 16; ++b) {

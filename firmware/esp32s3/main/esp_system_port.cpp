@@ -13,9 +13,15 @@ constexpr const char* kTag = "drone";
 
 void EspSystem::log(hal::LogLevel level, const char* text) {
   switch (level) {
-    case hal::LogLevel::kError: ESP_LOGE(kTag, "%s", text); return;
-    case hal::LogLevel::kWarning: ESP_LOGW(kTag, "%s", text); return;
-    case hal::LogLevel::kInfo: ESP_LOGI(kTag, "%s", text); return;
+    case hal::LogLevel::kError:
+      ESP_LOGE(kTag, "%s", text);
+      return;
+    case hal::LogLevel::kWarning:
+      ESP_LOGW(kTag, "%s", text);
+      return;
+    case hal::LogLevel::kInfo:
+      ESP_LOGI(kTag, "%s", text);
+      return;
   }
 }
 

@@ -23,13 +23,15 @@ bool EspUdp::send(const hal::Endpoint& to, const std::uint8_t* data, std::size_t
   at.sin_family = AF_INET;
   at.sin_port = htons(to.port);
   at.sin_addr.s_addr = htonl(to.ipv4);
-  return sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&at), sizeof at) == static_cast<int>(size);
+  return sendto(fd_, data, size, 0, reinterpret_cast<const sockaddr*>(&at), sizeof at) ==
+         static_cast<int>(size);
 }
 
 std::size_t EspUdp::receive(std::uint8_t* buffer, std::size_t capacity, hal::Endpoint& from) {
   sockaddr_in at{};
   socklen_t len = sizeof at;
-  const int n = recvfrom(fd_, scratch_, sizeof scratch_, MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&at), &len);
+  const int n = recvfrom(fd_, scratch_, sizeof scratch_, MSG_DONTWAIT,
+                         reinterpret_cast<sockaddr*>(&at), &len);
   if (n < 0) return hal::kNoDatagram;  // nothing pending (EAGAIN); 0 is an empty datagram
   from.ipv4 = ntohl(at.sin_addr.s_addr);
   from.port = ntohs(at.sin_port);

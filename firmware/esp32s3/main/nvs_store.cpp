@@ -26,11 +26,13 @@ bool NvsStore::open() {
 
 bool NvsStore::load_key(link::PairingKey& key) {
   std::size_t size = key.size();
-  return open_ && nvs_get_blob(handle_, "link_key", key.data(), &size) == ESP_OK && size == key.size();
+  return open_ && nvs_get_blob(handle_, "link_key", key.data(), &size) == ESP_OK &&
+         size == key.size();
 }
 
 bool NvsStore::save_key(const link::PairingKey& key) {
-  return open_ && nvs_set_blob(handle_, "link_key", key.data(), key.size()) == ESP_OK && nvs_commit(handle_) == ESP_OK;
+  return open_ && nvs_set_blob(handle_, "link_key", key.data(), key.size()) == ESP_OK &&
+         nvs_commit(handle_) == ESP_OK;
 }
 
 std::uint32_t NvsStore::next_boot_count() {
@@ -54,7 +56,8 @@ int NvsStore::load_parameters(ParameterTable& table) {
 bool NvsStore::save_parameters(const ParameterTable& table) {
   static std::uint8_t blob[kParameterBlobCapacity];
   const std::size_t size = encode_parameters(table, blob, sizeof blob);
-  return open_ && size > 0 && nvs_set_blob(handle_, "params", blob, size) == ESP_OK && nvs_commit(handle_) == ESP_OK;
+  return open_ && size > 0 && nvs_set_blob(handle_, "params", blob, size) == ESP_OK &&
+         nvs_commit(handle_) == ESP_OK;
 }
 
 }  // namespace swiftlet::firmware

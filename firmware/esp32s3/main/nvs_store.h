@@ -18,7 +18,7 @@ class NvsStore final : public hal::Storage {
   bool save_key(const link::PairingKey& key) override;
   std::uint32_t next_boot_count();  // increments and saves
   // Values by name, so a firmware with parameters added or removed keeps the rest.
-  int load_parameters(ParameterTable& table);  // how many were restored
+  int load_parameters(ParameterTable& table);                  // how many were restored
   bool save_parameters(const ParameterTable& table) override;  // the values for the next start
 
  private:

@@ -27,8 +27,10 @@ void console_task(void* arg) {
       overflow = false;
       continue;
     }
-    if (n < sizeof line) line[n++] = static_cast<char>(c);
-    else overflow = true;
+    if (n < sizeof line)
+      line[n++] = static_cast<char>(c);
+    else
+      overflow = true;
   }
 }
 

@@ -32,7 +32,8 @@ bool start_wifi(const link::MessageAuthenticator& mac) {
 #if CONFIG_SWIFTLET_WIFI_STA
   esp_netif_create_default_wifi_sta();
   if (esp_wifi_init(&init) != ESP_OK) return false;
-  esp_event_handler_instance_register(WIFI_EVENT, WIFI_EVENT_STA_DISCONNECTED, on_disconnect, nullptr, nullptr);
+  esp_event_handler_instance_register(WIFI_EVENT, WIFI_EVENT_STA_DISCONNECTED, on_disconnect,
+                                      nullptr, nullptr);
   copy_field(config.sta.ssid, sizeof config.sta.ssid, CONFIG_SWIFTLET_WIFI_STA_SSID);
   copy_field(config.sta.password, sizeof config.sta.password, CONFIG_SWIFTLET_WIFI_STA_PASSWORD);
   esp_wifi_set_mode(WIFI_MODE_STA);

@@ -6,7 +6,8 @@ namespace {
 
 template <class... M>
 std::array<MessageInfo, sizeof...(M)> make_table(MessageList<M...>) {
-  return {MessageInfo{M::kId, M::kName, M::kCrcExtra, static_cast<std::uint8_t>(payload_lengths<M>().base),
+  return {MessageInfo{M::kId, M::kName, M::kCrcExtra,
+                      static_cast<std::uint8_t>(payload_lengths<M>().base),
                       static_cast<std::uint8_t>(payload_lengths<M>().full)}...};
 }
 

@@ -16,7 +16,8 @@ std::uint64_t read_le48(const std::uint8_t* p) {
   return v;
 }
 
-std::uint16_t frame_crc(const std::uint8_t* frame, std::size_t header_and_payload, std::uint8_t crc_extra) {
+std::uint16_t frame_crc(const std::uint8_t* frame, std::size_t header_and_payload,
+                        std::uint8_t crc_extra) {
   Crc16 crc;
   crc.add(frame + 1, header_and_payload - 1);
   crc.add(crc_extra);
@@ -41,8 +42,8 @@ void Signing::sign(const std::uint8_t* frame, std::size_t size, std::uint8_t out
   std::memcpy(out, digest, 6);
 }
 
-Signing::Check Signing::accept(const std::uint8_t* frame, std::size_t size, std::uint8_t sysid, std::uint8_t compid,
-                               std::uint64_t unix_us) {
+Signing::Check Signing::accept(const std::uint8_t* frame, std::size_t size, std::uint8_t sysid,
+                               std::uint8_t compid, std::uint64_t unix_us) {
   const std::uint8_t* sig = frame + size - kSignatureSize;
   std::uint8_t expected[6];
   sign(frame, size - 6, expected);
@@ -60,7 +61,8 @@ Signing::Check Signing::accept(const std::uint8_t* frame, std::size_t size, std:
   if (stream != nullptr) {
     if (ts <= stream->timestamp) return Check::kReplayed;
   } else {
-    const std::uint64_t now = signing_timestamp(unix_us) > timestamp_ ? signing_timestamp(unix_us) : timestamp_;
+    const std::uint64_t now =
+        signing_timestamp(unix_us) > timestamp_ ? signing_timestamp(unix_us) : timestamp_;
     if (ts + kNewStreamWindow < now) return Check::kTooOld;
     stream = oldest;
     *stream = Stream{sysid, compid, link, true, 0, 0};
@@ -71,7 +73,8 @@ Signing::Check Signing::accept(const std::uint8_t* frame, std::size_t size, std:
   return Check::kOk;
 }
 
-std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us, bool boundary) {
+std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us,
+                         bool boundary) {
   has_frame_ = false;
   whole_ = false;
   if (data[0] == kMagicV1 && boundary) {
@@ -111,17 +114,28 @@ std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64
     whole_ = true;
     return whole;  // a frame of a dialect we do not speak: skipped whole, unchecked
   }
-  const std::uint16_t crc = static_cast<std::uint16_t>(data[kHeaderSize + len] | (data[kHeaderSize + len + 1] << 8));
+  const std::uint16_t crc =
+      static_cast<std::uint16_t>(data[kHeaderSize + len] | (data[kHeaderSize + len + 1] << 8));
   if (frame_crc(data, kHeaderSize + len, info->crc_extra) != crc) {
     ++stats_.bad_crc;
     return 1;
   }
   if (is_signed && signing_ != nullptr) {
     switch (signing_->accept(data, whole, data[5], data[6], unix_us)) {
-      case Signing::Check::kOk: break;
-      case Signing::Check::kBadSignature: ++stats_.bad_signature; whole_ = true; return whole;
-      case Signing::Check::kReplayed: ++stats_.replayed; whole_ = true; return whole;
-      case Signing::Check::kTooOld: ++stats_.too_old; whole_ = true; return whole;
+      case Signing::Check::kOk:
+        break;
+      case Signing::Check::kBadSignature:
+        ++stats_.bad_signature;
+        whole_ = true;
+        return whole;
+      case Signing::Check::kReplayed:
+        ++stats_.replayed;
+        whole_ = true;
+        return whole;
+      case Signing::Check::kTooOld:
+        ++stats_.too_old;
+        whole_ = true;
+        return whole;
     }
     ++stats_.signed_frames;
   } else if (!is_signed && signing_ != nullptr && signing_->signed_only()) {
@@ -145,8 +159,9 @@ std::size_t Parser::next(const std::uint8_t* data, std::size_t size, std::uint64
   return whole;
 }
 
-std::size_t Encoder::frame(std::uint32_t msgid, std::uint8_t crc_extra, const std::uint8_t* payload, std::size_t size,
-                           std::uint8_t (&out)[kMaxFrame], std::uint64_t unix_us) {
+std::size_t Encoder::frame(std::uint32_t msgid, std::uint8_t crc_extra, const std::uint8_t* payload,
+                           std::size_t size, std::uint8_t (&out)[kMaxFrame],
+                           std::uint64_t unix_us) {
   while (size > 1 && payload[size - 1] == 0) --size;  // MAVLink 2 trims, never the first byte
   out[0] = kMagicV2;
   out[1] = static_cast<std::uint8_t>(size);

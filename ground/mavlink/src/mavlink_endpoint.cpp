@@ -23,8 +23,9 @@ hal::Endpoint from_asio(const udp::endpoint& e) {
 }
 
 std::uint64_t unix_now_us() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
 }
 
 }  // namespace
@@ -41,14 +42,15 @@ struct MavlinkEndpoint::Impl {
   Impl(asio::io_context& io) : socket(io), timer(io) {}
 
   void receive() {
-    socket.async_receive_from(asio::buffer(buffer), from, [this](const boost::system::error_code& ec, std::size_t n) {
-      if (ec == asio::error::operation_aborted || stopping) return;
-      if (!ec && from.address().is_v4()) {
-        ++stats.datagrams;
-        vehicle->on_datagram(from_asio(from), buffer.data(), n);
-      }
-      receive();
-    });
+    socket.async_receive_from(asio::buffer(buffer), from,
+                              [this](const boost::system::error_code& ec, std::size_t n) {
+                                if (ec == asio::error::operation_aborted || stopping) return;
+                                if (!ec && from.address().is_v4()) {
+                                  ++stats.datagrams;
+                                  vehicle->on_datagram(from_asio(from), buffer.data(), n);
+                                }
+                                receive();
+                              });
   }
 
   void tick() {
@@ -68,7 +70,8 @@ MavlinkEndpoint::MavlinkEndpoint(ground::Hub& hub, asio::io_context& io, Endpoin
   d.socket.open(udp::v4(), ec);
   if (!ec) d.socket.bind(to_asio(s.listen), ec);
   if (ec) {
-    throw std::runtime_error("MAVLink: cannot listen on " + to_asio(s.listen).address().to_string() + ":" +
+    throw std::runtime_error("MAVLink: cannot listen on " +
+                             to_asio(s.listen).address().to_string() + ":" +
                              std::to_string(s.listen.port) + ": " + ec.message());
   }
   d.vehicle = std::make_unique<MavlinkVehicle>(
@@ -76,7 +79,8 @@ MavlinkEndpoint::MavlinkEndpoint(ground::Hub& hub, asio::io_context& io, Endpoin
       [&d](const hal::Endpoint& to, const std::uint8_t* data, std::size_t size) {
         boost::system::error_code e;
         d.socket.send_to(asio::buffer(data, size), to_asio(to), 0, e);
-        if (e) ++d.stats.send_errors;  // a target nobody listens on (ICMP refused) is no error of ours
+        if (e)
+          ++d.stats.send_errors;  // a target nobody listens on (ICMP refused) is no error of ours
       },
       unix_now_us);
   d.receive();

@@ -14,7 +14,7 @@ namespace {
 
 constexpr float kDegToRad = 3.14159265358979323846f / 180.0f;
 constexpr std::uint64_t kTelemetryFreshUs = 1'000'000;  // older: the drone is not heard
-constexpr std::uint64_t kRetryWindowUs = 3'000'000;      // a retry within this gets the same answer
+constexpr std::uint64_t kRetryWindowUs = 3'000'000;     // a retry within this gets the same answer
 constexpr std::uint64_t kParamSetAnswerUs = 2'000'000;
 constexpr std::uint64_t kParamTableRetryUs = 3'000'000;
 constexpr std::uint64_t kRefusalTextEveryUs = 2'000'000;
@@ -24,9 +24,9 @@ constexpr std::size_t kListingsKept = 8;
 // MAV_MODE_FLAG, MAV_STATE, MAV_SYS_STATUS_SENSOR (common.xml, minimal.xml).
 constexpr std::uint8_t kModeCustom = 1, kModeStabilize = 16, kModeManual = 64, kModeArmed = 128;
 constexpr std::uint8_t kStateBoot = 1, kStateStandby = 3, kStateActive = 4, kStateCritical = 5;
-constexpr std::uint32_t kSensorGyro = 1, kSensorAccel = 2, kSensorRateControl = 1024, kSensorAttitude = 2048,
-                        kSensorMotors = 32768, kSensorAhrs = 2097152, kSensorBattery = 33554432,
-                        kSensorPrearm = 268435456;
+constexpr std::uint32_t kSensorGyro = 1, kSensorAccel = 2, kSensorRateControl = 1024,
+                        kSensorAttitude = 2048, kSensorMotors = 32768, kSensorAhrs = 2097152,
+                        kSensorBattery = 33554432, kSensorPrearm = 268435456;
 constexpr std::uint64_t kCapCommandInt = 8, kCapMavlink2 = 8192, kCapParamCCast = 131072;
 
 std::uint32_t boot_ms(const link::TelemetryMessage& t) {
@@ -56,17 +56,22 @@ MavlinkVehicle::MavlinkVehicle(ground::Hub& hub, VehicleSettings s, Send send, U
       s_(std::move(s)),
       send_(std::move(send)),
       unix_clock_(std::move(unix_clock)),
-      signing_(s_.key ? std::optional<Signing>(std::in_place, *s_.key, s_.link_id, s_.signed_only) : std::nullopt),
+      signing_(s_.key ? std::optional<Signing>(std::in_place, *s_.key, s_.link_id, s_.signed_only)
+                      : std::nullopt),
       parser_(signing_ ? &*signing_ : nullptr),
       encoder_(s_.sysid, kCompAutopilot1, signing_ ? &*signing_ : nullptr),
       source_(hub.open_source(ground::SourceKind::kMavlink)) {
   for (const hal::Endpoint& t : s_.targets) peers_.push_back({t, 0, true});
   // Default intervals: QGC's HUD wants attitude at 10-50 Hz; the rest at the rates PX4 and
   // ArduPilot use for a telemetry radio. Telemetry arrives at 50 Hz, the fastest any can go.
-  streams_ = {{Heartbeat::kId, 1'000'000, 1'000'000},      {SysStatus::kId, 500'000, 500'000},
-              {SystemTime::kId, 1'000'000, 1'000'000},     {Attitude::kId, 40'000, 40'000},
-              {AttitudeQuaternion::kId, 100'000, 100'000}, {HighresImu::kId, 100'000, 100'000},
-              {BatteryStatus::kId, 1'000'000, 1'000'000},  {VfrHud::kId, 250'000, 250'000},
+  streams_ = {{Heartbeat::kId, 1'000'000, 1'000'000},
+              {SysStatus::kId, 500'000, 500'000},
+              {SystemTime::kId, 1'000'000, 1'000'000},
+              {Attitude::kId, 40'000, 40'000},
+              {AttitudeQuaternion::kId, 100'000, 100'000},
+              {HighresImu::kId, 100'000, 100'000},
+              {BatteryStatus::kId, 1'000'000, 1'000'000},
+              {VfrHud::kId, 250'000, 250'000},
               {Altitude::kId, 250'000, 250'000}};
   hub_.add_listener(this);
 }
@@ -119,7 +124,8 @@ void MavlinkVehicle::note_peer(const hal::Endpoint& from) {
       return;
     }
   }
-  std::erase_if(peers_, [&](const Peer& p) { return !p.fixed && now - p.heard_us > s_.peer_timeout_us; });
+  std::erase_if(peers_,
+                [&](const Peer& p) { return !p.fixed && now - p.heard_us > s_.peer_timeout_us; });
   if (peers_.size() >= s_.max_peers) {
     ++stats_.peers_refused;
     return;
@@ -128,7 +134,8 @@ void MavlinkVehicle::note_peer(const hal::Endpoint& from) {
   stats_.peers = peers_.size();
 }
 
-void MavlinkVehicle::on_datagram(const hal::Endpoint& from, const std::uint8_t* data, std::size_t size) {
+void MavlinkVehicle::on_datagram(const hal::Endpoint& from, const std::uint8_t* data,
+                                 std::size_t size) {
   parser_.parse(data, size, unix_clock_(), [&](const Frame& f) { handle(from, f); });
   stats_.parser = parser_.stats();
 }
@@ -136,7 +143,8 @@ void MavlinkVehicle::on_datagram(const hal::Endpoint& from, const std::uint8_t* 
 void MavlinkVehicle::handle(const hal::Endpoint& from, const Frame& f) {
   note_peer(from);
   auto for_us = [&](std::uint8_t system, std::uint8_t component) {
-    const bool ok = (system == 0 || system == s_.sysid) && (component == 0 || component == kCompAutopilot1);
+    const bool ok =
+        (system == 0 || system == s_.sysid) && (component == 0 || component == kCompAutopilot1);
     if (!ok) ++stats_.not_for_us;
     return ok;
   };
@@ -155,8 +163,12 @@ void MavlinkVehicle::handle(const hal::Endpoint& from, const Frame& f) {
     case CommandLong::kId: {
       const auto m = f.as<CommandLong>();
       if (!for_us(m.target_system, m.target_component)) return;
-      return handle_command(from, {m.command, {m.param1, m.param2, m.param3, m.param4, m.param5, m.param6, m.param7},
-                                   m.confirmation, f.sysid, f.compid});
+      return handle_command(from,
+                            {m.command,
+                             {m.param1, m.param2, m.param3, m.param4, m.param5, m.param6, m.param7},
+                             m.confirmation,
+                             f.sysid,
+                             f.compid});
     }
     case CommandInt::kId: {
       const auto m = f.as<CommandInt>();
@@ -164,7 +176,9 @@ void MavlinkVehicle::handle(const hal::Endpoint& from, const Frame& f) {
       return handle_command(from, {m.command,
                                    {m.param1, m.param2, m.param3, m.param4, static_cast<float>(m.x),
                                     static_cast<float>(m.y), m.z},
-                                   0, f.sysid, f.compid});
+                                   0,
+                                   f.sysid,
+                                   f.compid});
     }
     case ParamRequestList::kId: {
       const auto m = f.as<ParamRequestList>();
@@ -202,7 +216,8 @@ void MavlinkVehicle::handle(const hal::Endpoint& from, const Frame& f) {
         return text_to(&from, 4, "PARAM_SET: no parameter " + id);
       }
       ++stats_.param_sets;
-      if (!hub_.set_param(p->name, m.param_value)) return text_to(&from, 4, "PARAM_SET: the drone has not answered yet");
+      if (!hub_.set_param(p->name, m.param_value))
+        return text_to(&from, 4, "PARAM_SET: the drone has not answered yet");
       pending_sets_[p->name] = {from, hub_.now()};
       return;
     }
@@ -234,14 +249,19 @@ void MavlinkVehicle::on_manual_control(const hal::Endpoint& from, const ManualCo
   in.deadman = true;  // a ground station sends MANUAL_CONTROL only while its joystick is active
   in.arm = arm_.on();
   switch (hub_.pilot_input(source_, in)) {
-    case ground::InputResult::kAccepted: ++stats_.manual_accepted; break;
-    case ground::InputResult::kBadValue: ++stats_.manual_refused; break;
+    case ground::InputResult::kAccepted:
+      ++stats_.manual_accepted;
+      break;
+    case ground::InputResult::kBadValue:
+      ++stats_.manual_refused;
+      break;
     case ground::InputResult::kNotPilot:
       ++stats_.manual_not_pilot;
       if (hub_.now() >= next_refusal_text_us_) {
         next_refusal_text_us_ = hub_.now() + kRefusalTextEveryUs;
-        text_to(&from, 4, std::string(ground::to_string(hub_.kind_of(hub_.pilot()))) +
-                              " is flying: MAVLink's sticks are refused until it lets go");
+        text_to(&from, 4,
+                std::string(ground::to_string(hub_.kind_of(hub_.pilot()))) +
+                    " is flying: MAVLink's sticks are refused until it lets go");
       }
       break;
   }
@@ -261,15 +281,18 @@ void MavlinkVehicle::ack(const hal::Endpoint& to, const Command& c, Result r) {
   answered_.push_back({key, r, hub_.now()});
 }
 
-void MavlinkVehicle::text_to(const hal::Endpoint* to, std::uint8_t severity, const std::string& text) {
+void MavlinkVehicle::text_to(const hal::Endpoint* to, std::uint8_t severity,
+                             const std::string& text) {
   // STATUSTEXT carries 50 characters; a longer text goes in chunks sharing a non-zero id, the
   // last one NUL-terminated (an empty chunk when the text fills its chunks exactly).
   StatusText t;
   t.severity = severity;
   if (text.size() <= t.text.size()) {
     set_text(t.text, text);
-    if (to != nullptr) send_to(*to, t);
-    else broadcast(t);
+    if (to != nullptr)
+      send_to(*to, t);
+    else
+      broadcast(t);
     return;
   }
   if (++text_id_ == 0) text_id_ = 1;
@@ -277,8 +300,10 @@ void MavlinkVehicle::text_to(const hal::Endpoint* to, std::uint8_t severity, con
   for (std::size_t at = 0, seq = 0; at <= text.size(); at += t.text.size(), ++seq) {
     set_text(t.text, text.substr(at, t.text.size()));
     t.chunk_seq = static_cast<std::uint8_t>(seq);
-    if (to != nullptr) send_to(*to, t);
-    else broadcast(t);
+    if (to != nullptr)
+      send_to(*to, t);
+    else
+      broadcast(t);
     if (text.size() - at < t.text.size()) break;  // this chunk had the NUL
   }
 }
@@ -288,7 +313,8 @@ void MavlinkVehicle::handle_command(const hal::Endpoint& from, const Command& c)
   const CommandKey key{from, c.sysid, c.compid, c.id};
   // A retry (COMMAND_LONG's confirmation counts them) of a command still being carried out, or
   // answered a moment ago: the same answer, not the action again (command.md).
-  if (arm_waiting_ && arm_waiting_->second.id == c.id && arm_waiting_->first == from && c.confirmation > 0) {
+  if (arm_waiting_ && arm_waiting_->second.id == c.id && arm_waiting_->first == from &&
+      c.confirmation > 0) {
     ++stats_.command_retries;
     return ack(from, c, Result::kInProgress);
   }
@@ -307,7 +333,8 @@ void MavlinkVehicle::handle_command(const hal::Endpoint& from, const Command& c)
       return ack(from, c, Result::kDenied);
     case kCmdRequestMessage: {
       const auto id = static_cast<std::uint32_t>(c.p[0]);
-      if (!(c.p[0] >= 0.0f) || (interval_us(id) < 0 && id != AutopilotVersion::kId && id != ProtocolVersion::kId)) {
+      if (!(c.p[0] >= 0.0f) ||
+          (interval_us(id) < 0 && id != AutopilotVersion::kId && id != ProtocolVersion::kId)) {
         return ack(from, c, Result::kDenied);
       }
       if (id != AutopilotVersion::kId && id != ProtocolVersion::kId && !last_) {
@@ -358,9 +385,11 @@ void MavlinkVehicle::start_arm(const hal::Endpoint& from, const Command& c) {
   const ground::SourceId pilot = hub_.pilot();
   if (pilot != source_ || !hub_.pilot_live()) {
     const bool other = pilot != ground::kNoClient && pilot != source_ && hub_.pilot_live();
-    text_to(&from, 4, other ? std::string("arming: ") + ground::to_string(hub_.kind_of(pilot)) +
-                                  " is flying; MAVLink is refused until it lets go"
-                            : "arming: send MANUAL_CONTROL (enable the joystick) first; the drone flies only on live sticks");
+    text_to(&from, 4,
+            other ? std::string("arming: ") + ground::to_string(hub_.kind_of(pilot)) +
+                        " is flying; MAVLink is refused until it lets go"
+                  : "arming: send MANUAL_CONTROL (enable the joystick) first; the drone flies only "
+                    "on live sticks");
     return ack(from, c, Result::kDenied);
   }
   if (arm_waiting_) ack(arm_waiting_->first, arm_waiting_->second, Result::kCancelled);
@@ -383,8 +412,9 @@ void MavlinkVehicle::start_disarm(const hal::Endpoint& from, const Command& c) {
     return ack(from, c, Result::kAccepted);
   }
   if (hub_.pilot() != source_) {
-    text_to(&from, 4, std::string("disarm: ") + ground::to_string(hub_.kind_of(hub_.pilot())) +
-                          " is flying; force the disarm (kill) to stop the motors");
+    text_to(&from, 4,
+            std::string("disarm: ") + ground::to_string(hub_.kind_of(hub_.pilot())) +
+                " is flying; force the disarm (kill) to stop the motors");
     return ack(from, c, Result::kDenied);
   }
   if (arm_waiting_) ack(arm_waiting_->first, arm_waiting_->second, Result::kFailed);
@@ -398,8 +428,10 @@ void MavlinkVehicle::start_disarm(const hal::Endpoint& from, const Command& c) {
 
 bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msgid) {
   auto out = [&](const auto& m) {
-    if (to != nullptr) send_to(*to, m);
-    else broadcast(m);
+    if (to != nullptr)
+      send_to(*to, m);
+    else
+      broadcast(m);
   };
   if (msgid == AutopilotVersion::kId) {
     AutopilotVersion v;
@@ -416,7 +448,8 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
   const link::TelemetryMessage& t = *last_;
   const FlightTelemetry& f = t.flight;
   const bool armed = f.state != FlightState::kDisarmed;
-  const float rate[3] = {f.rate_dps[0] * kDegToRad, f.rate_dps[1] * kDegToRad, f.rate_dps[2] * kDegToRad};
+  const float rate[3] = {f.rate_dps[0] * kDegToRad, f.rate_dps[1] * kDegToRad,
+                         f.rate_dps[2] * kDegToRad};
   // The link carries the attitude as a quaternion only (roll_deg & co. are the drone's own).
   const EulerZyx euler = euler_from_quaternion(f.attitude);
   switch (msgid) {
@@ -434,7 +467,8 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
     }
     case SysStatus::kId: {
       SysStatus st;
-      const std::uint32_t always = kSensorGyro | kSensorAccel | kSensorAhrs | kSensorBattery | kSensorPrearm;
+      const std::uint32_t always =
+          kSensorGyro | kSensorAccel | kSensorAhrs | kSensorBattery | kSensorPrearm;
       const std::uint32_t flying = kSensorRateControl | kSensorAttitude | kSensorMotors;
       st.sensors_present = always | flying;
       st.sensors_enabled = always | (armed ? flying : 0);
@@ -442,7 +476,8 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       if (f.imu_healthy) st.sensors_health |= kSensorGyro | kSensorAccel;
       if (f.estimator_ready) st.sensors_health |= kSensorAhrs;
       if (armed || f.arm_refusal == ArmRefusal::kNone) st.sensors_health |= kSensorPrearm;
-      st.voltage_battery = static_cast<std::uint16_t>(std::clamp(t.port.battery_v * 1000.0f, 0.0f, 65534.0f));
+      st.voltage_battery =
+          static_cast<std::uint16_t>(std::clamp(t.port.battery_v * 1000.0f, 0.0f, 65534.0f));
       // Telemetry lost on the way here over the last second, from the hub's receive rate and
       // the rate the drone sends at (its loop.telemetry_hz), in 0.01 % units.
       std::size_t index = 0;
@@ -497,14 +532,16 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       imu.xgyro = rate[0];
       imu.ygyro = rate[1];
       imu.zgyro = rate[2];
-      imu.fields_updated = 0x3F;  // accelerometer and gyro; no magnetometer, pressure or temperature
+      // accelerometer and gyro; no magnetometer, pressure or temperature
+      imu.fields_updated = 0x3F;
       out(imu);
       return true;
     }
     case BatteryStatus::kId: {
       BatteryStatus b;
       b.voltages.fill(0xFFFF);  // cells unknown: the pack's voltage in the first, the rest unused
-      b.voltages[0] = static_cast<std::uint16_t>(std::clamp(t.port.battery_v * 1000.0f, 0.0f, 65534.0f));
+      b.voltages[0] =
+          static_cast<std::uint16_t>(std::clamp(t.port.battery_v * 1000.0f, 0.0f, 65534.0f));
       b.battery_function = 1;  // MAV_BATTERY_FUNCTION_ALL
       out(b);
       return true;
@@ -514,7 +551,8 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       h.alt = t.has_height() ? t.port.height_m : 0.0f;
       float heading = std::fmod(euler.yaw / kDegToRad, 360.0f);
       if (heading < 0.0f) heading += 360.0f;
-      h.heading = static_cast<std::int16_t>(std::lround(heading) % 360);  // 0..359, to the nearest degree
+      // 0..359, to the nearest degree
+      h.heading = static_cast<std::int16_t>(std::lround(heading) % 360);
       h.throttle = static_cast<std::uint16_t>(std::clamp(f.throttle, 0.0f, 1.0f) * 100.0f + 0.5f);
       out(h);
       return true;
@@ -538,9 +576,10 @@ void MavlinkVehicle::emit_streams(std::uint64_t now_us) {
   for (Stream& st : streams_) {
     if (st.interval_us <= 0 || now_us < st.next_us) continue;
     // On the interval's grid, but never bursting to catch up after a gap.
-    st.next_us = (st.next_us != 0 && now_us - st.next_us < static_cast<std::uint64_t>(st.interval_us))
-                     ? st.next_us + static_cast<std::uint64_t>(st.interval_us)
-                     : now_us + static_cast<std::uint64_t>(st.interval_us);
+    st.next_us =
+        (st.next_us != 0 && now_us - st.next_us < static_cast<std::uint64_t>(st.interval_us))
+            ? st.next_us + static_cast<std::uint64_t>(st.interval_us)
+            : now_us + static_cast<std::uint64_t>(st.interval_us);
     send_message_now(nullptr, st.msgid);
   }
 }
@@ -551,8 +590,9 @@ void MavlinkVehicle::on_telemetry(const ground::ReceivedTelemetry& r) {
   if (const auto o = arm_.update(r.message.flight, hub_.now())) {
     if (arm_waiting_) {
       if (!o->ok) text_to(&arm_waiting_->first, 4, o->text);
-      const Result res = o->ok ? Result::kAccepted : o->text.rfind("arming refused", 0) == 0 ? Result::kDenied
-                                                                                             : Result::kFailed;
+      const Result res = o->ok                                     ? Result::kAccepted
+                         : o->text.rfind("arming refused", 0) == 0 ? Result::kDenied
+                                                                   : Result::kFailed;
       ack(arm_waiting_->first, arm_waiting_->second, res);
       arm_waiting_.reset();
     }
@@ -565,12 +605,15 @@ void MavlinkVehicle::on_status_text(const link::StatusTextMessage& m) {
 }
 
 bool MavlinkVehicle::params_complete() const {
-  return !params_.empty() && std::all_of(params_.begin(), params_.end(), [](const CachedParam& p) { return p.known; });
+  return !params_.empty() &&
+         std::all_of(params_.begin(), params_.end(), [](const CachedParam& p) { return p.known; });
 }
 
-const MavlinkVehicle::CachedParam* MavlinkVehicle::find_param(const std::string& mavlink_name, std::size_t* index) const {
+const MavlinkVehicle::CachedParam* MavlinkVehicle::find_param(const std::string& mavlink_name,
+                                                              std::size_t* index) const {
   for (std::size_t i = 0; i < params_.size(); ++i) {
-    if (params_[i].known && (params_[i].mavlink_name == mavlink_name || params_[i].name == mavlink_name)) {
+    if (params_[i].known &&
+        (params_[i].mavlink_name == mavlink_name || params_[i].name == mavlink_name)) {
       *index = i;
       return &params_[i];
     }
@@ -588,8 +631,10 @@ void MavlinkVehicle::send_param(const hal::Endpoint* to, std::size_t index) {
   v.param_value = p.value;
   v.param_count = static_cast<std::uint16_t>(params_.size());
   v.param_index = static_cast<std::uint16_t>(index);
-  if (to != nullptr) send_to(*to, v);
-  else broadcast(v);
+  if (to != nullptr)
+    send_to(*to, v);
+  else
+    broadcast(v);
   ++stats_.params_sent;
 }
 
@@ -606,7 +651,8 @@ void MavlinkVehicle::on_param_value(const link::ParamValueMessage& v) {
   const auto pending = pending_sets_.find(p.name);
   if (pending != pending_sets_.end()) {
     if (v.result != ParamError::kOk) {
-      text_to(&pending->second.to, 4, "PARAM_SET " + p.mavlink_name + " refused: " + to_string(v.result));
+      text_to(&pending->second.to, 4,
+              "PARAM_SET " + p.mavlink_name + " refused: " + to_string(v.result));
     }
     pending_sets_.erase(pending);
     send_param(nullptr, v.index);  // the stored value, to everyone (parameter.md)
@@ -623,8 +669,8 @@ void MavlinkVehicle::tick() {
   const std::uint32_t sessions = hub_.link().stats().sessions;
   const bool new_session = sessions != sessions_seen_;
   sessions_seen_ = sessions;
-  if (connected && (new_session ||
-                    (!params_complete() && now - params_requested_us_ > kParamTableRetryUs))) {
+  if (connected &&
+      (new_session || (!params_complete() && now - params_requested_us_ > kParamTableRetryUs))) {
     if (hub_.list_params()) params_requested_us_ = now;
   }
   // Paced lists: one PARAM_VALUE per period, round-robin over the requesters. A list waits
@@ -648,9 +694,11 @@ void MavlinkVehicle::tick() {
       ++it;
       continue;
     }
-    text_to(&it->second.to, 4, "PARAM_SET " + to_mavlink_name(it->first) + ": no answer from the drone");
+    text_to(&it->second.to, 4,
+            "PARAM_SET " + to_mavlink_name(it->first) + ": no answer from the drone");
     std::size_t index = 0;
-    if (find_param(to_mavlink_name(it->first), &index) != nullptr) send_param(&it->second.to, index);
+    if (find_param(to_mavlink_name(it->first), &index) != nullptr)
+      send_param(&it->second.to, index);
     it = pending_sets_.erase(it);
   }
   // An arm or disarm the drone's telemetry never answered (it fell silent).

@@ -2,10 +2,10 @@
 // ../shared/research/gcs_ecosystem.md section 2.1), signing, and everything the parser drops.
 #include "swiftlet/mavlink/frame.h"
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "hex.h"
 #include "sha256.h"
@@ -18,7 +18,8 @@ std::string hex(const std::uint8_t* d, std::size_t n) { return testing::to_hex(d
 
 SigningKey passphrase_key(const std::string& p) {
   SigningKey k{};
-  ports::sha256({reinterpret_cast<const std::uint8_t*>(p.data()), p.size()}, {nullptr, 0}, k.data());
+  ports::sha256({reinterpret_cast<const std::uint8_t*>(p.data()), p.size()}, {nullptr, 0},
+                k.data());
   return k;
 }
 
@@ -47,7 +48,8 @@ TEST(MavlinkFrame, EncodesNodeMavlinksGoldenFrames) {
   a.pitchspeed = 0.02f;
   a.yawspeed = -0.03f;
   n = e.encode(a, out, 0);
-  EXPECT_EQ(hex(out, n), "fd1c00000101011e000040e20100cdcccc3dcdcc4cbe0000c03f0ad7233c0ad7a33c8fc2f5bc9b75");
+  EXPECT_EQ(hex(out, n),
+            "fd1c00000101011e000040e20100cdcccc3dcdcc4cbe0000c03f0ad7233c0ad7a33c8fc2f5bc9b75");
 }
 
 TEST(MavlinkFrame, SignsAsNodeMavlinkDoes) {
@@ -70,7 +72,8 @@ TEST(MavlinkFrame, SignsAsNodeMavlinkDoes) {
 
 TEST(MavlinkFrame, ParsesGoldenFramesSeveralToADatagram) {
   auto d = hex("fd0900000001010000000000000002004103038f4c");
-  const auto a = hex("fd1c00000101011e000040e20100cdcccc3dcdcc4cbe0000c03f0ad7233c0ad7a33c8fc2f5bc9b75");
+  const auto a =
+      hex("fd1c00000101011e000040e20100cdcccc3dcdcc4cbe0000c03f0ad7233c0ad7a33c8fc2f5bc9b75");
   d.insert(d.end(), a.begin(), a.end());
   Parser p;
   std::vector<std::uint32_t> ids;
@@ -112,7 +115,9 @@ TEST(MavlinkFrame, DropsAndCountsWhatIsNotAGoodFrame) {
   const auto good = hex("fd0900000001010000000000000002004103038f4c");
   Parser p;
   int seen = 0;
-  auto feed = [&](std::vector<std::uint8_t> d) { p.parse(d.data(), d.size(), 0, [&](const Frame&) { ++seen; }); };
+  auto feed = [&](std::vector<std::uint8_t> d) {
+    p.parse(d.data(), d.size(), 0, [&](const Frame&) { ++seen; });
+  };
   auto bad_crc = good;
   bad_crc[12] ^= 1;
   feed(bad_crc);
@@ -172,7 +177,8 @@ TEST(MavlinkFrame, SignedOnlyRefusesUnsignedBadlySignedReplayedAndStale) {
   // A new stream (another link id) from more than a minute ago.
   Signing old_state(key, 9, false);
   std::uint8_t f4[kMaxFrame];
-  const std::size_t n4 = Encoder(255, 190, &old_state).encode(golden_heartbeat(), f4, now - 61'000'000);
+  const std::size_t n4 =
+      Encoder(255, 190, &old_state).encode(golden_heartbeat(), f4, now - 61'000'000);
   feed(f4, n4, now);
   EXPECT_EQ(p.stats().too_old, 1u);
   // Wrong key.

@@ -27,17 +27,23 @@ struct Fill {
   void operator()(mav::Extensions) {}
   template <class T>
   static T value(int k) {
-    if constexpr (std::is_floating_point_v<T>) return static_cast<T>(k * 0.75 - 2.5);
-    else if constexpr (std::is_same_v<T, char>) return static_cast<char>('a' + k % 26);
-    else if constexpr (std::is_signed_v<T>) return static_cast<T>((k % 2 ? -1 : 1) * (k * 37 + 5) % 120);
-    else return static_cast<T>(k * 53 + 3);
+    if constexpr (std::is_floating_point_v<T>)
+      return static_cast<T>(k * 0.75 - 2.5);
+    else if constexpr (std::is_same_v<T, char>)
+      return static_cast<char>('a' + k % 26);
+    else if constexpr (std::is_signed_v<T>)
+      return static_cast<T>((k % 2 ? -1 : 1) * (k * 37 + 5) % 120);
+    else
+      return static_cast<T>(k * 53 + 3);
   }
   template <class T>
   void operator()(const char*, T& f) {
     ++k;
     if constexpr (requires { f.size(); }) {
-      for (std::size_t j = 0; j < f.size(); ++j) f[j] = value<typename T::value_type>(k + static_cast<int>(j));
-      if constexpr (std::is_same_v<typename T::value_type, char>) f[f.size() / 2] = '\0';  // a shorter text
+      for (std::size_t j = 0; j < f.size(); ++j)
+        f[j] = value<typename T::value_type>(k + static_cast<int>(j));
+      if constexpr (std::is_same_v<typename T::value_type, char>)
+        f[f.size() / 2] = '\0';  // a shorter text
     } else {
       f = value<T>(k);
     }
@@ -49,8 +55,10 @@ struct ToJson {
   void operator()(mav::Extensions) {}
   template <class T>
   static nlohmann::json one(T v) {
-    if constexpr (std::is_same_v<T, std::uint64_t> || std::is_same_v<T, std::int64_t>) return std::to_string(v);
-    else return v;
+    if constexpr (std::is_same_v<T, std::uint64_t> || std::is_same_v<T, std::int64_t>)
+      return std::to_string(v);
+    else
+      return v;
   }
   template <class T>
   void operator()(const char* name, const T& f) {
@@ -73,7 +81,8 @@ std::optional<mav::Signing> signing_from(int argc, char** argv, std::uint8_t lin
     if (std::string(argv[i]) == "--key") {
       const std::string p = argv[i + 1];
       mav::SigningKey k{};
-      swiftlet::ports::sha256({reinterpret_cast<const std::uint8_t*>(p.data()), p.size()}, {nullptr, 0}, k.data());
+      swiftlet::ports::sha256({reinterpret_cast<const std::uint8_t*>(p.data()), p.size()},
+                              {nullptr, 0}, k.data());
       return mav::Signing(k, link_id, true);
     }
   }
@@ -132,10 +141,12 @@ int main(int argc, char** argv) {
     const std::vector<std::uint8_t> bytes = mav::testing::from_hex(line);
     const mav::ParserStats before = p.stats();
     bool any = false;
-    p.parse(bytes.data(), bytes.size(), at += 1'000'000, [&](const mav::Frame& f) { any = decode_one(mav::KnownMessages{}, f); });
+    p.parse(bytes.data(), bytes.size(), at += 1'000'000,
+            [&](const mav::Frame& f) { any = decode_one(mav::KnownMessages{}, f); });
     if (!any) {
       const mav::ParserStats& a = p.stats();
-      std::cout << "REJECT bad_crc=" << a.bad_crc - before.bad_crc << " unknown=" << a.unknown_id - before.unknown_id
+      std::cout << "REJECT bad_crc=" << a.bad_crc - before.bad_crc
+                << " unknown=" << a.unknown_id - before.unknown_id
                 << " bad_signature=" << a.bad_signature - before.bad_signature
                 << " unsigned=" << a.unsigned_refused - before.unsigned_refused << '\n';
     }

@@ -2,9 +2,9 @@
 // short names are untouched, and long ones stay readable.
 #include "swiftlet/mavlink/param_names.h"
 
-#include <gtest/gtest.h>
-
 #include <map>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/params/parameters.h"
 

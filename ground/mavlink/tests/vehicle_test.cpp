@@ -3,9 +3,9 @@
 // frame_test and the end-to-end test).
 #include "swiftlet/mavlink/vehicle.h"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
+
+#include <gtest/gtest.h>
 
 #include "swiftlet/link/authenticator.h"
 #include "swiftlet/math/euler.h"
@@ -74,8 +74,10 @@ class VehicleTest : public ::testing::Test {
     std::vector<std::string> t;
     std::uint16_t id = 0;
     for (const auto& s : take<StatusText>()) {
-      if (s.id != 0 && s.id == id && s.chunk_seq > 0) t.back() += to_string(s.text);
-      else t.push_back(to_string(s.text));
+      if (s.id != 0 && s.id == id && s.chunk_seq > 0)
+        t.back() += to_string(s.text);
+      else
+        t.push_back(to_string(s.text));
       id = s.id;
     }
     return t;
@@ -130,11 +132,12 @@ class VehicleTest : public ::testing::Test {
   std::vector<Received> out_;
   Parser gcs_parser_;
   Encoder gcs_{255, 190};
-  MavlinkVehicle vehicle_{hub_, VehicleSettings{},
-                          [this](const hal::Endpoint& to, const std::uint8_t* d, std::size_t n) {
-                            gcs_parser_.parse(d, n, 0, [&](const Frame& f) { out_.push_back({to, f}); });
-                          },
-                          [this] { return unix_us_; }};
+  MavlinkVehicle vehicle_{
+      hub_, VehicleSettings{},
+      [this](const hal::Endpoint& to, const std::uint8_t* d, std::size_t n) {
+        gcs_parser_.parse(d, n, 0, [&](const Frame& f) { out_.push_back({to, f}); });
+      },
+      [this] { return unix_us_; }};
 };
 
 TEST_F(VehicleTest, HeartbeatsFollowTheDronesTelemetryAndSayItsState) {
@@ -360,7 +363,8 @@ TEST_F(VehicleTest, ParametersListReadAndSetOverTheDronesTable) {
   s.param_value = 250.0f;
   s.param_type = kParamTypeReal32;
   from_gcs(s);
-  const auto asked = testing::sent_of<link::ParamSetMessage>(udp_.sent, link::MessageType::kParamSet);
+  const auto asked =
+      testing::sent_of<link::ParamSetMessage>(udp_.sent, link::MessageType::kParamSet);
   ASSERT_EQ(asked.size(), 1u);
   EXPECT_STREQ(asked[0].name, "ctl.angle_rate_limit");
   EXPECT_FLOAT_EQ(asked[0].value, 250.0f);
@@ -388,7 +392,8 @@ TEST_F(VehicleTest, ParametersListReadAndSetOverTheDronesTable) {
 
 TEST_F(VehicleTest, TheTableIsAskedForOncePerDroneBoot) {
   auto lists = [&] {
-    const auto n = testing::sent_of<link::ParamGetMessage>(udp_.sent, link::MessageType::kParamList).size();
+    const auto n =
+        testing::sent_of<link::ParamGetMessage>(udp_.sent, link::MessageType::kParamList).size();
     udp_.sent.clear();
     return n;
   };
@@ -427,7 +432,8 @@ TEST_F(VehicleTest, PeersAreLearnedBoundedAndTelemetryGoesToAll) {
   run_ms(1000);
   EXPECT_FALSE(take<Attitude>(&kQgc).empty());
   EXPECT_FALSE(take<Attitude>(&kOther).empty());
-  for (std::uint16_t p = 1; p <= 20; ++p) from_gcs(Heartbeat{}, hal::Endpoint{0x7f000001, static_cast<std::uint16_t>(41000 + p)});
+  for (std::uint16_t p = 1; p <= 20; ++p)
+    from_gcs(Heartbeat{}, hal::Endpoint{0x7f000001, static_cast<std::uint16_t>(41000 + p)});
   EXPECT_EQ(vehicle_.stats().peers_refused, 20u - 6u);  // 8 peers at most
 }
 
@@ -481,7 +487,10 @@ TEST(VehicleSigning, SignedOnlyDropsUnsignedFramesAndSignsWhatItSends) {
   s.signed_only = true;
   std::vector<std::vector<std::uint8_t>> sent;
   const std::uint64_t unix_us = 1'800'000'000'000'000ull;
-  MavlinkVehicle v{hub, s, [&](const hal::Endpoint&, const std::uint8_t* d, std::size_t n) { sent.emplace_back(d, d + n); },
+  MavlinkVehicle v{hub, s,
+                   [&](const hal::Endpoint&, const std::uint8_t* d, std::size_t n) {
+                     sent.emplace_back(d, d + n);
+                   },
                    [&] { return unix_us; }};
   CommandLong c;
   c.command = 22;
@@ -499,7 +508,8 @@ TEST(VehicleSigning, SignedOnlyDropsUnsignedFramesAndSignsWhatItSends) {
   Signing check(key, 0, true);
   Parser p(&check);
   int acks = 0;
-  p.parse(sent[0].data(), sent[0].size(), unix_us, [&](const Frame& f) { acks += f.msgid == CommandAck::kId; });
+  p.parse(sent[0].data(), sent[0].size(), unix_us,
+          [&](const Frame& f) { acks += f.msgid == CommandAck::kId; });
   EXPECT_EQ(acks, 1);
 }
 

@@ -19,7 +19,8 @@ JoyReading read_joy(const std::vector<float>& axes, const std::vector<int>& butt
     const float v = axes[static_cast<std::size_t>(i)];
     const float low = i == 3 ? 0.0f : -1.0f;
     if (!std::isfinite(v) || v < low || v > 1.0f) {
-      r.error = std::string("Joy axis ") + std::to_string(i) + " (" + names[i] + ") outside " + (i == 3 ? "0…1" : "-1…1");
+      r.error = std::string("Joy axis ") + std::to_string(i) + " (" + names[i] + ") outside " +
+                (i == 3 ? "0…1" : "-1…1");
       return r;
     }
   }

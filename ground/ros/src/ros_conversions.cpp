@@ -15,8 +15,9 @@ struct Q {
   double w, x, y, z;
 };
 Q multiply(const Q& a, const Q& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
 // Nominal accuracies (docs/ros.md): the estimator's tilt and heading, the gyro and the
@@ -79,7 +80,8 @@ sensor_msgs::Imu to_imu(const Snapshot& s, const ros::Time& stamp, const NodeSet
   return m;
 }
 
-geometry_msgs::TransformStamped to_transform(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n) {
+geometry_msgs::TransformStamped to_transform(const Snapshot& s, const ros::Time& stamp,
+                                             const NodeSettings& n) {
   geometry_msgs::TransformStamped m;
   m.header.stamp = stamp;
   m.header.frame_id = n.world_frame;
@@ -89,7 +91,8 @@ geometry_msgs::TransformStamped to_transform(const Snapshot& s, const ros::Time&
   return m;
 }
 
-sensor_msgs::BatteryState to_battery(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n) {
+sensor_msgs::BatteryState to_battery(const Snapshot& s, const ros::Time& stamp,
+                                     const NodeSettings& n) {
   sensor_msgs::BatteryState m;
   m.header.stamp = stamp;
   m.header.frame_id = n.base_frame;
@@ -103,7 +106,8 @@ sensor_msgs::BatteryState to_battery(const Snapshot& s, const ros::Time& stamp, 
   return m;
 }
 
-geometry_msgs::Vector3Stamped to_setpoint(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n) {
+geometry_msgs::Vector3Stamped to_setpoint(const Snapshot& s, const ros::Time& stamp,
+                                          const NodeSettings& n) {
   geometry_msgs::Vector3Stamped m;
   m.header.stamp = stamp;
   m.header.frame_id = n.base_frame + "_frd";
@@ -113,7 +117,8 @@ geometry_msgs::Vector3Stamped to_setpoint(const Snapshot& s, const ros::Time& st
   return m;
 }
 
-diagnostic_msgs::DiagnosticArray to_diagnostics(const Snapshot& s, const VideoFigures& v, const ros::Time& stamp) {
+diagnostic_msgs::DiagnosticArray to_diagnostics(const Snapshot& s, const VideoFigures& v,
+                                                const ros::Time& stamp) {
   diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = stamp;
   diagnostic_msgs::DiagnosticStatus flight;
@@ -177,8 +182,8 @@ diagnostic_msgs::DiagnosticStatus to_param_status(const ParamValue& p) {
   s.hardware_id = "swiftlet";
   s.level = p.ok ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::ERROR;
   s.message = p.result;
-  s.values = {kv("value", param_number(p.value)), kv("type", p.type), kv("index", std::to_string(p.index)),
-              kv("count", std::to_string(p.count))};
+  s.values = {kv("value", param_number(p.value)), kv("type", p.type),
+              kv("index", std::to_string(p.index)), kv("count", std::to_string(p.count))};
   if (p.described) {
     s.values.push_back(kv("default", param_number(p.default_value)));
     s.values.push_back(kv("min", param_number(p.min)));
@@ -193,10 +198,11 @@ diagnostic_msgs::DiagnosticStatus to_frame_status(const FrameInfo& f) {
   diagnostic_msgs::DiagnosticStatus s;
   s.name = "frame " + std::to_string(f.frame_id);
   s.hardware_id = "swiftlet";
-  s.level = f.as_received ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+  s.level = f.as_received ? diagnostic_msgs::DiagnosticStatus::OK
+                          : diagnostic_msgs::DiagnosticStatus::WARN;
   s.message = f.as_received ? "as received"
-                            : "concealed " + std::to_string(f.mcus_concealed) + " of " + std::to_string(f.mcus) +
-                                  " MCUs, re-encoded";
+                            : "concealed " + std::to_string(f.mcus_concealed) + " of " +
+                                  std::to_string(f.mcus) + " MCUs, re-encoded";
   s.values = {kv("frame_id", std::to_string(f.frame_id)), kv("mcus", std::to_string(f.mcus)),
               kv("mcus_concealed", std::to_string(f.mcus_concealed))};
   return s;

@@ -25,7 +25,7 @@ namespace {
 
 using Answer = std::shared_ptr<std::promise<Outcome>>;
 
-constexpr auto kServiceWait = std::chrono::seconds(3);     // the hub answers within 1.5 s, or says why
+constexpr auto kServiceWait = std::chrono::seconds(3);  // the hub answers within 1.5 s, or says why
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 double age_s(std::uint64_t steady_us) {
@@ -33,7 +33,8 @@ double age_s(std::uint64_t steady_us) {
   return now > steady_us ? static_cast<double>(now - steady_us) * 1e-6 : 0.0;
 }
 
-ros_node::Snapshot to_snapshot(const link::TelemetryMessage& t, const ground::GroundLinkStats& link) {
+ros_node::Snapshot to_snapshot(const link::TelemetryMessage& t,
+                               const ground::GroundLinkStats& link) {
   const FlightTelemetry& f = t.flight;
   ros_node::Snapshot s;
   s.attitude_wxyz[0] = f.attitude.w;
@@ -107,7 +108,8 @@ struct RosFrontend::Impl {
   std::shared_ptr<const ground::MjpegFrame> raw_next;
   bool raw_stop = false;
 
-  Impl(ground::Hub& h, asio::io_context& i, RosSettings settings) : hub(h), io(i), s(std::move(settings)) {}
+  Impl(ground::Hub& h, asio::io_context& i, RosSettings settings)
+      : hub(h), io(i), s(std::move(settings)) {}
 
   template <typename F>
   void count(F&& f) {
@@ -125,7 +127,8 @@ struct RosFrontend::Impl {
     auto a = std::make_shared<std::promise<Outcome>>();
     auto done = a->get_future();
     asio::post(io, [start = std::move(start), a]() mutable { start(a); });
-    if (done.wait_for(kServiceWait) != std::future_status::ready) return {false, "no answer from the ground station"};
+    if (done.wait_for(kServiceWait) != std::future_status::ready)
+      return {false, "no answer from the ground station"};
     return done.get();
   }
 
@@ -142,9 +145,12 @@ struct RosFrontend::Impl {
       in.arm = arm.on();
       const ground::InputResult result = hub.pilot_input(source, in);
       count([&](RosStats& st) {
-        if (result == ground::InputResult::kAccepted) ++st.joy_accepted;
-        else if (result == ground::InputResult::kNotPilot) ++st.joy_not_pilot;
-        else ++st.joy_refused;
+        if (result == ground::InputResult::kAccepted)
+          ++st.joy_accepted;
+        else if (result == ground::InputResult::kNotPilot)
+          ++st.joy_not_pilot;
+        else
+          ++st.joy_refused;
       });
     });
   }
@@ -153,7 +159,8 @@ struct RosFrontend::Impl {
     char* end = nullptr;
     const float v = std::strtof(value.c_str(), &end);
     if (value.empty() || end == nullptr || *end != '\0' || !std::isfinite(v)) {
-      std::fprintf(stderr, "swiftlet gcs: ROS param/set %s: '%s' is not a number\n", name.c_str(), value.c_str());
+      std::fprintf(stderr, "swiftlet gcs: ROS param/set %s: '%s' is not a number\n", name.c_str(),
+                   value.c_str());
       return;
     }
     asio::post(io, [this, name, v] { hub.set_param(name, v); });
@@ -164,7 +171,8 @@ struct RosFrontend::Impl {
   std::string not_flying_reason() const {
     const ground::SourceId pilot = hub.pilot();
     if (pilot != ground::kNoClient && pilot != source && hub.pilot_live()) {
-      return std::string(to_string(hub.kind_of(pilot))) + " is flying: ROS is refused until it lets go";
+      return std::string(to_string(hub.kind_of(pilot))) +
+             " is flying: ROS is refused until it lets go";
     }
     return "hold the deadman: publish Joy with button 0 held (at 10 Hz or more) first";
   }
@@ -177,14 +185,16 @@ struct RosFrontend::Impl {
 
   void start_disarm(Answer a) {
     if (!hub.connected_to_drone()) {
-      if (const auto o = arm.cancel("superseded by a disarm request")) answer(arm_answer, false, o->text);
+      if (const auto o = arm.cancel("superseded by a disarm request"))
+        answer(arm_answer, false, o->text);
       return answer(a, false, "the drone has not answered yet");
     }
     begin(false, std::move(a));
   }
 
   void begin(bool arming, Answer a) {
-    if (const auto superseded = arm.request(arming, hub.now())) answer(arm_answer, false, superseded->text);
+    if (const auto superseded = arm.request(arming, hub.now()))
+      answer(arm_answer, false, superseded->text);
     arm_answer = std::move(a);
   }
 
@@ -199,8 +209,9 @@ struct RosFrontend::Impl {
       }
       jpeg::Image image;
       if (!jpeg::decode(frame->jpeg.data(), frame->jpeg.size(), image)) continue;
-      node->publish_raw(image.width, image.height, std::move(image.rgb),
-                        age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
+      node->publish_raw(
+          image.width, image.height, std::move(image.rgb),
+          age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
       count([](RosStats& st) { ++st.raw_published; });
     }
   }
@@ -210,7 +221,9 @@ RosFrontend::RosFrontend(ground::Hub& hub, asio::io_context& io, RosSettings set
     : impl_(std::make_unique<Impl>(hub, io, std::move(settings))) {
   Impl& d = *impl_;
   ros_node::Handlers h;
-  h.joy = [&d](const std::vector<float>& axes, const std::vector<int>& buttons) { d.on_joy(axes, buttons); };
+  h.joy = [&d](const std::vector<float>& axes, const std::vector<int>& buttons) {
+    d.on_joy(axes, buttons);
+  };
   h.arm = [&d] { return d.serve([&d](Answer a) { d.start_arm(std::move(a)); }); };
   h.disarm = [&d] { return d.serve([&d](Answer a) { d.start_disarm(std::move(a)); }); };
   h.kill = [&d] {
@@ -222,12 +235,18 @@ RosFrontend::RosFrontend(ground::Hub& hub, asio::io_context& io, RosSettings set
   };
   h.list_params = [&d] {
     return d.serve([&d](Answer a) {
-      if (d.hub.list_params()) Impl::answer(a, true, "listing: the values follow on param/value");
-      else Impl::answer(a, false, "the drone has not answered yet");
+      if (d.hub.list_params())
+        Impl::answer(a, true, "listing: the values follow on param/value");
+      else
+        Impl::answer(a, false, "the drone has not answered yet");
     });
   };
-  h.get_param = [&d](const std::string& name) { asio::post(d.io, [&d, name] { d.hub.get_param(name); }); };
-  h.set_param = [&d](const std::string& name, const std::string& value) { d.on_set_param(name, value); };
+  h.get_param = [&d](const std::string& name) {
+    asio::post(d.io, [&d, name] { d.hub.get_param(name); });
+  };
+  h.set_param = [&d](const std::string& name, const std::string& value) {
+    d.on_set_param(name, value);
+  };
   d.source = hub.open_source(ground::SourceKind::kRos);
   d.node = std::make_unique<ros_node::RosNode>(d.s, std::move(h));  // throws without a master
   d.raw_thread = std::thread([&d] { d.raw_loop(); });
@@ -243,14 +262,16 @@ RosFrontend::~RosFrontend() {
   }
   d.raw_cv.notify_all();
   if (d.raw_thread.joinable()) d.raw_thread.join();
-  if (d.arm.cancel("the ground station is stopping")) Impl::answer(d.arm_answer, false, "the ground station is stopping");
+  if (d.arm.cancel("the ground station is stopping"))
+    Impl::answer(d.arm_answer, false, "the ground station is stopping");
   d.node.reset();  // its spinner stops: no more calls into the hub
   d.hub.close_source(d.source);
 }
 
 void RosFrontend::on_telemetry(const ReceivedTelemetry& r) {
   Impl& d = *impl_;
-  if (const auto o = d.arm.update(r.message.flight, d.hub.now())) Impl::answer(d.arm_answer, o->ok, o->text);
+  if (const auto o = d.arm.update(r.message.flight, d.hub.now()))
+    Impl::answer(d.arm_answer, o->ok, o->text);
   // Stamped with the drone's send time on the hub's clock when that is known, else the arrival.
   const ground::DroneClock& clock = d.hub.link().drone_clock();
   const double age = age_s(clock.valid() ? clock.to_ground_us(r.drone_us) : r.received_us);
@@ -263,7 +284,9 @@ void RosFrontend::on_telemetry(const ReceivedTelemetry& r) {
   }
 }
 
-void RosFrontend::on_status_text(const link::StatusTextMessage& m) { impl_->node->publish_status(m.text); }
+void RosFrontend::on_status_text(const link::StatusTextMessage& m) {
+  impl_->node->publish_status(m.text);
+}
 
 void RosFrontend::on_param_value(const link::ParamValueMessage& v) {
   ros_node::ParamValue p;
@@ -288,8 +311,11 @@ bool RosFrontend::wants_frames() const { return impl_->node->wants_frames(); }
 void RosFrontend::on_frame(const std::shared_ptr<const ground::MjpegFrame>& frame) {
   Impl& d = *impl_;
   // Stamped with the camera's capture time (on the hub's clock), not the arrival.
-  const ros_node::FrameInfo info{frame->frame_id, frame->as_received, frame->mcus, frame->mcus_concealed};
-  d.node->publish_frame(frame->jpeg, info, age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
+  const ros_node::FrameInfo info{frame->frame_id, frame->as_received, frame->mcus,
+                                 frame->mcus_concealed};
+  d.node->publish_frame(
+      frame->jpeg, info,
+      age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
   if (d.node->wants_raw()) {
     {
       std::lock_guard lock(d.raw_mutex);
@@ -297,8 +323,10 @@ void RosFrontend::on_frame(const std::shared_ptr<const ground::MjpegFrame>& fram
     }
     d.raw_cv.notify_one();
   }
-  if (frame->capture_us != 0) d.publish_latency.add(static_cast<std::uint64_t>(age_s(frame->capture_us) * 1e6));
-  const std::uint64_t p50 = d.publish_latency.percentile(0.5), p99 = d.publish_latency.percentile(0.99);
+  if (frame->capture_us != 0)
+    d.publish_latency.add(static_cast<std::uint64_t>(age_s(frame->capture_us) * 1e6));
+  const std::uint64_t p50 = d.publish_latency.percentile(0.5),
+                      p99 = d.publish_latency.percentile(0.99);
   d.count([&](RosStats& st) {
     ++st.images_published;
     st.capture_to_publish_p50_us = p50;

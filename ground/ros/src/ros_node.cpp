@@ -24,7 +24,8 @@ struct RosNode::Impl {
   NodeSettings s;
   Handlers h;
   std::unique_ptr<ros::NodeHandle> nh;
-  ros::Publisher imu, setpoint, battery, diagnostics, compressed, raw, info, frame_status, status, param_value;
+  ros::Publisher imu, setpoint, battery, diagnostics, compressed, raw, info, frame_status, status,
+      param_value;
   ros::Subscriber joy, param_get, param_set;
   ros::ServiceServer arm, disarm, kill, param_list;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf;
@@ -47,12 +48,15 @@ RosNode::RosNode(NodeSettings settings, Handlers handlers) : impl_(std::make_uni
   d.s = std::move(settings);
   d.h = std::move(handlers);
   static std::once_flag once;
-  std::call_once(once, [&] { ros::init(ros::M_string{}, d.s.node_name, ros::init_options::NoSigintHandler); });
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(d.s.master_timeout_s);
+  std::call_once(
+      once, [&] { ros::init(ros::M_string{}, d.s.node_name, ros::init_options::NoSigintHandler); });
+  const auto until =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(d.s.master_timeout_s);
   while (!ros::master::check()) {
     if (std::chrono::steady_clock::now() > until) {
       const char* uri = std::getenv("ROS_MASTER_URI");
-      throw std::runtime_error(std::string("no ROS master at ") + (uri != nullptr ? uri : "ROS_MASTER_URI (unset)") +
+      throw std::runtime_error(std::string("no ROS master at ") +
+                               (uri != nullptr ? uri : "ROS_MASTER_URI (unset)") +
                                ": start roscore, or set ROS_MASTER_URI");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -73,18 +77,24 @@ RosNode::RosNode(NodeSettings settings, Handlers handlers) : impl_(std::make_uni
   d.joy = nh.subscribe<sensor_msgs::Joy>("joy", 10, [&d](const sensor_msgs::Joy::ConstPtr& m) {
     if (d.h.joy) d.h.joy(m->axes, m->buttons);
   });
-  d.param_get = nh.subscribe<std_msgs::String>("param/get", 50, [&d](const std_msgs::String::ConstPtr& m) {
-    if (d.h.get_param) d.h.get_param(m->data);
-  });
-  d.param_set = nh.subscribe<diagnostic_msgs::KeyValue>("param/set", 50, [&d](const diagnostic_msgs::KeyValue::ConstPtr& m) {
-    if (d.h.set_param) d.h.set_param(m->key, m->value);
-  });
+  d.param_get =
+      nh.subscribe<std_msgs::String>("param/get", 50, [&d](const std_msgs::String::ConstPtr& m) {
+        if (d.h.get_param) d.h.get_param(m->data);
+      });
+  d.param_set = nh.subscribe<diagnostic_msgs::KeyValue>(
+      "param/set", 50, [&d](const diagnostic_msgs::KeyValue::ConstPtr& m) {
+        if (d.h.set_param) d.h.set_param(m->key, m->value);
+      });
   using Req = std_srvs::Trigger::Request;
   using Res = std_srvs::Trigger::Response;
-  d.arm = nh.advertiseService<Req, Res>("arm", [&d](Req&, Res& res) { return Impl::answer(d.h.arm, res); });
-  d.disarm = nh.advertiseService<Req, Res>("disarm", [&d](Req&, Res& res) { return Impl::answer(d.h.disarm, res); });
-  d.kill = nh.advertiseService<Req, Res>("kill", [&d](Req&, Res& res) { return Impl::answer(d.h.kill, res); });
-  d.param_list = nh.advertiseService<Req, Res>("param/list", [&d](Req&, Res& res) { return Impl::answer(d.h.list_params, res); });
+  d.arm = nh.advertiseService<Req, Res>(
+      "arm", [&d](Req&, Res& res) { return Impl::answer(d.h.arm, res); });
+  d.disarm = nh.advertiseService<Req, Res>(
+      "disarm", [&d](Req&, Res& res) { return Impl::answer(d.h.disarm, res); });
+  d.kill = nh.advertiseService<Req, Res>(
+      "kill", [&d](Req&, Res& res) { return Impl::answer(d.h.kill, res); });
+  d.param_list = nh.advertiseService<Req, Res>(
+      "param/list", [&d](Req&, Res& res) { return Impl::answer(d.h.list_params, res); });
   // Two threads: a service waiting for the hub's answer must not hold up the Joy input.
   d.spinner = std::make_unique<ros::AsyncSpinner>(2);
   d.spinner->start();
@@ -114,11 +124,10 @@ void RosNode::publish_status(const std::string& text) {
   impl_->status.publish(m);
 }
 
-void RosNode::publish_param(const ParamValue& p) {
-  impl_->param_value.publish(to_param_status(p));
-}
+void RosNode::publish_param(const ParamValue& p) { impl_->param_value.publish(to_param_status(p)); }
 
-void RosNode::publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameInfo& f, double age_s) {
+void RosNode::publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameInfo& f,
+                            double age_s) {
   Impl& d = *impl_;
   const ros::Time t = Impl::stamp(age_s);
   if (d.compressed.getNumSubscribers() > 0) {
@@ -146,8 +155,8 @@ void RosNode::publish_raw(int width, int height, std::vector<std::uint8_t> rgb, 
 }
 
 bool RosNode::wants_frames() const {
-  return impl_->compressed.getNumSubscribers() + impl_->raw.getNumSubscribers() + impl_->info.getNumSubscribers() +
-             impl_->frame_status.getNumSubscribers() >
+  return impl_->compressed.getNumSubscribers() + impl_->raw.getNumSubscribers() +
+             impl_->info.getNumSubscribers() + impl_->frame_status.getNumSubscribers() >
          0;
 }
 

@@ -1,10 +1,10 @@
 // The Joy map: axes and buttons to pilot input; anything short, not finite or out of range is
 // refused with the reason, never clamped.
-#include <gtest/gtest.h>
+#include "swiftlet/ros/joy_input.h"
 
 #include <limits>
 
-#include "swiftlet/ros/joy_input.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::ros_frontend {
 namespace {

@@ -2,8 +2,8 @@
 // `swiftlet sim` and `swiftlet gcs --ros`):
 //   ros_check watch SECONDS FPS YAW TELEMETRY_HZ
 //                                 the camera at FPS ±10 %, each image a decodable 640x480 JPEG
-//                                 with monotonic capture stamps; imu/data at TELEMETRY_HZ ±10 %, a unit
-//                                 quaternion that is level at rest and heads where the drone's
+//                                 with monotonic capture stamps; imu/data at TELEMETRY_HZ ±10 %, a
+//                                 unit quaternion that is level at rest and heads where the drone's
 //                                 telemetry says (YAW, degrees from north), +g up; camera_info
 //   ros_check fly                 arm through the service with the Joy deadman held, climb above
 //                                 1 m, stop publishing Joy: FAILSAFE, level, land, disarm; arm
@@ -28,19 +28,18 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <diagnostic_msgs/DiagnosticStatus.h>
+#include <diagnostic_msgs/KeyValue.h>
+#include <jpeglib.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/CompressedImage.h>
-#include <diagnostic_msgs/DiagnosticStatus.h>
-#include <diagnostic_msgs/KeyValue.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Joy.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_msgs/TFMessage.h>
-
-#include <jpeglib.h>
 
 namespace {
 
@@ -55,7 +54,9 @@ bool decode_jpeg(const std::vector<std::uint8_t>& data, int& width, int& height)
   jpeg_decompress_struct c;
   JpegError e;
   c.err = jpeg_std_error(&e.mgr);
-  e.mgr.error_exit = [](j_common_ptr p) { std::longjmp(reinterpret_cast<JpegError*>(p->err)->jump, 1); };
+  e.mgr.error_exit = [](j_common_ptr p) {
+    std::longjmp(reinterpret_cast<JpegError*>(p->err)->jump, 1);
+  };
   if (setjmp(e.jump)) {
     jpeg_destroy_decompress(&c);
     return false;
@@ -64,7 +65,8 @@ bool decode_jpeg(const std::vector<std::uint8_t>& data, int& width, int& height)
   jpeg_mem_src(&c, data.data(), static_cast<unsigned long>(data.size()));
   jpeg_read_header(&c, TRUE);
   jpeg_start_decompress(&c);
-  std::vector<unsigned char> row(static_cast<std::size_t>(c.output_width) * static_cast<std::size_t>(c.output_components));
+  std::vector<unsigned char> row(static_cast<std::size_t>(c.output_width) *
+                                 static_cast<std::size_t>(c.output_components));
   while (c.output_scanline < c.output_height) {
     JSAMPROW r = row.data();
     jpeg_read_scanlines(&c, &r, 1);
@@ -108,19 +110,22 @@ double tilt_of(const geometry_msgs::Quaternion& q) {
   return std::acos(std::clamp(r22, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_deg, double telemetry_hz) {
+int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_deg,
+          double telemetry_hz) {
   Watch w;
-  auto images = nh.subscribe<sensor_msgs::CompressedImage>("camera/image/compressed", 10, [&](const auto& m) {
-    int width = 0, height = 0;
-    const bool ok = m->format == "jpeg" && decode_jpeg(m->data, width, height) && width == 640 && height == 480;
-    const double stamp = m->header.stamp.toSec();
-    std::lock_guard lock(w.m);
-    ++w.images;
-    if (!ok) ++w.bad_images;
-    if (stamp <= w.last_image_stamp) ++w.non_monotonic;
-    w.last_image_stamp = stamp;
-    w.image_latency_ms.push_back((ros::Time::now() - m->header.stamp).toSec() * 1000.0);
-  });
+  auto images =
+      nh.subscribe<sensor_msgs::CompressedImage>("camera/image/compressed", 10, [&](const auto& m) {
+        int width = 0, height = 0;
+        const bool ok = m->format == "jpeg" && decode_jpeg(m->data, width, height) &&
+                        width == 640 && height == 480;
+        const double stamp = m->header.stamp.toSec();
+        std::lock_guard lock(w.m);
+        ++w.images;
+        if (!ok) ++w.bad_images;
+        if (stamp <= w.last_image_stamp) ++w.non_monotonic;
+        w.last_image_stamp = stamp;
+        w.image_latency_ms.push_back((ros::Time::now() - m->header.stamp).toSec() * 1000.0);
+      });
   auto imu = nh.subscribe<sensor_msgs::Imu>("imu/data", 100, [&](const auto& m) {
     const auto& q = m->orientation;
     const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
@@ -129,18 +134,23 @@ int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_
     if (std::fabs(norm - 1.0) > 1e-3) ++w.bad_quaternions;
     w.tilt_deg.push_back(tilt_of(q));
     // Where the body's forward axis (FLU x) points, counter-clockwise from east (ENU).
-    w.heading_enu_deg.push_back(std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)) * 180.0 / M_PI);
+    w.heading_enu_deg.push_back(
+        std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)) * 180.0 /
+        M_PI);
     w.accel_z.push_back(m->linear_acceleration.z);
   });
   auto raw = nh.subscribe<sensor_msgs::Image>("camera/image_raw", 2, [&](const auto& m) {
     std::lock_guard lock(w.m);
     ++w.raw;
-    if (m->encoding != "rgb8" || m->width != 640 || m->height != 480 || m->data.size() != 640u * 480u * 3u) ++w.bad_raw;
+    if (m->encoding != "rgb8" || m->width != 640 || m->height != 480 ||
+        m->data.size() != 640u * 480u * 3u)
+      ++w.bad_raw;
   });
-  auto frames = nh.subscribe<diagnostic_msgs::DiagnosticStatus>("camera/frame_status", 10, [&](const auto& m) {
-    std::lock_guard lock(w.m);
-    ++(m->message == "as received" ? w.as_received : w.concealed);
-  });
+  auto frames = nh.subscribe<diagnostic_msgs::DiagnosticStatus>(
+      "camera/frame_status", 10, [&](const auto& m) {
+        std::lock_guard lock(w.m);
+        ++(m->message == "as received" ? w.as_received : w.concealed);
+      });
   auto info = nh.subscribe<sensor_msgs::CameraInfo>("camera/camera_info", 10, [&](const auto& m) {
     std::lock_guard lock(w.m);
     if (m->width == 640 && m->K[0] > 0.0) ++w.infos;
@@ -156,25 +166,34 @@ int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_
   ros::Duration(seconds).sleep();
   std::lock_guard lock(w.m);
   const double image_hz = (w.images - images0) / seconds, imu_hz = (w.imus - imus0) / seconds;
-  std::printf("watch: camera/image/compressed %.1f Hz (the drone sends %.1f FPS), %d undecodable, %d out of order; "
-              "capture to ROS receive p50 %.1f ms p99 %.1f ms; imu/data %.1f Hz, tilt p50 %.2f deg, accel z p50 %.2f m/s2; "
-              "camera_info %d; camera/image_raw %d (%d malformed); frame_status %d as received, %d concealed\n",
-              image_hz, fps, w.bad_images, w.non_monotonic, percentile(w.image_latency_ms, 0.5),
-              percentile(w.image_latency_ms, 0.99), imu_hz, percentile(w.tilt_deg, 0.5), percentile(w.accel_z, 0.5),
-              w.infos, w.raw, w.bad_raw, w.as_received, w.concealed);
-  if (std::fabs(image_hz - fps) > 0.1 * fps) fail("image rate " + std::to_string(image_hz) + " not the camera's");
+  std::printf(
+      "watch: camera/image/compressed %.1f Hz (the drone sends %.1f FPS), %d undecodable, %d out "
+      "of order; "
+      "capture to ROS receive p50 %.1f ms p99 %.1f ms; imu/data %.1f Hz, tilt p50 %.2f deg, accel "
+      "z p50 %.2f m/s2; "
+      "camera_info %d; camera/image_raw %d (%d malformed); frame_status %d as received, %d "
+      "concealed\n",
+      image_hz, fps, w.bad_images, w.non_monotonic, percentile(w.image_latency_ms, 0.5),
+      percentile(w.image_latency_ms, 0.99), imu_hz, percentile(w.tilt_deg, 0.5),
+      percentile(w.accel_z, 0.5), w.infos, w.raw, w.bad_raw, w.as_received, w.concealed);
+  if (std::fabs(image_hz - fps) > 0.1 * fps)
+    fail("image rate " + std::to_string(image_hz) + " not the camera's");
   if (w.bad_images > 0 || w.non_monotonic > 0) fail("undecodable or out-of-order images");
   if (!(fps > 1.0 && telemetry_hz > 1.0)) fail("the station reports no camera or telemetry rate");
-  if (std::fabs(imu_hz - telemetry_hz) > 0.1 * telemetry_hz) fail("imu/data rate " + std::to_string(imu_hz));
+  if (std::fabs(imu_hz - telemetry_hz) > 0.1 * telemetry_hz)
+    fail("imu/data rate " + std::to_string(imu_hz));
   if (w.bad_quaternions > 0) fail("a quaternion that is not unit");
   if (!(percentile(w.tilt_deg, 0.5) < 5.0)) fail("the drone at rest is not level in imu/data");
-  if (!(std::fabs(percentile(w.accel_z, 0.5) - 9.81) < 0.8)) fail("at rest, specific force is not +g up");
+  if (!(std::fabs(percentile(w.accel_z, 0.5) - 9.81) < 0.8))
+    fail("at rest, specific force is not +g up");
   if (w.infos == 0) fail("no camera_info");
   // NED yaw (clockwise from north) to ENU heading (counter-clockwise from east): 90 - yaw.
   const double expected = 90.0 - telemetry_yaw_deg, got = percentile(w.heading_enu_deg, 0.5);
   const double heading_error = std::fabs(std::remainder(got - expected, 360.0));
-  std::printf("watch: heading in imu/data %.2f deg ENU, telemetry yaw %.2f deg NED (expected %.2f), error %.2f deg\n", got,
-              telemetry_yaw_deg, expected, heading_error);
+  std::printf(
+      "watch: heading in imu/data %.2f deg ENU, telemetry yaw %.2f deg NED (expected %.2f), error "
+      "%.2f deg\n",
+      got, telemetry_yaw_deg, expected, heading_error);
   if (heading_error > 2.0) fail("imu/data's orientation does not match the drone's telemetry");
   if (w.raw < 10 || w.bad_raw > 0) fail("camera/image_raw missing or malformed while subscribed");
   if (w.as_received < 10) fail("camera/frame_status: whole frames not marked as received");
@@ -191,13 +210,15 @@ struct Flight {
 
 bool call(ros::NodeHandle& nh, const std::string& name, std::string& message) {
   std_srvs::Trigger t;
-  if (!ros::service::waitForService(nh.resolveName(name), ros::Duration(5.0))) fail("no service " + name);
+  if (!ros::service::waitForService(nh.resolveName(name), ros::Duration(5.0)))
+    fail("no service " + name);
   if (!ros::service::call(nh.resolveName(name), t)) fail("service " + name + " did not answer");
   message = t.response.message;
   return t.response.success;
 }
 
-bool wait_for_text(Flight& f, const std::string& prefix, double timeout_s, std::size_t from, double& after_s) {
+bool wait_for_text(Flight& f, const std::string& prefix, double timeout_s, std::size_t from,
+                   double& after_s) {
   const auto start = Clock::now();
   while (std::chrono::duration<double>(Clock::now() - start).count() < timeout_s) {
     {
@@ -269,7 +290,8 @@ int fly(ros::NodeHandle& nh) {
   sender.join();
   double after = 0.0;
   // The hub stops after its 250 ms freshness rule; the drone's fs.timeout is 0.5 s.
-  if (!wait_for_text(f, "FAILSAFE", 0.25 + 0.5 + 0.5, seen, after)) fail("no FAILSAFE after Joy stopped");
+  if (!wait_for_text(f, "FAILSAFE", 0.25 + 0.5 + 0.5, seen, after))
+    fail("no FAILSAFE after Joy stopped");
   std::printf("fly: FAILSAFE %.0f ms after the last Joy\n", after * 1000.0);
   if (!wait_for_text(f, "DISARMED", 40.0, seen, after)) fail("did not land and disarm");
   double tilt;
@@ -278,7 +300,8 @@ int fly(ros::NodeHandle& nh) {
     tilt = f.tilt;
     height = f.height;
   }
-  std::printf("fly: landed and disarmed %.1f s later, tilt %.1f deg, height %.2f m\n", after, tilt, height);
+  std::printf("fly: landed and disarmed %.1f s later, tilt %.1f deg, height %.2f m\n", after, tilt,
+              height);
   if (tilt > 10.0) fail("not level after the failsafe landing");
   // Arm and disarm through the services again, on the ground.
   f.publish = true;
@@ -298,8 +321,9 @@ int fly(ros::NodeHandle& nh) {
   if (!call(nh, "disarm", message)) fail("disarm failed: " + message);
   std::printf("fly: arm and disarm again -> %s\n", message.c_str());
   // Broken Joy messages: refused by the hub's front-end, never flown (counted in its stats).
-  for (const std::vector<float>& axes : {std::vector<float>{0.0f, 0.0f}, std::vector<float>{NAN, 0.0f, 0.0f, 0.5f},
-                                          std::vector<float>{0.0f, 0.0f, 0.0f, 7.0f}}) {
+  for (const std::vector<float>& axes :
+       {std::vector<float>{0.0f, 0.0f}, std::vector<float>{NAN, 0.0f, 0.0f, 0.5f},
+        std::vector<float>{0.0f, 0.0f, 0.0f, 7.0f}}) {
     sensor_msgs::Joy j;
     j.axes = axes;
     j.buttons = {1};
@@ -308,14 +332,15 @@ int fly(ros::NodeHandle& nh) {
   // Parameters: a get, a set read back with the drone's answer, and a list.
   std::mutex pm;
   std::vector<std::pair<std::string, std::string>> values;  // name, "value result"
-  auto param_values = nh.subscribe<diagnostic_msgs::DiagnosticStatus>("param/value", 200, [&](const auto& m) {
-    std::string value;
-    for (const auto& kv : m->values) {
-      if (kv.key == "value") value = kv.value;
-    }
-    std::lock_guard lock(pm);
-    values.emplace_back(m->name, value + " " + m->message);
-  });
+  auto param_values =
+      nh.subscribe<diagnostic_msgs::DiagnosticStatus>("param/value", 200, [&](const auto& m) {
+        std::string value;
+        for (const auto& kv : m->values) {
+          if (kv.key == "value") value = kv.value;
+        }
+        std::lock_guard lock(pm);
+        values.emplace_back(m->name, value + " " + m->message);
+      });
   ros::Publisher get = nh.advertise<std_msgs::String>("param/get", 5);
   ros::Publisher set = nh.advertise<diagnostic_msgs::KeyValue>("param/set", 5);
   ros::Duration(1.0).sleep();  // the hub's subscriptions connect
@@ -350,8 +375,8 @@ int fly(ros::NodeHandle& nh) {
     std::lock_guard lock(pm);
     listed = values.size();
   }
-  std::printf("fly: param rate.roll.kp '%s' -> '%s'; 1e9 -> '%s'; list -> %zu values\n", before.c_str(), set_back.c_str(),
-              refused.c_str(), listed);
+  std::printf("fly: param rate.roll.kp '%s' -> '%s'; 1e9 -> '%s'; list -> %zu values\n",
+              before.c_str(), set_back.c_str(), refused.c_str(), listed);
   if (listed < 20) fail("param/list gave too few values");
   if (!call(nh, "kill", message)) fail("kill failed: " + message);
   std::printf("fly: kill -> %s\n", message.c_str());
@@ -413,10 +438,13 @@ int page_vs_ros(ros::NodeHandle& nh, const std::string& port) {
   const int watched = imus.load() - before;
   std::string message;
   const bool armed = call(nh, "arm", message);
-  std::printf("page-vs-ros: the page holds the deadman; ROS watched %d imu/data in 1 s; ROS arm -> %s (%s)\n", watched,
-              armed ? "ARMED" : "refused", message.c_str());
+  std::printf(
+      "page-vs-ros: the page holds the deadman; ROS watched %d imu/data in 1 s; ROS arm -> %s "
+      "(%s)\n",
+      watched, armed ? "ARMED" : "refused", message.c_str());
   if (watched < 40) fail("ROS stopped receiving telemetry while the page flew");
-  if (armed || message.find("page is flying") == std::string::npos) fail("ROS took over from the page's pilot");
+  if (armed || message.find("page is flying") == std::string::npos)
+    fail("ROS took over from the page's pilot");
   page_flies = false;
   sticks.join();
   ros::Duration(0.5).sleep();  // the page's input goes stale (250 ms): ROS may take over
@@ -437,13 +465,15 @@ int page_vs_ros(ros::NodeHandle& nh, const std::string& port) {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "swiftlet_ros_check", ros::init_options::AnonymousName);
-  if (argc < 2) fail("usage: ros_check watch SECONDS FPS YAW TELEMETRY_HZ | fly | page-vs-ros PORT");
+  if (argc < 2)
+    fail("usage: ros_check watch SECONDS FPS YAW TELEMETRY_HZ | fly | page-vs-ros PORT");
   ros::NodeHandle nh("/swiftlet");
   ros::AsyncSpinner spinner(2);
   spinner.start();
   const std::string what = argv[1];
   if (what == "watch" && argc == 6) {
-    finish(watch(nh, std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5])));
+    finish(
+        watch(nh, std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5])));
   }
   if (what == "fly") finish(fly(nh));
   if (what == "page-vs-ros" && argc == 3) finish(page_vs_ros(nh, argv[2]));

@@ -1,13 +1,13 @@
 // The drone's FRD/NED telemetry as ROS's FLU/ENU messages (REP 103): level and north is a
 // quarter turn about z in ENU; a nose-up pitch stays a nose-up pitch; rates and specific force
 // change sign in y and z; the camera matrix of the simulated camera.
-#include <gtest/gtest.h>
+#include "swiftlet/ros/ros_conversions.h"
 
 #include <array>
 #include <cmath>
 #include <cstdlib>
 
-#include "swiftlet/ros/ros_conversions.h"
+#include <gtest/gtest.h>
 
 namespace swiftlet::ros_node {
 namespace {
@@ -15,9 +15,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::array<double, 4> from_euler_zyx(double roll, double pitch, double yaw) {
-  const double cr = std::cos(roll / 2), sr = std::sin(roll / 2), cp = std::cos(pitch / 2), sp = std::sin(pitch / 2),
-               cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
-  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy};
+  const double cr = std::cos(roll / 2), sr = std::sin(roll / 2), cp = std::cos(pitch / 2),
+               sp = std::sin(pitch / 2), cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
+  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+          cr * cp * sy - sr * sp * cy};
 }
 
 // Rotates v by q (Hamilton, body to world).
@@ -26,7 +27,8 @@ std::array<double, 3> rotate(const geometry_msgs::Quaternion& q, std::array<doub
   const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
                           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
                           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
-  return {r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2], r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
+  return {r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
+          r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
           r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2]};
 }
 
@@ -103,14 +105,17 @@ TEST(RosConversions, DiagnosticsSayTheStateAndTheRefusal) {
   EXPECT_EQ(a.status[0].level, diagnostic_msgs::DiagnosticStatus::OK);
   EXPECT_NE(a.status[0].message.find("throttle not low"), std::string::npos) << a.status[0].message;
   t.imu_healthy = false;
-  EXPECT_EQ(to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0].level, diagnostic_msgs::DiagnosticStatus::ERROR);
+  EXPECT_EQ(to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0].level,
+            diagnostic_msgs::DiagnosticStatus::ERROR);
   t.imu_healthy = true;
   t.failsafe = true;
-  EXPECT_EQ(to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0].level, diagnostic_msgs::DiagnosticStatus::WARN);
+  EXPECT_EQ(to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0].level,
+            diagnostic_msgs::DiagnosticStatus::WARN);
 }
 
 std::string value_of(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
-  for (const auto& kv : s.values) if (kv.key == key) return kv.value;
+  for (const auto& kv : s.values)
+    if (kv.key == key) return kv.value;
   return "(missing)";
 }
 
@@ -123,10 +128,12 @@ TEST(RosConversions, ParamValueReadsBackAsTheSameFloat) {
   p.count = 40;
   auto s = to_param_status(p);
   EXPECT_EQ(s.level, diagnostic_msgs::DiagnosticStatus::OK);
-  EXPECT_EQ(std::strtof(value_of(s, "value").c_str(), nullptr), 0.123456789f) << value_of(s, "value");
+  EXPECT_EQ(std::strtof(value_of(s, "value").c_str(), nullptr), 0.123456789f)
+      << value_of(s, "value");
   EXPECT_EQ(value_of(s, "index"), "3");
   p.value = static_cast<double>(0.003f);
-  EXPECT_EQ(value_of(to_param_status(p), "value"), "0.003") << "the shortest text, as a user typed it";
+  EXPECT_EQ(value_of(to_param_status(p), "value"), "0.003")
+      << "the shortest text, as a user typed it";
   EXPECT_EQ(value_of(s, "unit"), "(missing)");  // not described: no metadata
   p.described = true;
   p.unit = "1/s";

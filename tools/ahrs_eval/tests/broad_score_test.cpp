@@ -1,9 +1,9 @@
 // Scores on the real BROAD recordings in ../shared/data/broad (skipped when absent).
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <map>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "broad_trial.h"
 #include "orientation_error.h"
@@ -38,8 +38,8 @@ const BroadTrial* trial(const std::string& name) {
   return it->second.ok ? &it->second.trial : nullptr;
 }
 
-#define REQUIRE_BROAD()                                                                    \
-  if (!std::filesystem::is_directory(SWIFTLET_BROAD_DIR)) {                                \
+#define REQUIRE_BROAD()                                                                     \
+  if (!std::filesystem::is_directory(SWIFTLET_BROAD_DIR)) {                                 \
     GTEST_SKIP() << "BROAD data not found at " SWIFTLET_BROAD_DIR " (../shared is absent)"; \
   }
 

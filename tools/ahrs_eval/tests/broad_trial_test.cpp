@@ -1,14 +1,14 @@
-#include <gtest/gtest.h>
-
-#include "swiftlet/testing/temp_file.h"
+#include "broad_trial.h"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
-#include "broad_trial.h"
+#include <gtest/gtest.h>
+
 #include "orientation_error.h"
+#include "swiftlet/testing/temp_file.h"
 
 namespace swiftlet::ahrs {
 namespace {
@@ -25,10 +25,10 @@ std::string row(double t, const char* imu = "0.01,0.02,0.03,0.1,0.2,9.8,20,0,-40
 }
 
 TEST(BroadCsv, ReadsSamplesRateAndMask) {
-  const std::string path =
-      testing::write_temp_file("ok.csv", std::string("# trial; sampling_rate_hz=200.0; units\n") + kHeader +
-                              "\n" + row(0.0, "0.01,0.02,0.03,0.1,0.2,9.8,20,0,-40", "nan,nan,nan,nan", 0) +
-                              row(0.005) + row(0.010));
+  const std::string path = testing::write_temp_file(
+      "ok.csv", std::string("# trial; sampling_rate_hz=200.0; units\n") + kHeader + "\n" +
+                    row(0.0, "0.01,0.02,0.03,0.1,0.2,9.8,20,0,-40", "nan,nan,nan,nan", 0) +
+                    row(0.005) + row(0.010));
   const LoadResult r = load_broad_csv(path);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_DOUBLE_EQ(r.trial.sample_rate_hz, 200.0);
@@ -43,8 +43,9 @@ TEST(BroadCsv, ReadsSamplesRateAndMask) {
 
 TEST(BroadCsv, ColumnsMayComeInAnyOrder) {
   const std::string path = testing::write_temp_file(
-      "order.csv", "movement,t,qw,qx,qy,qz,gx,gy,gz,ax,ay,az,mx,my,mz\n"
-                   "1,0,1,0,0,0,0.5,0,0,0,0,9.8,1,0,0\n1,0.01,1,0,0,0,0.5,0,0,0,0,9.8,1,0,0\n");
+      "order.csv",
+      "movement,t,qw,qx,qy,qz,gx,gy,gz,ax,ay,az,mx,my,mz\n"
+      "1,0,1,0,0,0,0.5,0,0,0,0,9.8,1,0,0\n1,0.01,1,0,0,0,0.5,0,0,0,0,9.8,1,0,0\n");
   const LoadResult r = load_broad_csv(path);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_FLOAT_EQ(r.trial.samples[0].gyro.x, 0.5f);
@@ -52,8 +53,9 @@ TEST(BroadCsv, ColumnsMayComeInAnyOrder) {
 }
 
 TEST(BroadCsv, NanSensorRowsAreCountedAndNotFed) {
-  const std::string path = testing::write_temp_file(
-      "nan.csv", std::string(kHeader) + "\n" + row(0) + row(0.01, "nan,0,0,0,0,9.8,1,0,0") + row(0.02));
+  const std::string path =
+      testing::write_temp_file("nan.csv", std::string(kHeader) + "\n" + row(0) +
+                                              row(0.01, "nan,0,0,0,0,9.8,1,0,0") + row(0.02));
   const LoadResult r = load_broad_csv(path);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.trial.invalid_imu_rows, 1u);
@@ -69,7 +71,8 @@ struct BadCase {
 class BroadCsvErrors : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BroadCsvErrors, GiveAClearMessage) {
-  const LoadResult r = load_broad_csv(testing::write_temp_file(std::string(GetParam().name) + ".csv", GetParam().body));
+  const LoadResult r = load_broad_csv(
+      testing::write_temp_file(std::string(GetParam().name) + ".csv", GetParam().body));
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find(GetParam().message), std::string::npos) << r.error;
   EXPECT_TRUE(r.trial.samples.empty() || !r.ok);
@@ -79,7 +82,8 @@ INSTANTIATE_TEST_SUITE_P(
     Malformed, BroadCsvErrors,
     ::testing::Values(
         BadCase{"empty", "", "no header"},
-        BadCase{"missing_column", "t,gx,gy,gz,ax,ay,az,mx,my,mz,qw,qx,qy,qz\n0,0,0,0,0,0,9.8,1,0,0,1,0,0,0\n",
+        BadCase{"missing_column",
+                "t,gx,gy,gz,ax,ay,az,mx,my,mz,qw,qx,qy,qz\n0,0,0,0,0,0,9.8,1,0,0,1,0,0,0\n",
                 "lacks column 'movement'"},
         BadCase{"wrong_header", "time;gyro;acc\n0;1;2\n", "lacks column 't'"},
         BadCase{"short_row", std::string(kHeader) + "\n0,1,2\n", ":2: 3 fields"},

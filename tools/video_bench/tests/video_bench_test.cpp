@@ -1,9 +1,10 @@
-#include <gtest/gtest.h>
+#include "video_bench.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "loss_model.h"
-#include "video_bench.h"
 
 namespace swiftlet::videobench {
 namespace {
@@ -89,7 +90,8 @@ TEST(VideoBench, ConcealmentBeatsHoldingTheLastFrameUnderLoss) {
 }
 
 TEST(VideoBench, GstreamerPeerDropsFramesWithAnyLoss) {
-  if (!gstreamer_available()) GTEST_SKIP() << "GStreamer (gstreamer1.0-plugins-good/-bad) not installed";
+  if (!gstreamer_available())
+    GTEST_SKIP() << "GStreamer (gstreamer1.0-plugins-good/-bad) not installed";
   const Sequence seq = synthetic_sequence(12, 50);
   GstreamerOptions g;
   g.work_dir = ::testing::TempDir() + "/swiftlet-gst-test";

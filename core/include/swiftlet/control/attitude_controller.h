@@ -31,17 +31,17 @@ struct AttitudeControllerSettings {
 };
 
 struct AttitudeTarget {
-  bool angle_mode = true;     // false: roll/pitch are rates
-  float roll = 0.0f;          // deg (angle mode) or deg/s
+  bool angle_mode = true;  // false: roll/pitch are rates
+  float roll = 0.0f;       // deg (angle mode) or deg/s
   float pitch = 0.0f;
-  float yaw_rate = 0.0f;      // deg/s
+  float yaw_rate = 0.0f;  // deg/s
 };
 
 struct AttitudeMeasurement {
   float roll_deg = 0.0f;
   float pitch_deg = 0.0f;
   float rate_dps[3] = {0.0f, 0.0f, 0.0f};  // body rates p, q, r
-  float throttle = 0.0f;                    // for throttle-dependent filtering
+  float throttle = 0.0f;                   // for throttle-dependent filtering
 };
 
 struct ControlFlags {

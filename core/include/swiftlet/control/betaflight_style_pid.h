@@ -18,22 +18,22 @@
 namespace swiftlet {
 
 struct BetaflightStyleSettings {
-  float kp = 0.0f;                  // output per deg/s
-  float ki = 0.0f;                  // output per deg
-  float kd = 0.0f;                  // output per deg/s^2
-  float d_max = 0.0f;               // D-max gain (>= kd; <= kd disables the boost)
-  float kff = 0.0f;                 // output per deg/s^2 of set-point change
+  float kp = 0.0f;     // output per deg/s
+  float ki = 0.0f;     // output per deg
+  float kd = 0.0f;     // output per deg/s^2
+  float d_max = 0.0f;  // D-max gain (>= kd; <= kd disables the boost)
+  float kff = 0.0f;    // output per deg/s^2 of set-point change
   float iterm_relax_cutoff_hz = 15.0f;
   float iterm_relax_threshold = 40.0f;  // deg/s of set-point high-pass giving zero integration
-  float iterm_limit = 0.4f;         // |I| bound, output units
-  float pidsum_limit = 0.5f;        // |P+I+D+F| bound, output units
-  float dterm_lpf1_min_hz = 75.0f;  // dynamic PT1 cut-off at zero throttle
-  float dterm_lpf1_max_hz = 150.0f; // ... and at full throttle
-  float dterm_lpf2_hz = 150.0f;     // static PT1 (0 = off)
-  float ff_cutoff_hz = 30.0f;       // PT1 on the set-point derivative
-  float dmax_gyro_ref = 2000.0f;    // deg/s^2 of gyro acceleration giving full D-max boost
-  float dmax_setpoint_ref = 2000.0f; // deg/s^2 of set-point change giving full boost
-  float dmax_smoothing_hz = 35.0f;  // PT1 on the boost factor
+  float iterm_limit = 0.4f;             // |I| bound, output units
+  float pidsum_limit = 0.5f;            // |P+I+D+F| bound, output units
+  float dterm_lpf1_min_hz = 75.0f;      // dynamic PT1 cut-off at zero throttle
+  float dterm_lpf1_max_hz = 150.0f;     // ... and at full throttle
+  float dterm_lpf2_hz = 150.0f;         // static PT1 (0 = off)
+  float ff_cutoff_hz = 30.0f;           // PT1 on the set-point derivative
+  float dmax_gyro_ref = 2000.0f;        // deg/s^2 of gyro acceleration giving full D-max boost
+  float dmax_setpoint_ref = 2000.0f;    // deg/s^2 of set-point change giving full boost
+  float dmax_smoothing_hz = 35.0f;      // PT1 on the boost factor
   float sample_rate_hz = 400.0f;
 };
 

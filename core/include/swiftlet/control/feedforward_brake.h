@@ -24,9 +24,9 @@
 namespace swiftlet {
 
 struct BrakeSettings {
-  float gain = 0.0f;           // k_b, output units per (error unit / s); 0 disables braking
+  float gain = 0.0f;              // k_b, output units per (error unit / s); 0 disables braking
   std::uint16_t pulse_ticks = 1;  // pulse length in control ticks (>= 1)
-  float min_rate = 0.0f;       // error units / s
+  float min_rate = 0.0f;          // error units / s
 };
 
 enum class BrakeState : std::uint8_t { kReady, kFiring, kSpent };

@@ -59,10 +59,10 @@ struct MixerInput {
 
 struct MixerResult {
   MotorOutputs motors;
-  bool saturated = false;     // the request could not be delivered as asked
+  bool saturated = false;       // the request could not be delivered as asked
   float attitude_scale = 1.0f;  // roll/pitch scale applied by step 1 (1 = none)
   float yaw_scale = 1.0f;
-  float throttle = 0.0f;      // collective actually used after the shift
+  float throttle = 0.0f;  // collective actually used after the shift
 };
 
 const MotorFactors* motor_factors(MixerGeometry geometry);  // four entries, M1..M4

@@ -43,7 +43,7 @@ struct PidInput {
   T measurement = T(0.0f);
   T measurement_rate = T(0.0f);  // d(measurement)/dt, used when has_measurement_rate
   bool has_measurement_rate = false;
-  bool allow_integration = true;     // false on the ground / at idle throttle
+  bool allow_integration = true;      // false on the ground / at idle throttle
   bool downstream_saturated = false;  // the mixer could not deliver last tick's command
 };
 

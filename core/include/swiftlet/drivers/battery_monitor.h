@@ -11,12 +11,12 @@
 namespace swiftlet {
 
 struct BatteryMonitorSettings {
-  float divider = 2.0f;          // battery volts per pin volt
+  float divider = 2.0f;  // battery volts per pin volt
   float time_constant_s = 1.0f;
-  float cell_full_v = 4.35f;     // above this per cell, count one more cell (LiHV 4.35 V)
+  float cell_full_v = 4.35f;  // above this per cell, count one more cell (LiHV 4.35 V)
   float cell_low_v = 3.5f;
   float cell_critical_v = 3.3f;
-  float min_present_v = 2.5f;    // below this: no battery, or no divider wired
+  float min_present_v = 2.5f;  // below this: no battery, or no divider wired
 };
 
 class BatteryMonitor {

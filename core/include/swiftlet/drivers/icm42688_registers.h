@@ -15,10 +15,11 @@ inline constexpr std::uint8_t kBurstLength = 14;     //   accel x,y,z, gyro x,y,
 inline constexpr std::uint8_t kPwrMgmt0 = 0x4E;      // GYRO_MODE 3:2, ACCEL_MODE 1:0
 inline constexpr std::uint8_t kGyroConfig0 = 0x4F;   // GYRO_FS_SEL 7:5, GYRO_ODR 3:0
 inline constexpr std::uint8_t kAccelConfig0 = 0x50;  // ACCEL_FS_SEL 7:5, ACCEL_ODR 3:0
-inline constexpr std::uint8_t kIntConfig = 0x14;     // INT1_MODE 2, INT1_DRIVE_CIRCUIT 1, INT1_POLARITY 0
-inline constexpr std::uint8_t kIntConfig1 = 0x64;    // INT_ASYNC_RESET 4 (reset value 1)
-inline constexpr std::uint8_t kIntSource0 = 0x65;    // UI_DRDY_INT1_EN 3
-inline constexpr std::uint8_t kWhoAmI = 0x75;        //
+// INT1_MODE 2, INT1_DRIVE_CIRCUIT 1, INT1_POLARITY 0
+inline constexpr std::uint8_t kIntConfig = 0x14;
+inline constexpr std::uint8_t kIntConfig1 = 0x64;  // INT_ASYNC_RESET 4 (reset value 1)
+inline constexpr std::uint8_t kIntSource0 = 0x65;  // UI_DRDY_INT1_EN 3
+inline constexpr std::uint8_t kWhoAmI = 0x75;      //
 inline constexpr std::uint8_t kRegBankSel = 0x76;
 
 inline constexpr std::uint8_t kWhoAmIValue = 0x47;
@@ -31,8 +32,9 @@ struct OdrCode {
   float hz;
   std::uint8_t code;
 };
-inline constexpr OdrCode kOdrCodes[] = {{32000.0f, 1}, {16000.0f, 2}, {8000.0f, 3}, {4000.0f, 4}, {2000.0f, 5},
-                                        {1000.0f, 6},  {500.0f, 15},  {200.0f, 7},  {100.0f, 8}};
+inline constexpr OdrCode kOdrCodes[] = {{32000.0f, 1}, {16000.0f, 2}, {8000.0f, 3},
+                                        {4000.0f, 4},  {2000.0f, 5},  {1000.0f, 6},
+                                        {500.0f, 15},  {200.0f, 7},   {100.0f, 8}};
 // Data-ready on INT1: INT_CONFIG active high (INT1_POLARITY 1), push-pull (INT1_DRIVE_CIRCUIT 1),
 // pulsed (INT1_MODE 0); INT_CONFIG1 with INT_ASYNC_RESET cleared, which the INT pins need
 // (its description: change it from its reset value 1 to 0 for proper INT1 and INT2
@@ -41,7 +43,7 @@ inline constexpr OdrCode kOdrCodes[] = {{32000.0f, 1}, {16000.0f, 2}, {8000.0f, 
 inline constexpr std::uint8_t kInt1PulsedPushPullActiveHigh = 0x03;
 inline constexpr std::uint8_t kIntConfig1ForPins = 0x00;
 inline constexpr std::uint8_t kUiDataReadyInt1 = 0x08;
-inline constexpr std::int16_t kNoData = -32768;           // data registers' value before a sample
+inline constexpr std::int16_t kNoData = -32768;  // data registers' value before a sample
 
 // Waits: 1 ms after a soft reset (DEVICE_CONFIG); no register write for 200 us after PWR_MGMT0,
 // and the gyro needs 30 ms to start (PWR_MGMT0; start-up time, table 1).

@@ -13,10 +13,10 @@ namespace swiftlet {
 // Start-up and calibration results of the IMU drivers.
 enum class ImuStatus : std::uint8_t {
   kOk = 0,
-  kNoAnswer,         // the bus got no acknowledge
-  kWrongIdentity,    // WHO_AM_I is not the expected chip's (a clone or another chip: identity())
-  kConfigMismatch,   // a configuration register did not read back as written, or a bad mount
-  kNotAtRest,        // calibration refused: the vehicle moved
+  kNoAnswer,        // the bus got no acknowledge
+  kWrongIdentity,   // WHO_AM_I is not the expected chip's (a clone or another chip: identity())
+  kConfigMismatch,  // a configuration register did not read back as written, or a bad mount
+  kNotAtRest,       // calibration refused: the vehicle moved
   kBiasTooLarge,
   kNotInitialised,
 };
@@ -40,8 +40,8 @@ inline std::int16_t big_endian_word(const std::uint8_t* b, int i) {
 
 // Scaled to rad/s and m/s^2, remapped to the body frame, gyro bias (body frame) removed. The
 // chips' accelerometers read +1 g up their Z when flat (specific force), as ImuSample wants.
-void to_body(const RawInertial& raw, float gyro_rad_per_lsb, float accel_m_s2_per_lsb, const AxisRemap& remap,
-             const Vec3& gyro_bias_rad_s, ImuSample& out);
+void to_body(const RawInertial& raw, float gyro_rad_per_lsb, float accel_m_s2_per_lsb,
+             const AxisRemap& remap, const Vec3& gyro_bias_rad_s, ImuSample& out);
 
 // Welford's running mean and variance per gyro axis, in deg/s (no sample buffer: no heap, small
 // stack; stable in float over a few hundred samples).

@@ -16,10 +16,18 @@ namespace swiftlet {
 // Full-scale ranges [RM 4.4, 4.5] and digital low-pass settings [RM 4.3], as register values.
 enum class GyroRange : std::uint8_t { k250dps = 0, k500dps = 1, k1000dps = 2, k2000dps = 3 };
 enum class AccelRange : std::uint8_t { k2g = 0, k4g = 1, k8g = 2, k16g = 3 };
-enum class GyroLowPass : std::uint8_t { k256Hz = 0, k188Hz = 1, k98Hz = 2, k42Hz = 3, k20Hz = 4, k10Hz = 5, k5Hz = 6 };
+enum class GyroLowPass : std::uint8_t {
+  k256Hz = 0,
+  k188Hz = 1,
+  k98Hz = 2,
+  k42Hz = 3,
+  k20Hz = 4,
+  k10Hz = 5,
+  k5Hz = 6
+};
 
-float gyro_lsb_per_dps(GyroRange r);   // 131, 65.5, 32.8, 16.4 [PS 6.1]
-float accel_lsb_per_g(AccelRange r);   // 16384, 8192, 4096, 2048 [PS 6.2]
+float gyro_lsb_per_dps(GyroRange r);  // 131, 65.5, 32.8, 16.4 [PS 6.1]
+float accel_lsb_per_g(AccelRange r);  // 16384, 8192, 4096, 2048 [PS 6.2]
 // SMPLRT_DIV for `rate_hz`: the gyro outputs at 8 kHz with the low-pass off (256 Hz setting)
 // and at 1 kHz otherwise [RM 4.2]. The rate actually obtained is returned in `actual_hz`.
 std::uint8_t sample_rate_divider(GyroLowPass lp, float rate_hz, float& actual_hz);

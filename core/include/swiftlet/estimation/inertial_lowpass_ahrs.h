@@ -29,12 +29,12 @@ struct InertialLowPassSettings {
   // Start-up: the first estimate comes from one (possibly vibrating) sample, so for this long
   // the low-pass runs with startup_tau_acc to settle quickly (Fusion's start-up gain ramp,
   // x-io Fusion README, does the same job).
-  float startup_time = 2.0f;      // s
-  float startup_tau_acc = 0.3f;   // s
-  float tau_mag = 9.0f;           // s, heading correction
+  float startup_time = 2.0f;     // s
+  float startup_tau_acc = 0.3f;  // s
+  float tau_mag = 9.0f;          // s, heading correction
   bool use_magnetometer = false;
-  float rest_time = 1.5f;            // s of steadiness before rest is declared
-  float rest_gyro_threshold = 2.0f;  // deg/s: |gyro - its low-pass| and |gyro - bias|
+  float rest_time = 1.5f;             // s of steadiness before rest is declared
+  float rest_gyro_threshold = 2.0f;   // deg/s: |gyro - its low-pass| and |gyro - bias|
   float rest_accel_threshold = 0.5f;  // m/s^2: |accel - its low-pass|
   float tau_bias_rest = 3.0f;         // s, bias tracking at rest
   float bias_motion_gain = 0.0f;      // 1/s: drift correction from inclination corrections
@@ -105,7 +105,7 @@ class InertialLowPassAhrs final : public AttitudeEstimator {
   float rest_s_ = 0.0f;
   float since_start_s_ = 0.0f;
   float accel_alpha_ = 1.0f, startup_alpha_ = 1.0f;
-  float k_mag_ = 0.0f;         // dt / tau_mag at the configured rate
+  float k_mag_ = 0.0f;  // dt / tau_mag at the configured rate
   float k_bias_rest_ = 0.0f;
   float mag_norm_ref_ = 0.0f, mag_dip_ref_ = 0.0f;
   float mag_candidate_s_ = 0.0f;

@@ -23,8 +23,7 @@ class TripleBuffer {
   // Writer side (one thread only).
   void write(const T& value) {
     slots_[back_].value = value;
-    const std::uint32_t previous =
-        middle_.exchange(back_ | kFreshBit, std::memory_order_acq_rel);
+    const std::uint32_t previous = middle_.exchange(back_ | kFreshBit, std::memory_order_acq_rel);
     back_ = previous & kIndexMask;
   }
 
@@ -55,7 +54,7 @@ class TripleBuffer {
   };
   Slot slots_[3];
   alignas(64) std::atomic<std::uint32_t> middle_{1};
-  alignas(64) std::uint32_t back_ = 0;  // writer-owned
+  alignas(64) std::uint32_t back_ = 0;   // writer-owned
   alignas(64) std::uint32_t front_ = 2;  // reader-owned
   bool has_value_ = false;               // reader-owned
 };

@@ -1,8 +1,9 @@
 // Flight states, arming refusals and failsafe: DISARMED -> ARMED -> FAILSAFE -> DISARMED.
 //
 //   DISARMED --arm rising edge, all checks pass--> ARMED
-//   ARMED    --arm released--> DISARMED            ARMED --command older than fs.timeout--> FAILSAFE
-//   FAILSAFE stage 1 (hold): level, hover throttle, fs.hold_time; fresh commands with arm held
+//   ARMED    --arm released--> DISARMED            ARMED --command older than fs.timeout-->
+//   FAILSAFE FAILSAFE stage 1 (hold): level, hover throttle, fs.hold_time; fresh commands with arm
+//   held
 //            for fs.recovery_time --> ARMED
 //   FAILSAFE stage 2 (descend): level, throttle ramps down at fs.descent_rate to fs.min_throttle
 //   FAILSAFE --landed, or fs.max_time elapsed, or arm released on a fresh link--> DISARMED
@@ -21,8 +22,8 @@ enum class FlightState : std::uint8_t { kDisarmed = 0, kArmed = 1, kFailsafe = 2
 // Why arming is (or would be) refused; the first failing check in this order.
 enum class ArmRefusal : std::uint8_t {
   kNone = 0,
-  kNoLink,             // no command newer than fs.timeout
-  kArmNotReleased,     // after kill, failsafe or a refused attempt: release arm first
+  kNoLink,          // no command newer than fs.timeout
+  kArmNotReleased,  // after kill, failsafe or a refused attempt: release arm first
   kThrottleNotLow,
   kImuUnhealthy,
   kEstimatorNotReady,
@@ -51,8 +52,8 @@ struct FlightStateSettings {
   float arm_min_loop_ratio = 0.95f;
   float command_timeout_s = 0.5f;
   float hold_time_s = 1.0f;
-  float hover_throttle = 0.45f;   // fallback when none was learnt
-  float descent_rate = 0.1f;      // throttle per second
+  float hover_throttle = 0.45f;  // fallback when none was learnt
+  float descent_rate = 0.1f;     // throttle per second
   float min_throttle = 0.1f;
   float max_time_s = 20.0f;
   float recovery_time_s = 0.5f;
@@ -67,8 +68,8 @@ struct FlightStateInputs {
   bool imu_healthy = false;
   bool estimator_ready = false;
   bool loop_rate_ok = false;
-  float accel_g = 1.0f;       // |specific force| / g
-  float gyro_dps = 0.0f;      // |angular rate|
+  float accel_g = 1.0f;   // |specific force| / g
+  float gyro_dps = 0.0f;  // |angular rate|
 };
 
 class FlightStateMachine {
@@ -103,10 +104,10 @@ class FlightStateMachine {
   bool arm_must_release_ = true;  // power-on with arm already set must not arm
   std::uint64_t last_update_us_ = 0;
   std::uint64_t failsafe_start_us_ = 0;
-  float fresh_link_s_ = 0.0f;    // how long commands have been fresh during stage 1
+  float fresh_link_s_ = 0.0f;  // how long commands have been fresh during stage 1
   float failsafe_throttle_ = 0.0f;
   float hover_learnt_ = 0.0f;
-  float hover_learn_s_ = 0.0f;   // flying time the hover estimate rests on
+  float hover_learn_s_ = 0.0f;  // flying time the hover estimate rests on
   LandDetector land_;
   std::uint32_t arm_count_ = 0;
   std::uint32_t failsafe_count_ = 0;

@@ -27,9 +27,9 @@ struct FlightTelemetry {
   Quaternion attitude;
   float roll_deg = 0.0f, pitch_deg = 0.0f, yaw_deg = 0.0f;
   float rate_dps[3] = {0.0f, 0.0f, 0.0f};
-  Vec3 accel_m_s2;           // specific force of this tick's IMU sample, FRD (level at rest: 0, 0, -g)
-  AttitudeTarget target;     // what the controller was asked for this tick
-  float throttle = 0.0f;     // stick throttle flown (FAILSAFE: its own)
+  Vec3 accel_m_s2;        // specific force of this tick's IMU sample, FRD (level at rest: 0, 0, -g)
+  AttitudeTarget target;  // what the controller was asked for this tick
+  float throttle = 0.0f;  // stick throttle flown (FAILSAFE: its own)
   AxisTerms axes[3];
   MotorOutputs motors;
   LoopTiming loop;

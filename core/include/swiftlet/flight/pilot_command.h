@@ -21,8 +21,8 @@ struct PilotCommand {
   // Level, not edge, like an RC arm switch: a lost packet cannot arm or disarm by itself.
   // Arming needs a rising edge (false -> true) while every arming check passes.
   bool arm = false;
-  bool kill = false;                // disarm at once, from any state
-  std::uint64_t received_us = 0;    // monotonic time the comms side accepted it (0 = never)
+  bool kill = false;              // disarm at once, from any state
+  std::uint64_t received_us = 0;  // monotonic time the comms side accepted it (0 = never)
   std::uint32_t sequence = 0;
 };
 

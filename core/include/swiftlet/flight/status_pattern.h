@@ -15,7 +15,15 @@
 
 namespace swiftlet {
 
-enum class StatusPattern : std::uint8_t { kFault, kNoLink, kCannotArm, kReady, kArmed, kFailsafe, kArmedLowBattery };
+enum class StatusPattern : std::uint8_t {
+  kFault,
+  kNoLink,
+  kCannotArm,
+  kReady,
+  kArmed,
+  kFailsafe,
+  kArmedLowBattery
+};
 
 StatusPattern status_pattern(const FlightTelemetry& t, bool imu_ok, bool battery_low);
 bool status_led_on(StatusPattern p, std::uint32_t now_ms);

@@ -12,13 +12,13 @@ struct ImuSample {
   // simulated IMU's sample instant); otherwise the time it was read.
   std::uint64_t timestamp_us = 0;
   bool measured = false;
-  Vec3 gyro_rad_s;                 // angular rate, rad/s
+  Vec3 gyro_rad_s;  // angular rate, rad/s
   // Specific force, m/s^2: what an accelerometer reads. Level and at rest it is (0, 0, -g):
   // the support pushes up (-z in FRD).
   Vec3 accel_m_s2;
-  Vec3 mag_ut;                     // magnetic field, microtesla (valid when has_mag)
+  Vec3 mag_ut;  // magnetic field, microtesla (valid when has_mag)
   bool has_mag = false;
-  bool healthy = false;            // the driver read the chip without error and in range
+  bool healthy = false;  // the driver read the chip without error and in range
 };
 
 }  // namespace swiftlet

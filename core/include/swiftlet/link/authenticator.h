@@ -14,7 +14,8 @@ namespace swiftlet::link {
 class MessageAuthenticator {
  public:
   // Writes the first kTagSize bytes of HMAC-SHA256(key, data).
-  virtual void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[kTagSize]) const = 0;
+  virtual void tag(const std::uint8_t* data, std::size_t size,
+                   std::uint8_t out[kTagSize]) const = 0;
 
  protected:
   ~MessageAuthenticator() = default;

@@ -37,7 +37,6 @@
 
 namespace swiftlet::link {
 
-
 struct DroneLinkSettings {
   bool require_signing = true;
   float telemetry_hz = 50.0f;
@@ -61,8 +60,8 @@ struct DroneLinkStats {
   std::uint32_t param_requests_dropped = 0;  // queue full
   std::uint32_t commands_not_pilot = 0;      // authentic commands from a ground program not flying
   std::uint32_t pilot_changes = 0;
-  std::uint32_t sender_evictions = 0;        // a ninth ground program pushed the least recent out
-  std::uint32_t session_answers = 0;         // heartbeats sent to announce this boot's session
+  std::uint32_t sender_evictions = 0;  // a ninth ground program pushed the least recent out
+  std::uint32_t session_answers = 0;   // heartbeats sent to announce this boot's session
   std::uint32_t hellos = 0;  // authentic heartbeats with session 0: a program not yet connected
 };
 
@@ -88,7 +87,9 @@ class DroneLink {
   void set_pilot_timeout_us(std::uint64_t us) { s_.pilot_timeout_us = us; }
   // A StatusText from the drone's other parts (the camera's rate) to every ground program;
   // syslog severity (4 warning, 6 info).
-  void announce(std::uint8_t severity, const char* text, std::uint64_t now_us) { send_text(nullptr, severity, text, now_us); }
+  void announce(std::uint8_t severity, const char* text, std::uint64_t now_us) {
+    send_text(nullptr, severity, text, now_us);
+  }
   // The newest snapshot this link has taken from the control task (the status LED reads it).
   const FlightTelemetry& latest_telemetry() const { return latest_; }
 
@@ -99,24 +100,26 @@ class DroneLink {
     std::uint64_t last_refusal_text_us = 0;
     bool wants_video = false;
     bool told_refusal = false;  // "not the pilot" has been said (at last_refusal_text_us)
-    bool told_state = false;  // has heard the current state since it joined
+    bool told_state = false;    // has heard the current state since it joined
   };
-  void handle(const std::uint8_t* data, std::size_t size, const hal::Endpoint& from, std::uint64_t now_us);
+  void handle(const std::uint8_t* data, std::size_t size, const hal::Endpoint& from,
+              std::uint64_t now_us);
   void reject(LinkError e);
   int admit_sender(const Header& h, const hal::Endpoint& from, std::uint64_t now_us);
   void take_command(const Header& h, const CommandMessage& c, int slot, std::uint64_t now_us);
   bool is_live(int slot) const;
   // Seals once and sends to `to`, or (nullptr) to every recipient: the fixed ground, or every
   // live peer.
-  void send(const hal::Endpoint* to, MessageType type, const std::uint8_t* payload, std::size_t size,
-            std::uint64_t now_us);
+  void send(const hal::Endpoint* to, MessageType type, const std::uint8_t* payload,
+            std::size_t size, std::uint64_t now_us);
   void answer_session(const hal::Endpoint& to, std::uint64_t now_us);
   void send_heartbeat(const hal::Endpoint* to, std::uint64_t now_us);
   void continue_listing();
   void queue_request(ParamRequest::Kind kind, std::uint16_t index, const char* name, float value);
   void report_state_changes(std::uint64_t now_us);
   // Text to every recipient (to == nullptr) or to one.
-  void send_text(const hal::Endpoint* to, std::uint8_t severity, const char* text, std::uint64_t now_us);
+  void send_text(const hal::Endpoint* to, std::uint8_t severity, const char* text,
+                 std::uint64_t now_us);
   bool has_recipients() const;
 
   hal::Udp& udp_;

@@ -22,9 +22,11 @@
 namespace swiftlet::link {
 
 inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
-inline constexpr std::uint8_t kVersion = 5;  // 5: boot-only parameters, wake source and sample age; 4: specific force; 3: sender, session, direction; 2: height
+// 5: boot-only parameters, wake source and sample age; 4: specific force; 3: sender, session,
+// direction; 2: height
+inline constexpr std::uint8_t kVersion = 5;
 inline constexpr std::size_t kHeaderSize = 24;
-inline constexpr std::size_t kAuthSize = 16;    // 64-bit counter + 8-byte truncated HMAC
+inline constexpr std::size_t kAuthSize = 16;  // 64-bit counter + 8-byte truncated HMAC
 inline constexpr std::size_t kTagSize = 8;
 inline constexpr std::size_t kMaxPacket = 1200;  // a 1000-byte video chunk plus framing fits
 inline constexpr std::size_t kMaxTelemetryPacket = 256;
@@ -56,18 +58,18 @@ bool sent_by_ground(MessageType t);
 
 enum class LinkError : std::uint8_t {
   kOk = 0,
-  kTooShort,      // shorter than a header, or than the header says
-  kTooLong,       // longer than the header says, or than kMaxPacket
+  kTooShort,  // shorter than a header, or than the header says
+  kTooLong,   // longer than the header says, or than kMaxPacket
   kBadMagic,
   kBadVersion,
   kUnknownType,
-  kBadFlags,      // unknown flag bits or a non-zero reserved byte
-  kBadLength,     // the payload length does not fit the message type
-  kOutOfRange,    // a field outside its documented range
-  kUnsigned,      // signing required, packet not signed
+  kBadFlags,    // unknown flag bits or a non-zero reserved byte
+  kBadLength,   // the payload length does not fit the message type
+  kOutOfRange,  // a field outside its documented range
+  kUnsigned,    // signing required, packet not signed
   kBadSignature,
-  kReplayed,      // counter already seen
-  kStale,         // counter older than the replay window, or a new sender's older than a minute
+  kReplayed,  // counter already seen
+  kStale,     // counter older than the replay window, or a new sender's older than a minute
   kBufferTooSmall,
   kWrongDirection,  // a drone datagram sent to the drone (or the reverse): a reflection
   kWrongSession,    // authentic, but for another boot of the drone (a replay after a reboot)
@@ -99,18 +101,18 @@ LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out);
 
 // Ground -> drone, the pilot's sticks and switches (10 bytes on the wire).
 struct CommandMessage {
-  float throttle = 0.0f;                 // [0, 1]       u16, 1/65535
+  float throttle = 0.0f;                        // [0, 1]       u16, 1/65535
   float roll = 0.0f, pitch = 0.0f, yaw = 0.0f;  // [-1, 1] i16, 1/32767
-  FlightMode mode = FlightMode::kAngle;  // u8
-  bool arm = false;                      // actions u8 bit 0
-  bool kill = false;                     //            bit 1
+  FlightMode mode = FlightMode::kAngle;         // u8
+  bool arm = false;                             // actions u8 bit 0
+  bool kill = false;                            //            bit 1
 };
 
 inline constexpr std::uint8_t kHeartbeatWantsVideo = 0x01;  // ground: send the video here
 
 struct HeartbeatMessage {
-  std::uint8_t role = 0;  // 0 drone, 1 ground station
-  std::uint8_t state = 0; // drone: FlightState; ground: flags (kHeartbeatWantsVideo)
+  std::uint8_t role = 0;   // 0 drone, 1 ground station
+  std::uint8_t state = 0;  // drone: FlightState; ground: flags (kHeartbeatWantsVideo)
   std::uint32_t uptime_ms = 0;
 };
 

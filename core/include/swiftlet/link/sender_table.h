@@ -49,7 +49,7 @@ class SenderTable {
     std::uint64_t last_use = 0;  // accept() order, for least-recently-heard eviction
   };
   Entry entries_[kCapacity] = {};  // indexed by slot (an int: -1 means none)
-  std::uint64_t newest_ = 0;  // highest counter accepted from any sender
+  std::uint64_t newest_ = 0;       // highest counter accepted from any sender
   std::uint64_t uses_ = 0;
   std::uint32_t evictions_ = 0;
 };

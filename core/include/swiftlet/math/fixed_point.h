@@ -23,7 +23,8 @@ class Fixed {
 
   constexpr Fixed() = default;
   // Implicit from float so generic code can write T(0.5f); rounds to nearest and saturates.
-  constexpr Fixed(float value) : raw_(from_float_raw(value)) {}  // NOLINT(google-explicit-constructor)
+  constexpr Fixed(float value)
+      : raw_(from_float_raw(value)) {}  // NOLINT(google-explicit-constructor)
 
   static constexpr Fixed from_raw(Raw raw) {
     Fixed f;

@@ -13,18 +13,20 @@
 namespace swiftlet {
 
 inline constexpr std::size_t kParameterRecordSize = 25 + 4;
-inline constexpr std::size_t kParameterBlobCapacity = 4 + 2 + kParamCount * kParameterRecordSize + 4;
+inline constexpr std::size_t kParameterBlobCapacity =
+    4 + 2 + kParamCount * kParameterRecordSize + 4;
 
 // Returns the blob's size, 0 if `capacity` is too small.
 std::size_t encode_parameters(const ParameterTable& table, std::uint8_t* out, std::size_t capacity);
 
 struct ParameterRestore {
-  bool valid = false;      // magic, length and CRC all right
-  int restored = 0;        // values set
-  int unknown = 0;         // names this firmware does not have
-  int refused = 0;         // values the table refused (out of range, not whole...)
+  bool valid = false;  // magic, length and CRC all right
+  int restored = 0;    // values set
+  int unknown = 0;     // names this firmware does not have
+  int refused = 0;     // values the table refused (out of range, not whole...)
 };
-ParameterRestore decode_parameters(const std::uint8_t* blob, std::size_t size, ParameterTable& table);
+ParameterRestore decode_parameters(const std::uint8_t* blob, std::size_t size,
+                                   ParameterTable& table);
 
 std::uint32_t crc32(const std::uint8_t* data, std::size_t size);  // IEEE 802.3, reflected
 

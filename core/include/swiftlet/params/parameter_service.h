@@ -32,9 +32,9 @@ struct ParamChangeResult {
 };
 
 struct ParameterChannel {
-  SpscQueue<ParamChange, 16> changes;         // comms -> control
-  SpscQueue<ParamChangeResult, 16> results;   // control -> comms
-  TripleBuffer<ParameterTable> published;     // control -> comms: the table after every change
+  SpscQueue<ParamChange, 16> changes;        // comms -> control
+  SpscQueue<ParamChangeResult, 16> results;  // control -> comms
+  TripleBuffer<ParameterTable> published;    // control -> comms: the table after every change
 };
 
 // Control side.
@@ -57,7 +57,8 @@ class ParameterUpdates {
 // Comms side.
 class ParameterService {
  public:
-  ParameterService(ParameterChannel& channel, link::ParamRequestQueue& requests, link::ParamReplyQueue& replies)
+  ParameterService(ParameterChannel& channel, link::ParamRequestQueue& requests,
+                   link::ParamReplyQueue& replies)
       : channel_(channel), requests_(requests), replies_(replies) {}
 
   // Answers what it can without waiting; never blocks.
@@ -86,7 +87,8 @@ class ParameterService {
 
 // The ParamValue that describes parameter `index` of `table` (value for the next start, the
 // running value, definition), with `result`.
-link::ParamValueMessage describe_parameter(const ParameterTable& table, int index, ParamError result);
+link::ParamValueMessage describe_parameter(const ParameterTable& table, int index,
+                                           ParamError result);
 // The same from the values a change left.
 link::ParamValueMessage describe_parameter(const ParamChangeResult& change);
 

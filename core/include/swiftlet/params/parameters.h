@@ -42,7 +42,7 @@ enum class ParamError : std::uint8_t {
   kUnknownName,
   kNotANumber,
   kOutOfRange,
-  kNotWhole,  // an int, bool or enum given a fractional value
+  kNotWhole,       // an int, bool or enum given a fractional value
   kBootOnlyArmed,  // a boot-only parameter changed while armed
 };
 

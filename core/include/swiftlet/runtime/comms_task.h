@@ -42,7 +42,7 @@ struct CommsTaskPorts {
 
 struct CommsTaskSettings {
   BatteryMonitorSettings battery;
-  bool imu_ok = true;             // the IMU started (the LED shows a fault otherwise)
+  bool imu_ok = true;  // the IMU started (the LED shows a fault otherwise)
   const char* camera_name = "none";
   // Where video goes; invalid: the link's ground station (DroneLink::video_destination) at
   // video::kDefaultVideoPort.

@@ -20,9 +20,9 @@ namespace swiftlet {
 
 class ControlTask {
  public:
-  ControlTask(hal::Imu& imu, hal::Motors& motors, const hal::Clock& clock, FlightController& controller,
-              TripleBuffer<PilotCommand>& commands, TripleBuffer<FlightTelemetry>& telemetry,
-              ParameterChannel& parameters);
+  ControlTask(hal::Imu& imu, hal::Motors& motors, const hal::Clock& clock,
+              FlightController& controller, TripleBuffer<PilotCommand>& commands,
+              TripleBuffer<FlightTelemetry>& telemetry, ParameterChannel& parameters);
 
   // Once, after this run's parameter values are in (defaults, vehicle or stored values): fixes
   // the boot-only parameters (ParameterTable::start), sets the loop up from the table and

@@ -23,7 +23,7 @@ enum class WakeSource : std::uint8_t { kTimer, kDataReady };
 const char* to_string(WakeSource s);
 
 struct LoopTiming {
-  float rate_hz = 0.0f;          // achieved rate over the last complete window
+  float rate_hz = 0.0f;  // achieved rate over the last complete window
   std::uint32_t jitter_min_us = 0;
   std::uint32_t jitter_p50_us = 0;
   std::uint32_t jitter_p99_us = 0;
@@ -45,9 +45,9 @@ class LoopStats {
   void configure(float nominal_rate_hz, std::uint32_t window_ticks);
   void reset();
 
-  void on_tick(std::uint64_t now_us);            // once per control tick, at its start
-  void on_execution(std::uint32_t busy_us);      // how long the tick's work took
-  void on_sample_age(std::uint32_t age_us);      // the tick's IMU sample, when its time is known
+  void on_tick(std::uint64_t now_us);        // once per control tick, at its start
+  void on_execution(std::uint32_t busy_us);  // how long the tick's work took
+  void on_sample_age(std::uint32_t age_us);  // the tick's IMU sample, when its time is known
   void set_wake_source(WakeSource s) { published_.wake = s; }
 
   const LoopTiming& timing() const { return published_; }

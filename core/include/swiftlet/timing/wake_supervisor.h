@@ -20,7 +20,8 @@ namespace swiftlet {
 class WakeSupervisor {
  public:
   static constexpr int kMissesToFallBack = 3;
-  static constexpr std::uint64_t kTimerTimeoutUs = 100'000;  // the timer stopped: the watchdog's case
+  // the timer stopped: the watchdog's case
+  static constexpr std::uint64_t kTimerTimeoutUs = 100'000;
 
   void start(WakeSource wanted, float rate_hz);
 
@@ -28,7 +29,9 @@ class WakeSupervisor {
   bool fell_back() const { return fell_back_; }
   // How long the platform waits for the next wake-up before reporting a miss: two periods from
   // data-ready, kTimerTimeoutUs from the timer.
-  std::uint64_t timeout_us() const { return source_ == WakeSource::kDataReady ? 2 * period_us_ : kTimerTimeoutUs; }
+  std::uint64_t timeout_us() const {
+    return source_ == WakeSource::kDataReady ? 2 * period_us_ : kTimerTimeoutUs;
+  }
   // A wait ended, woken or timed out. True exactly once: data-ready has stopped, start the timer.
   bool on_wait(bool woken);
   std::uint32_t misses() const { return misses_; }

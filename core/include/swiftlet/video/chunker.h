@@ -21,9 +21,9 @@ struct ChunkerSettings {
 
 struct ChunkerStats {
   std::uint32_t frames = 0;
-  std::uint32_t chunks = 0;          // data and parity payloads produced
-  std::uint32_t unindexed = 0;       // frames sent without resync points (not a parseable JPEG)
-  std::uint32_t rejected = 0;        // frames too large or with invalid settings
+  std::uint32_t chunks = 0;     // data and parity payloads produced
+  std::uint32_t unindexed = 0;  // frames sent without resync points (not a parseable JPEG)
+  std::uint32_t rejected = 0;   // frames too large or with invalid settings
 };
 
 inline constexpr std::size_t kSymbolCapacity = kResyncFieldSize + kMaxChunkSize;

@@ -66,7 +66,7 @@ struct JpegHeader {
   std::uint16_t restart_interval = 0;  // MCUs per restart interval, 0 = none
   std::uint32_t scan_offset = 0;       // first byte of entropy-coded data
   bool quant_present[4] = {};
-  std::uint16_t quant[4][64] = {};     // natural (row-major) order
+  std::uint16_t quant[4][64] = {};  // natural (row-major) order
   HuffmanTable dc[4], ac[4];
 };
 

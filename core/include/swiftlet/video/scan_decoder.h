@@ -97,9 +97,9 @@ class ScanDecoder {
   std::size_t next_byte_ = 0;  // next raw byte to load
   std::uint64_t acc_ = 0;      // the low bits_ bits are unread, oldest first
   int bits_ = 0;
-  int padded_bits_ = 0;        // zero bits appended past the data or a marker
-  bool at_marker_ = false;     // loading stopped at a marker (next_byte_ points at its 0xFF)
-  std::uint32_t loaded_ = 0;   // bytes loaded, padding included
+  int padded_bits_ = 0;       // zero bits appended past the data or a marker
+  bool at_marker_ = false;    // loading stopped at a marker (next_byte_ points at its 0xFF)
+  std::uint32_t loaded_ = 0;  // bytes loaded, padding included
   // Where the loaded bytes came from, as runs of consecutive raw bytes: run i starts at loaded
   // byte run_first_[i] and raw offset run_raw_[i]. The accumulator holds at most 8 bytes, so the
   // last 8 runs always cover it (position() is needed once per MCU, the loads per byte).

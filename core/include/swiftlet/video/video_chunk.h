@@ -32,12 +32,12 @@ struct VideoChunkMessage {
   std::uint16_t data_chunks = 0;   // k = ceil(frame_length / chunk_size)
   std::uint8_t parity_chunks = 0;  // m
   std::uint8_t flags = 0;
-  std::uint16_t chunk_size = 0;    // every data chunk but the last holds exactly this much
+  std::uint16_t chunk_size = 0;  // every data chunk but the last holds exactly this much
   std::uint32_t frame_length = 0;
-  std::uint32_t byte_offset = 0;   // chunk_index * chunk_size for data chunks, 0 for parity
-  std::uint32_t capture_us = 0;    // drone clock when the camera finished the frame
-  std::uint16_t scan_offset = 0;   // frame[0, scan_offset) is the JPEG header (to SOS)
-  std::uint32_t header_hash = 0;   // header_hash(frame, scan_offset)
+  std::uint32_t byte_offset = 0;  // chunk_index * chunk_size for data chunks, 0 for parity
+  std::uint32_t capture_us = 0;   // drone clock when the camera finished the frame
+  std::uint16_t scan_offset = 0;  // frame[0, scan_offset) is the JPEG header (to SOS)
+  std::uint32_t header_hash = 0;  // header_hash(frame, scan_offset)
   // The protected block: resync fields then data (data chunks), or their parity.
   const std::uint8_t* protected_block = nullptr;
   std::uint16_t protected_size = 0;
@@ -52,7 +52,8 @@ void put_resync(const ResyncPoint& p, std::uint8_t out[kResyncFieldSize]);
 ResyncPoint get_resync(const std::uint8_t in[kResyncFieldSize]);
 
 // Bytes a data chunk of the frame carries (the last one may be short).
-std::size_t chunk_data_size(std::uint32_t frame_length, std::uint16_t chunk_size, std::uint16_t index);
+std::size_t chunk_data_size(std::uint32_t frame_length, std::uint16_t chunk_size,
+                            std::uint16_t index);
 
 // FNV-1a (32-bit) of the header bytes: lets a receiver that lost chunk 0 decode with the header
 // of an earlier frame when it is the same (the camera's tables rarely change).
@@ -65,7 +66,8 @@ link::LinkError decode(const std::uint8_t* payload, std::size_t size, VideoChunk
 
 // One chunk payload framed as the drone sends it to the video port: unsigned, marked as from the
 // drone (docs/protocol.md, VideoChunk). Returns the datagram size, 0 when it does not fit.
-std::size_t frame_chunk(std::uint32_t sequence, std::uint32_t timestamp_us, const std::uint8_t* payload,
-                        std::size_t size, std::uint8_t* out, std::size_t capacity);
+std::size_t frame_chunk(std::uint32_t sequence, std::uint32_t timestamp_us,
+                        const std::uint8_t* payload, std::size_t size, std::uint8_t* out,
+                        std::size_t capacity);
 
 }  // namespace swiftlet::video

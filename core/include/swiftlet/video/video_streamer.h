@@ -8,8 +8,8 @@
 
 #include "swiftlet/hal/camera.h"
 #include "swiftlet/hal/udp.h"
-#include "swiftlet/video/camera_rate.h"
 #include "swiftlet/link/protocol.h"
+#include "swiftlet/video/camera_rate.h"
 #include "swiftlet/video/chunker.h"
 #include "swiftlet/video/frame_fifo.h"
 
@@ -19,17 +19,17 @@ inline constexpr std::uint16_t kDefaultVideoPort = 14651;
 
 struct VideoStreamerSettings {
   ChunkerSettings chunker;
-  hal::Endpoint destination;        // no port: frames are taken and released, nothing is sent
+  hal::Endpoint destination;  // no port: frames are taken and released, nothing is sent
   std::uint16_t chunks_per_poll = 32;
 };
 
 struct VideoStreamerStats {
   std::uint32_t frames_captured = 0;
   std::uint32_t frames_sent = 0;
-  std::uint32_t frames_dropped = 0;  // overwritten in the FIFO before they were sent
-  std::uint32_t frames_rejected = 0; // the chunker refused them (too large)
+  std::uint32_t frames_dropped = 0;   // overwritten in the FIFO before they were sent
+  std::uint32_t frames_rejected = 0;  // the chunker refused them (too large)
   std::uint32_t chunks_sent = 0;
-  std::uint32_t send_failures = 0;   // the network stack refused a datagram
+  std::uint32_t send_failures = 0;  // the network stack refused a datagram
 };
 
 class VideoStreamer {

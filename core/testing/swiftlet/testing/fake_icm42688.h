@@ -10,8 +10,8 @@
 #include <cstdint>
 
 #include "swiftlet/drivers/icm42688_registers.h"
-#include "swiftlet/testing/fake_chip_clock.h"
 #include "swiftlet/hal/register_bus.h"
+#include "swiftlet/testing/fake_chip_clock.h"
 
 namespace swiftlet::testing {
 
@@ -35,7 +35,8 @@ class FakeIcm42688 final : public hal::RegisterBus {
       ++resets;
       return true;
     }
-    if (r >= icm42688::kTempData1 && r < icm42688::kTempData1 + icm42688::kBurstLength) return true;  // read-only
+    if (r >= icm42688::kTempData1 && r < icm42688::kTempData1 + icm42688::kBurstLength)
+      return true;  // read-only
     regs_[r & 0x7F] = value;
     return true;
   }
@@ -73,10 +74,14 @@ class FakeIcm42688 final : public hal::RegisterBus {
     const float a = kAccelLsb[(regs_[icm42688::kAccelConfig0] >> 5) & 3];
     put(base, (temperature_c - icm42688::kTempOffsetDegC) * icm42688::kTempLsbPerDegC);
     for (std::size_t i = 0; i < 3; ++i) {
-      if (accel_on) put(base + 2 + 2 * i, accel_g[i] * a);
-      else regs_[base + 2 + 2 * i] = 0x80, regs_[base + 3 + 2 * i] = 0x00;  // -32768: no data
-      if (gyro_on) put(base + 8 + 2 * i, gyro_dps[i] * g);
-      else regs_[base + 8 + 2 * i] = 0x80, regs_[base + 9 + 2 * i] = 0x00;
+      if (accel_on)
+        put(base + 2 + 2 * i, accel_g[i] * a);
+      else
+        regs_[base + 2 + 2 * i] = 0x80, regs_[base + 3 + 2 * i] = 0x00;  // -32768: no data
+      if (gyro_on)
+        put(base + 8 + 2 * i, gyro_dps[i] * g);
+      else
+        regs_[base + 8 + 2 * i] = 0x80, regs_[base + 9 + 2 * i] = 0x00;
     }
   }
   std::uint8_t regs_[128] = {};

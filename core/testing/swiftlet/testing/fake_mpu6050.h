@@ -12,8 +12,8 @@
 #include <cstdint>
 
 #include "swiftlet/drivers/mpu6050_registers.h"
-#include "swiftlet/testing/fake_chip_clock.h"
 #include "swiftlet/hal/register_bus.h"
+#include "swiftlet/testing/fake_chip_clock.h"
 
 namespace swiftlet::testing {
 
@@ -25,7 +25,7 @@ class FakeMpu6050 final : public hal::RegisterBus {
   float temperature_c = 25.0f;
   std::uint8_t who_am_i = mpu6050::kWhoAmIValue;
   bool unplugged = false;
-  int fail_reads_after = -1;     // >= 0: reads fail once this many more have succeeded
+  int fail_reads_after = -1;             // >= 0: reads fail once this many more have succeeded
   std::uint8_t ignore_writes_to = 0xFF;  // a register that does not take writes (a broken chip)
   // Called before each burst read of the data registers (tests vary the state per sample).
   void (*before_sample)(FakeMpu6050&) = nullptr;
@@ -50,7 +50,7 @@ class FakeMpu6050 final : public hal::RegisterBus {
       reset_until_ms_ = now_ms + mpu6050::kResetWaitMs;
       return true;
     }
-    if (r == mpu6050::kSignalPathReset) return true;  // self-clearing, nothing kept
+    if (r == mpu6050::kSignalPathReset) return true;    // self-clearing, nothing kept
     if (r < 0x3B || r > 0x60) regs_[r & 0x7F] = value;  // the data registers are read-only
     return true;
   }
@@ -97,11 +97,14 @@ class FakeMpu6050 final : public hal::RegisterBus {
     const float g_lsb = kGyroLsb[(regs_[mpu6050::kGyroConfig] >> 3) & 3];
     const float a_lsb = kAccelLsb[(regs_[mpu6050::kAccelConfig] >> 3) & 3];
     for (int i = 0; i < 3; ++i) {
-      put(static_cast<std::uint8_t>(mpu6050::kAccelXoutH + 2 * i), asleep ? 0 : saturate(accel_g[i] * a_lsb));
-      put(static_cast<std::uint8_t>(mpu6050::kAccelXoutH + 8 + 2 * i), asleep ? 0 : saturate(gyro_dps[i] * g_lsb));
+      put(static_cast<std::uint8_t>(mpu6050::kAccelXoutH + 2 * i),
+          asleep ? 0 : saturate(accel_g[i] * a_lsb));
+      put(static_cast<std::uint8_t>(mpu6050::kAccelXoutH + 8 + 2 * i),
+          asleep ? 0 : saturate(gyro_dps[i] * g_lsb));
     }
     put(mpu6050::kAccelXoutH + 6,
-        asleep ? 0 : saturate((temperature_c - mpu6050::kTempOffsetDegC) * mpu6050::kTempLsbPerDegC));
+        asleep ? 0
+               : saturate((temperature_c - mpu6050::kTempOffsetDegC) * mpu6050::kTempLsbPerDegC));
   }
 
   std::uint8_t regs_[128] = {};

@@ -14,7 +14,8 @@ namespace swiftlet::testing {
 struct ToyMac final : link::MessageAuthenticator {
   std::uint8_t key;
   explicit ToyMac(std::uint8_t k) : key(k) {}
-  void tag(const std::uint8_t* data, std::size_t size, std::uint8_t out[link::kTagSize]) const override {
+  void tag(const std::uint8_t* data, std::size_t size,
+           std::uint8_t out[link::kTagSize]) const override {
     for (std::size_t i = 0; i < link::kTagSize; ++i) out[i] = static_cast<std::uint8_t>(key + i);
     for (std::size_t i = 0; i < size; ++i) {
       out[i % link::kTagSize] = static_cast<std::uint8_t>(out[i % link::kTagSize] * 31u + data[i]);
@@ -23,8 +24,8 @@ struct ToyMac final : link::MessageAuthenticator {
 };
 
 // A ground program's datagram header (type, sender id, the drone session it is for).
-inline link::Header ground_header(link::MessageType type, std::uint32_t sender, std::uint32_t session,
-                                  bool signed_packet = true) {
+inline link::Header ground_header(link::MessageType type, std::uint32_t sender,
+                                  std::uint32_t session, bool signed_packet = true) {
   link::Header h;
   h.type = type;
   h.flags = signed_packet ? link::kFlagSigned : 0;
@@ -34,8 +35,9 @@ inline link::Header ground_header(link::MessageType type, std::uint32_t sender, 
 }
 
 // One datagram framed under `h`, signed with `counter` when h says signed.
-inline std::vector<std::uint8_t> datagram(const link::Header& h, const std::uint8_t* payload, std::size_t n,
-                                          std::uint64_t counter, const link::MessageAuthenticator& mac) {
+inline std::vector<std::uint8_t> datagram(const link::Header& h, const std::uint8_t* payload,
+                                          std::size_t n, std::uint64_t counter,
+                                          const link::MessageAuthenticator& mac) {
   std::vector<std::uint8_t> p(link::kMaxPacket);
   const std::size_t size = link::frame(h, payload, n, p.data(), p.size());
   p.resize(size == 0 ? 0 : (h.is_signed() ? link::sign(p.data(), size, counter, mac) : size));
@@ -65,7 +67,8 @@ std::vector<M> sent_of(const std::vector<Datagram>& sent, link::MessageType type
   std::vector<M> out;
   for (const Datagram& d : sent) {
     link::Header h;
-    if (link::parse_header(d.bytes.data(), d.bytes.size(), h) == link::LinkError::kOk && h.type == type) {
+    if (link::parse_header(d.bytes.data(), d.bytes.size(), h) == link::LinkError::kOk &&
+        h.type == type) {
       out.push_back(sent_payload<M>(d));
     }
   }
@@ -95,8 +98,8 @@ struct FakeUdp final : hal::Udp {
 
 // A message sealed as `sealer` would send it, queued in `udp` as if it came from `from`.
 template <typename M>
-void deliver(FakeUdp& udp, link::PacketSealer& sealer, const hal::Endpoint& from, link::MessageType type, const M& m,
-             std::uint32_t timestamp_us) {
+void deliver(FakeUdp& udp, link::PacketSealer& sealer, const hal::Endpoint& from,
+             link::MessageType type, const M& m, std::uint32_t timestamp_us) {
   std::uint8_t payload[link::kMaxPacket], packet[link::kMaxPacket];
   const std::size_t n = link::encode(m, payload, sizeof payload);
   const std::size_t size = sealer.seal(type, payload, n, timestamp_us, packet, sizeof packet);

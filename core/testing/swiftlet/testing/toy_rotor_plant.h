@@ -16,7 +16,7 @@ namespace swiftlet::testing {
 struct ToyRotorPlant {
   Quaternion attitude;
   Vec3 rate_rad_s;
-  float load_factor = 1.0f;   // specific force in g
+  float load_factor = 1.0f;  // specific force in g
   float authority = 150.0f;  // rad/s^2 per unit of factor-weighted motor differential
   float damping = 2.0f;      // 1/s
   Vec3 disturbance;          // rad/s^2, added while non-zero

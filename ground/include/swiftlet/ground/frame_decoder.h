@@ -27,13 +27,13 @@ struct DecodedFrame {
 
 struct DecoderStats {
   std::uint32_t frames = 0;
-  std::uint32_t whole = 0;            // complete frames decoded by libjpeg-turbo
-  std::uint32_t resynced = 0;         // partial frames decoded from resync points
-  std::uint32_t undecodable = 0;      // no usable header: nothing but concealment
-  std::uint32_t corrupt_runs = 0;     // a run of chunks that stopped on corrupt data
-  std::uint32_t resync_mismatches = 0;// a chunk's resync point disagreed with the decode
+  std::uint32_t whole = 0;              // complete frames decoded by libjpeg-turbo
+  std::uint32_t resynced = 0;           // partial frames decoded from resync points
+  std::uint32_t undecodable = 0;        // no usable header: nothing but concealment
+  std::uint32_t corrupt_runs = 0;       // a run of chunks that stopped on corrupt data
+  std::uint32_t resync_mismatches = 0;  // a chunk's resync point disagreed with the decode
   std::uint32_t header_from_cache = 0;
-  std::uint32_t wrong_size = 0;       // a header of another size than the stream's: dropped
+  std::uint32_t wrong_size = 0;  // a header of another size than the stream's: dropped
 };
 
 // The size of the stream's frames. The video port is open to anyone, and the header parser

@@ -36,9 +36,9 @@ struct AssembledFrame {
   std::uint32_t frame_length = 0;
   std::uint16_t scan_offset = 0;
   std::uint32_t header_hash = 0;
-  std::vector<std::uint8_t> bytes;           // frame_length
-  std::vector<std::uint8_t> present;         // per data chunk: received or rebuilt
-  std::vector<video::ResyncPoint> resync;    // per data chunk (valid where present)
+  std::vector<std::uint8_t> bytes;         // frame_length
+  std::vector<std::uint8_t> present;       // per data chunk: received or rebuilt
+  std::vector<video::ResyncPoint> resync;  // per data chunk (valid where present)
   std::uint16_t received_data = 0, received_parity = 0, rebuilt = 0;
 
   bool complete() const;
@@ -55,11 +55,11 @@ enum class ChunkVerdict : std::uint8_t {
 struct ReassemblyStats {
   std::uint32_t chunks = 0, duplicates = 0, late = 0, inconsistent = 0;
   std::uint32_t frames_finished = 0;
-  std::uint32_t frames_complete = 0;    // every data chunk (after parity)
-  std::uint32_t frames_by_deadline = 0; // finished incomplete by the deadline or the grace
-  std::uint32_t frames_evicted = 0;     // finished incomplete to make room
-  std::uint32_t chunks_rebuilt = 0;     // by the erasure code
-  std::uint32_t frames_discarded = 0;   // finished but never taken by pop() (bounded backlog)
+  std::uint32_t frames_complete = 0;     // every data chunk (after parity)
+  std::uint32_t frames_by_deadline = 0;  // finished incomplete by the deadline or the grace
+  std::uint32_t frames_evicted = 0;      // finished incomplete to make room
+  std::uint32_t chunks_rebuilt = 0;      // by the erasure code
+  std::uint32_t frames_discarded = 0;    // finished but never taken by pop() (bounded backlog)
 };
 
 class FrameReassembler {
@@ -81,7 +81,7 @@ class FrameReassembler {
     AssembledFrame frame;
     std::vector<std::uint8_t> symbols;  // (k + m) symbols of kResyncFieldSize + chunk_size
     std::vector<std::uint8_t> got;      // per symbol
-    std::uint64_t newer_seen_us = 0;  // first chunk of a newer frame, 0 = none yet
+    std::uint64_t newer_seen_us = 0;    // first chunk of a newer frame, 0 = none yet
   };
   Slot* find_or_start(const video::VideoChunkMessage& c, std::uint64_t now_us);
   void finish(Slot& s, std::uint64_t now_us);
@@ -89,7 +89,7 @@ class FrameReassembler {
 
   ReassemblySettings settings_;
   ReassemblyStats stats_;
-  std::deque<Slot> slots_;     // in frame-ID order
+  std::deque<Slot> slots_;  // in frame-ID order
   std::deque<AssembledFrame> done_;
   bool any_finished_ = false;
   std::uint32_t last_finished_id_ = 0;

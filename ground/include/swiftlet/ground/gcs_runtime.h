@@ -27,15 +27,15 @@ namespace swiftlet::ground {
 
 struct GcsSettings {
   hal::Endpoint drone{0x7f000001, 14650};
-  hal::Endpoint link_bind{0x7f000001, 0};   // the link's own socket (any port)
+  hal::Endpoint link_bind{0x7f000001, 0};  // the link's own socket (any port)
   hal::Endpoint video_bind{0x7f000001, 14651};
-  std::uint64_t counter_start = 0;          // the signing counter's start (ports::host_counter_start)
+  std::uint64_t counter_start = 0;  // the signing counter's start (ports::host_counter_start)
   HttpServerSettings http;
   HubSettings hub;
   VideoReceiverSettings video;
   VideoServiceSettings video_service;
   int tick_ms = 2;
-  bool stop_on_signals = false;             // SIGINT and SIGTERM end run() (the CLI)
+  bool stop_on_signals = false;  // SIGINT and SIGTERM end run() (the CLI)
 };
 
 struct GcsStats {

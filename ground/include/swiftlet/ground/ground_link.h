@@ -23,10 +23,11 @@ struct GroundLinkStats {
   std::uint32_t received = 0, rejected = 0;
   std::array<std::uint32_t, link::kLinkErrorCount> by_reason{};
   std::uint32_t telemetry = 0;
-  std::uint32_t dropped = 0;  // accepted but discarded: the caller had not taken the backlog
+  std::uint32_t dropped = 0;        // accepted but discarded: the caller had not taken the backlog
   std::uint32_t not_connected = 0;  // commands and requests not sent: no drone session known yet
   std::uint32_t sessions = 0;       // drone sessions learnt (1 + reboots seen)
-  std::uint32_t telemetry_overwritten = 0;  // snapshots not taken before kTelemetryBacklog more came
+  // snapshots not taken before kTelemetryBacklog more came
+  std::uint32_t telemetry_overwritten = 0;
 };
 
 // One telemetry snapshot as it arrived.
@@ -56,7 +57,9 @@ class GroundLink {
   // command_sequence, which is how `swiftlet bench link` times a command).
   std::uint32_t last_sequence() const { return sealer_.last_sequence(); }
   // The drone's newest telemetry names this program as the pilot.
-  bool is_pilot() const { return has_telemetry() && telemetry_.link.has_pilot && telemetry_.link.pilot == sender_id_; }
+  bool is_pilot() const {
+    return has_telemetry() && telemetry_.link.has_pilot && telemetry_.link.pilot == sender_id_;
+  }
   // False (and nothing sent) for a name longer than link::kMaxNameLength, or before the drone's
   // session is known (has_session()).
   bool get_param(const char* name, std::uint64_t now_us);
@@ -87,7 +90,8 @@ class GroundLink {
   const GroundLinkStats& stats() const { return stats_; }
 
  private:
-  bool send(link::MessageType type, const std::uint8_t* payload, std::size_t size, std::uint64_t now_us);
+  bool send(link::MessageType type, const std::uint8_t* payload, std::size_t size,
+            std::uint64_t now_us);
   bool connected();  // has a session; counts not_connected otherwise
   void reject(link::LinkError e);
 

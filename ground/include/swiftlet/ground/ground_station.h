@@ -27,7 +27,7 @@ namespace swiftlet::ground {
 
 struct GroundStationStats {
   std::uint64_t page_messages = 0;
-  std::uint64_t page_refused = 0;   // malformed or out-of-range messages (answered with an error)
+  std::uint64_t page_refused = 0;  // malformed or out-of-range messages (answered with an error)
   std::uint64_t telemetry_published = 0;
 };
 

@@ -13,8 +13,8 @@
 namespace swiftlet::ground {
 
 struct HostPolicy {
-  bool any_ip_literal = false;            // serving beyond localhost: the machine's own addresses
-  std::vector<std::string> extra_names;   // e.g. "groundstation.local" (--allow-host)
+  bool any_ip_literal = false;           // serving beyond localhost: the machine's own addresses
+  std::vector<std::string> extra_names;  // e.g. "groundstation.local" (--allow-host)
 };
 
 // The host part of a Host header: "127.0.0.1:8080" -> "127.0.0.1", "[::1]:80" -> "[::1]";

@@ -44,7 +44,7 @@ struct HttpServerSettings {
   std::uint64_t header_timeout_ms = 10'000;
   std::uint64_t idle_timeout_ms = 30'000;
   std::uint64_t write_timeout_ms = 30'000;
-  std::size_t max_connections = 64;   // HTTP, MJPEG and WebSocket together; a page uses ~8
+  std::size_t max_connections = 64;  // HTTP, MJPEG and WebSocket together; a page uses ~8
   std::uint64_t accept_backoff_ms = 100;
   std::size_t ws_max_message = 4096;  // bytes; the page's messages are < 300
   double ws_rate = 120.0;             // messages per second per client (the page sends 50)
@@ -56,8 +56,8 @@ struct HttpServerSettings {
 
 struct HttpServerStats {
   std::uint64_t requests = 0;
-  std::uint64_t refused = 0;        // 400 (bad target), 404, 405, malformed requests
-  std::uint64_t unauthorized = 0;   // 401: no or wrong token
+  std::uint64_t refused = 0;       // 400 (bad target), 404, 405, malformed requests
+  std::uint64_t unauthorized = 0;  // 401: no or wrong token
   std::uint64_t forbidden_origin = 0;
   std::uint64_t bad_host = 0;       // 403: the Host header does not name this server
   std::uint64_t timed_out = 0;      // closed: request not whole in time, idle too long, write stuck
@@ -65,16 +65,17 @@ struct HttpServerStats {
   std::uint64_t accept_errors = 0;  // failed accepts (each followed by accept_backoff_ms)
   std::size_t connections = 0;      // open now
   std::uint64_t frames_sent = 0;    // MJPEG parts written, all clients
-  std::uint64_t frames_skipped = 0; // not written: that client was still busy with the last
+  std::uint64_t frames_skipped = 0;  // not written: that client was still busy with the last
   std::size_t mjpeg_clients = 0;
   std::size_t ws_clients = 0;
-  std::uint64_t ws_messages = 0;       // handed to the caller
-  std::uint64_t ws_rate_limited = 0;   // dropped: over the client's rate
-  std::uint64_t ws_refused = 0;        // binary messages, oversized (socket closed)
+  std::uint64_t ws_messages = 0;      // handed to the caller
+  std::uint64_t ws_rate_limited = 0;  // dropped: over the client's rate
+  std::uint64_t ws_refused = 0;       // binary messages, oversized (socket closed)
   std::uint64_t ws_telemetry_sent = 0, ws_telemetry_skipped = 0;  // snapshots
   std::uint64_t ws_telemetry_batches = 0;  // messages that carried more than one snapshot
-  std::uint64_t ws_closed_slow = 0;    // queue overflow or a stalled write
-  std::uint64_t handler_errors = 0;    // a request or message whose handling threw: that session closed
+  std::uint64_t ws_closed_slow = 0;        // queue overflow or a stalled write
+  // a request or message whose handling threw: that session closed
+  std::uint64_t handler_errors = 0;
 };
 
 using WebClientId = std::uint64_t;  // 1, 2, ... per WebSocket opened; never reused

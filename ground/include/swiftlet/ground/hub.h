@@ -57,10 +57,10 @@ struct HubSettings {
 
 struct HubStats {
   std::uint64_t commands_sent = 0;
-  std::uint64_t snapshots = 0;      // telemetry snapshots handed to the listeners
-  std::uint64_t frames = 0;         // shown frames handed to the listeners
+  std::uint64_t snapshots = 0;              // telemetry snapshots handed to the listeners
+  std::uint64_t frames = 0;                 // shown frames handed to the listeners
   std::uint64_t refused_not_connected = 0;  // parameter requests before the drone answered
-  double link_rx_hz = 0.0;          // the drone's telemetry packets per second, last second
+  double link_rx_hz = 0.0;                  // the drone's telemetry packets per second, last second
   // From a pilot input arriving to the first command carrying it leaving for the drone (the
   // 50 Hz grid's wait), over the last 512 inputs flown.
   std::uint64_t input_to_command_p50_us = 0, input_to_command_p99_us = 0;
@@ -96,7 +96,10 @@ class Hub {
   void publish_frame(std::shared_ptr<const MjpegFrame> frame);
   bool frames_wanted() const;
   // The video's figures, for front-ends that report them (set by the runtime each tick).
-  void set_video(const VideoSummary& v) { video_ = v; has_video_ = true; }
+  void set_video(const VideoSummary& v) {
+    video_ = v;
+    has_video_ = true;
+  }
   const VideoSummary* video() const { return has_video_ ? &video_ : nullptr; }
 
   // Heartbeats, the link, replies and texts, commands on the 50 Hz grid, then every new

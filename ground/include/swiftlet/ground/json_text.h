@@ -22,7 +22,9 @@ inline std::string_view utf8_prefix(std::string_view s, std::size_t max) {
   if (s.size() <= max) return s;
   std::size_t end = max;
   // Continuation bytes are 10xxxxxx; at most 3 of them follow a lead byte.
-  for (int back = 0; back < 4 && end > 0 && (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80; ++back) --end;
+  for (int back = 0; back < 4 && end > 0 && (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80;
+       ++back)
+    --end;
   return s.substr(0, end);
 }
 

@@ -26,7 +26,8 @@ class LatencyWindow {
   std::uint64_t percentile(double p) const {
     if (values_.empty()) return 0;
     std::vector<std::uint64_t> v = values_;
-    const auto i = static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+    const auto i =
+        static_cast<std::size_t>(std::clamp(p, 0.0, 1.0) * static_cast<double>(v.size() - 1));
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
     return v[i];
   }

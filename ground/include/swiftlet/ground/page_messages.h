@@ -12,17 +12,26 @@
 
 namespace swiftlet::ground {
 
-struct PilotMessage { PilotInput input; };
+struct PilotMessage {
+  PilotInput input;
+};
 struct KillMessage {};
 struct ParamListRequest {};
-struct ParamGetRequest { std::string name; };
-struct ParamSetRequest { std::string name; float value = 0.0f; };
+struct ParamGetRequest {
+  std::string name;
+};
+struct ParamSetRequest {
+  std::string name;
+  float value = 0.0f;
+};
 // The page's clock (performance.now(), ms), answered with the station's: the page estimates the
 // offset between the two from the round trip, to time the video it draws (web/js/clock.js).
-struct ClockRequest { double page_ms = 0.0; };
+struct ClockRequest {
+  double page_ms = 0.0;
+};
 
-using PageMessage =
-    std::variant<PilotMessage, KillMessage, ParamListRequest, ParamGetRequest, ParamSetRequest, ClockRequest>;
+using PageMessage = std::variant<PilotMessage, KillMessage, ParamListRequest, ParamGetRequest,
+                                 ParamSetRequest, ClockRequest>;
 
 struct PageMessageResult {
   bool ok = false;

@@ -25,7 +25,7 @@ using ClientId = std::uint64_t;
 inline constexpr ClientId kNoClient = 0;
 
 struct PilotInput {
-  float throttle = 0.0f;                     // [0, 1]
+  float throttle = 0.0f;                        // [0, 1]
   float roll = 0.0f, pitch = 0.0f, yaw = 0.0f;  // [-1, 1]
   FlightMode mode = FlightMode::kAngle;
   bool arm = false;
@@ -33,7 +33,7 @@ struct PilotInput {
 };
 
 struct PilotGateSettings {
-  std::uint64_t stale_us = 250'000;     // input older than this is not flown (page frozen or gone)
+  std::uint64_t stale_us = 250'000;  // input older than this is not flown (page frozen or gone)
   std::uint64_t kill_hold_us = 500'000;
 };
 

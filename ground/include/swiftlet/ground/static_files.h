@@ -12,9 +12,9 @@
 namespace swiftlet::ground {
 
 enum class TargetError {
-  kNotAbsolute,   // does not start with '/'
-  kBadEscape,     // '%' not followed by two hex digits
-  kForbidden,     // "..", ".", backslash, control bytes, or an escaped '/'
+  kNotAbsolute,  // does not start with '/'
+  kBadEscape,    // '%' not followed by two hex digits
+  kForbidden,    // "..", ".", backslash, control bytes, or an escaped '/'
   kTooLong,
 };
 const char* to_string(TargetError e);

@@ -30,12 +30,15 @@ inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
           {"target_yaw_rate", f.target.yaw_rate},
           {"throttle", f.throttle},
           {"hover_throttle", f.hover_throttle},
-          {"motors", {f.motors.command[0], f.motors.command[1], f.motors.command[2], f.motors.command[3]}},
+          {"motors",
+           {f.motors.command[0], f.motors.command[1], f.motors.command[2], f.motors.command[3]}},
           {"loop_rate_hz", f.loop.rate_hz},
           {"jitter_p99_us", f.loop.jitter_p99_us},
           {"wake", to_string(f.loop.wake)},
-          {"sample_age_p50_us", f.loop.sample_age_known ? nlohmann::json(f.loop.sample_age_p50_us) : nlohmann::json(nullptr)},
-          {"sample_age_p99_us", f.loop.sample_age_known ? nlohmann::json(f.loop.sample_age_p99_us) : nlohmann::json(nullptr)},
+          {"sample_age_p50_us", f.loop.sample_age_known ? nlohmann::json(f.loop.sample_age_p50_us)
+                                                        : nlohmann::json(nullptr)},
+          {"sample_age_p99_us", f.loop.sample_age_known ? nlohmann::json(f.loop.sample_age_p99_us)
+                                                        : nlohmann::json(nullptr)},
           {"battery_v", t.port.battery_v},
           {"height_m", t.has_height() ? nlohmann::json(t.port.height_m) : nlohmann::json(nullptr)},
           {"link_rejected", t.link.rejected},

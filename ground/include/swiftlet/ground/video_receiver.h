@@ -20,7 +20,7 @@ namespace swiftlet::ground {
 struct VideoReceiverSettings {
   ReassemblySettings reassembly;
   Concealment concealment = Concealment::kMotion;  // the best measured (docs/video.md)
-  FrameSize size;              // the stream's; frames of another size are dropped
+  FrameSize size;  // the stream's; frames of another size are dropped
   // At most this many frames decoded per second (bursts of 4), so a flood of forged frames
   // costs bounded time; the OV5640 streams 25-30. 0: no limit (benchmarks run faster than real
   // time).
@@ -38,15 +38,17 @@ struct VideoStats {
   std::uint32_t frames_over_rate = 0;  // of those, dropped beyond max_fps
   std::uint64_t mcus_shown = 0, mcus_concealed = 0;
   double concealed_percent() const {
-    return mcus_shown == 0 ? 0.0 : 100.0 * static_cast<double>(mcus_concealed) / static_cast<double>(mcus_shown);
+    return mcus_shown == 0
+               ? 0.0
+               : 100.0 * static_cast<double>(mcus_concealed) / static_cast<double>(mcus_shown);
   }
 };
 
 struct ShownFrame {
   jpeg::Image image;
   std::uint32_t frame_id = 0;
-  std::uint32_t capture_us = 0;       // drone clock
-  std::uint64_t first_chunk_us = 0;   // receiver clock
+  std::uint32_t capture_us = 0;      // drone clock
+  std::uint64_t first_chunk_us = 0;  // receiver clock
   std::uint64_t shown_us = 0;
   std::uint32_t mcus = 0, mcus_concealed = 0;
   // The frame as the drone sent it, when every chunk arrived (or was rebuilt) and nothing was

@@ -21,8 +21,8 @@
 namespace swiftlet::ground {
 
 struct VideoServiceSettings {
-  int quality = 80;        // of the MJPEG re-encode
-  int wait_ms = 2;         // longest wait for a datagram before polling the reassembler
+  int quality = 80;  // of the MJPEG re-encode
+  int wait_ms = 2;   // longest wait for a datagram before polling the reassembler
 };
 
 // What the telemetry reports of the video (copied out under a lock, a few times a second).
@@ -31,7 +31,8 @@ struct VideoSummary {
   DecoderStats decoder;
   std::uint64_t latency_p50_us = 0;          // first chunk to shown (the receiver's own time)
   std::uint64_t capture_latency_p50_us = 0;  // camera to shown, 0 until the drone's clock is known
-  double sent_fps = 0.0;  // frames the drone sent per second of its camera's clock (ids / capture times)
+  // frames the drone sent per second of its camera's clock (ids / capture times)
+  double sent_fps = 0.0;
   std::uint32_t frames_encoded = 0;  // re-encoded for viewers (concealed ones)
   std::uint32_t frames_passed = 0;   // handed to viewers as the drone sent them (whole ones)
 };
@@ -41,7 +42,8 @@ class VideoService {
   using FrameSink = std::function<void(std::shared_ptr<const MjpegFrame>)>;
   // Starts the thread. `socket` must be open and outlive the service; `sink` is called on the
   // video thread with each re-encoded frame (hand it to the HTTP server's thread from there).
-  VideoService(ports::PosixUdp& socket, VideoReceiverSettings receiver, VideoServiceSettings settings, FrameSink sink);
+  VideoService(ports::PosixUdp& socket, VideoReceiverSettings receiver,
+               VideoServiceSettings settings, FrameSink sink);
   ~VideoService();  // stops and joins the thread
   VideoService(const VideoService&) = delete;
   VideoService& operator=(const VideoService&) = delete;

@@ -52,10 +52,10 @@ struct StepRun {
 
 struct ExperimentSettings {
   Mount mount = Mount::kFree;
-  double impulse_force = 0.3;     // N at an arm, for impulse_duration
-  double impulse_duration = 0.05; // s
+  double impulse_force = 0.3;      // N at an arm, for impulse_duration
+  double impulse_duration = 0.05;  // s
   std::vector<double> step_amplitudes{10.0, -10.0, 20.0, -20.0};  // deg
-  std::vector<double> holding_angles{0.0, 10.0};  // deg held while the impulse hits
+  std::vector<double> holding_angles{0.0, 10.0};                  // deg held while the impulse hits
   bool rapid_changes = true;  // steps: also a rapid series of +-10 deg set-point reversals
   bool keep_traces = false;
 };
@@ -67,7 +67,8 @@ std::vector<StepRun> run_steps(const Vehicle& v, const Controller& c, std::uint6
 
 // The tuning cost: mean step IAE / |A| over roll and pitch +-10 deg steps plus mean agitation
 // IAE / 5 deg over neutral roll and pitch impulses (both in seconds), 100 per crashed run.
-double tuning_cost(const Vehicle& v, const Controller& c, std::uint64_t seed, const ExperimentSettings& s);
+double tuning_cost(const Vehicle& v, const Controller& c, std::uint64_t seed,
+                   const ExperimentSettings& s);
 
 // The gains the tuner may scale for a controller (roll and pitch tied), as parameter names.
 std::vector<std::vector<std::string>> tunable_gains(const Controller& c);

@@ -23,7 +23,8 @@ class ImuModel {
   ImuModel(const ImuSpec& spec, float physics_dt, float sample_rate_hz, std::uint64_t seed);
 
   // Every physics step: the true body rate and specific force, and the rotor speeds.
-  void observe(const Vec3& rate, const Vec3& specific_force, const std::array<float, 4>& rotor_speed);
+  void observe(const Vec3& rate, const Vec3& specific_force,
+               const std::array<float, 4>& rotor_speed);
   // At the sample rate: one reading.
   ImuSample sample(std::uint64_t timestamp_us, const Quaternion& attitude);
 

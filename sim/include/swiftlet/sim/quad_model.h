@@ -24,10 +24,10 @@
 namespace swiftlet::sim {
 
 struct BodyState {
-  Vec3 position;  // m, NED (z down; the ground is z = 0)
-  Vec3 velocity;  // m/s, NED
+  Vec3 position;        // m, NED (z down; the ground is z = 0)
+  Vec3 velocity;        // m/s, NED
   Quaternion attitude;  // body -> NED
-  Vec3 rate;      // rad/s, body
+  Vec3 rate;            // rad/s, body
 };
 
 struct RigSpec {
@@ -57,7 +57,9 @@ class QuadModel {
 
   const BodyState& state() const { return state_; }
   const std::array<float, 4>& rotor_speed() const { return omega_; }  // rad/s
-  Vec3 specific_force_body() const { return specific_force_; }        // what an accelerometer at the CoM reads
+  Vec3 specific_force_body() const {
+    return specific_force_;
+  }  // what an accelerometer at the CoM reads
   Vec3 angular_acceleration() const { return angular_accel_; }
   bool on_ground() const { return on_ground_; }
   float battery_voltage() const { return voltage_; }
@@ -90,7 +92,7 @@ class QuadModel {
   float dt_;
   Mount mount_ = Mount::kFree;
   RigSpec rig_;
-  Vec3 inertia_, inv_inertia_;        // free body
+  Vec3 inertia_, inv_inertia_;          // free body
   Vec3 rig_inertia_, rig_inv_inertia_;  // about the pivot
   float alpha_up_, alpha_down_;
   std::vector<MotorOutputs> esc_queue_;  // ring buffer, fixed size after construction
@@ -102,8 +104,8 @@ class QuadModel {
   Vec3 specific_force_{0.0f, 0.0f, -9.80665f};
   Vec3 angular_accel_;
   bool on_ground_ = false;
-  bool touching_ = false;          // z >= 0 on the last step
-  float touchdown_accel_ = 0.0f;   // the impact's deceleration, m/s^2, while touchdown_left_s_ > 0
+  bool touching_ = false;         // z >= 0 on the last step
+  float touchdown_accel_ = 0.0f;  // the impact's deceleration, m/s^2, while touchdown_left_s_ > 0
   float touchdown_left_s_ = 0.0f;
 };
 

@@ -29,7 +29,8 @@ namespace swiftlet::sim {
 
 struct RealtimeOptions {
   hal::Endpoint bind{0x7f000001, 14650};
-  hal::Endpoint ground;  // fixed ground station for telemetry; invalid: the last authenticated sender
+  hal::Endpoint
+      ground;  // fixed ground station for telemetry; invalid: the last authenticated sender
   bool dual_threads = true;
   float telemetry_hz = 50.0f;
   double duration_s = 0.0;  // 0: until stopped
@@ -44,8 +45,10 @@ struct RealtimeOptions {
   SimCameraSettings camera_settings;
   video::ChunkerSettings chunker;
   hal::Endpoint video_to;
-  std::uint32_t spin_us = 500;  // sleep until this long before each deadline, then spin (0: sleep only)
-  bool keep_jitter_series = false;  // fill RealtimeSummary::jitter_series (one value per tick; needs duration_s)
+  // sleep until this long before each deadline, then spin (0: sleep only)
+  std::uint32_t spin_us = 500;
+  // fill RealtimeSummary::jitter_series (one value per tick; needs duration_s)
+  bool keep_jitter_series = false;
   // Called on the control thread after every tick with the sequence number of the command the
   // tick flew and the monotonic time (ns): for measuring command-to-motor latency.
   std::function<void(std::uint32_t, std::uint64_t)> on_tick;
@@ -70,7 +73,7 @@ struct RealtimeSummary {
   video::VideoStreamerStats video;
   SimCameraStats camera;
   std::vector<std::uint32_t> jitter_series;  // us, when keep_jitter_series
-  std::string error;  // non-empty: it could not start
+  std::string error;                         // non-empty: it could not start
 };
 
 std::uint64_t monotonic_ns();
@@ -78,6 +81,7 @@ std::uint64_t monotonic_ns();
 bool pin_to_cpu(std::size_t cpu);
 
 // Runs until `stop` becomes true or the duration elapses.
-RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& options, std::atomic<bool>& stop);
+RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& options,
+                             std::atomic<bool>& stop);
 
 }  // namespace swiftlet::sim

@@ -46,7 +46,8 @@ class ScriptedPilot {
     const float hover_command = sim_.model().hover_omega() / sim_.model().vehicle().omega_max;
     const float hover_stick = (hover_command - idle) / (1.0f - idle);
     // NED: z is down, so altitude error = z + altitude.
-    return std::clamp(hover_stick + 0.3f * (s.position.z + altitude) + 0.2f * s.velocity.z, 0.0f, 1.0f);
+    return std::clamp(hover_stick + 0.3f * (s.position.z + altitude) + 0.2f * s.velocity.z, 0.0f,
+                      1.0f);
   }
 
   Simulation& sim_;

@@ -25,16 +25,16 @@ struct CameraPose {
 
 struct SimCameraSettings {
   float fps = 25.0f;
-  int quality = 50;    // libjpeg quality: 9-15 KB frames of the simulated scene at VGA
+  int quality = 50;  // libjpeg quality: 9-15 KB frames of the simulated scene at VGA
   int width = kCameraWidth, height = kCameraHeight;
-  int buffers = 3;     // frame buffers (esp_camera fb_count); the sender holds up to FIFO + 1
+  int buffers = 3;  // frame buffers (esp_camera fb_count); the sender holds up to FIFO + 1
   bool frame_counter = true;  // a small frame-count overlay (bottom left)
   CameraMount mount;
 };
 
 struct SimCameraStats {
   std::uint32_t captured = 0;
-  std::uint32_t skipped = 0;  // no free buffer when a frame was due
+  std::uint32_t skipped = 0;                // no free buffer when a frame was due
   double render_ms = 0.0, encode_ms = 0.0;  // last frame
   std::size_t last_bytes = 0;
 };

@@ -2,8 +2,8 @@
 // model in lockstep. The simulator owns time: each control tick it samples the IMU model,
 // delivers the pilot command as the link would, runs one step of the drone's own control task
 // body (runtime/control_task.h) against simulated HAL back-ends (IMU, motors, clock), then
-// advances the physics by one control period in equal sub-steps no longer than 1 / physics_hz. Same seed, same inputs: the same trajectory, bit for
-// bit (no wall clock, no threads, seeded noise).
+// advances the physics by one control period in equal sub-steps no longer than 1 / physics_hz. Same
+// seed, same inputs: the same trajectory, bit for bit (no wall clock, no threads, seeded noise).
 #pragma once
 
 #include <cstdint>
@@ -31,7 +31,7 @@ struct Impulse {
 // Wind: a mean plus Ornstein-Uhlenbeck gusts per axis (correlation time gust_tau), the usual
 // first-order turbulence model (CrazySim uses OU gusts; sim_control_anchors.md 1.7).
 struct Wind {
-  Vec3 mean;               // m/s, world frame (NED): {2, 0, 0} blows toward north
+  Vec3 mean;                // m/s, world frame (NED): {2, 0, 0} blows toward north
   float gust_sigma = 0.0f;  // m/s, standard deviation of the gust per axis
   float gust_tau = 2.0f;    // s
 };
@@ -50,8 +50,8 @@ struct ImuClockConfig {
   // The IMU's clock against the timer's. The MPU-6050's gyro MEMS oscillators vary by +-1 % over
   // temperature (PS-MPU-6000A rev 3.4, 7.15); 0.2 % is a mild case, a beat of 0.8 Hz at 400 Hz.
   double drift_ppm = 2000.0;
-  double phase_us = 730.0;        // the first sample this long after start
-  double wake_latency_us = 15.0;  // data-ready edge to the control step (ISR and task switch)
+  double phase_us = 730.0;          // the first sample this long after start
+  double wake_latency_us = 15.0;    // data-ready edge to the control step (ISR and task switch)
   double data_ready_lost_s = -1.0;  // from this time on no data-ready edge comes; < 0: never
 };
 

@@ -11,7 +11,7 @@ namespace swiftlet::sim {
 
 struct Rotor {
   float x = 0.0f, y = 0.0f;  // m, position in the body frame (z = 0: rotor plane through CoM)
-  int spin = 1;             // +1 counter-clockwise seen from above, -1 clockwise
+  int spin = 1;              // +1 counter-clockwise seen from above, -1 clockwise
 };
 
 struct ImuSpec {
@@ -45,16 +45,16 @@ struct Vehicle {
   std::string source;  // where the numbers come from (kept with the file)
   float mass = 0.1f;   // kg
   std::array<float, 3> inertia{1e-4f, 1e-4f, 2e-4f};  // kg m^2, principal axes = body axes
-  std::array<Rotor, 4> rotors{};                    // motor order M1..M4 as the mixer's
-  float thrust_coefficient = 5e-8f;                 // k_T, N/(rad/s)^2
-  float torque_coefficient = 3e-10f;                // k_Q, N m/(rad/s)^2
-  float omega_max = 3000.0f;                        // rad/s at full command
-  float motor_tau_up = 0.04f;                       // s
-  float motor_tau_down = 0.06f;                     // s
-  float esc_delay = 0.002f;                         // s, command transport + ESC latency
-  float drag_linear = 0.05f;                        // N/(m/s), body drag, linear part
-  float drag_quadratic = 0.01f;                     // N/(m/s)^2
-  float rotational_damping = 2e-5f;                 // N m/(rad/s)
+  std::array<Rotor, 4> rotors{};                      // motor order M1..M4 as the mixer's
+  float thrust_coefficient = 5e-8f;                   // k_T, N/(rad/s)^2
+  float torque_coefficient = 3e-10f;                  // k_Q, N m/(rad/s)^2
+  float omega_max = 3000.0f;                          // rad/s at full command
+  float motor_tau_up = 0.04f;                         // s
+  float motor_tau_down = 0.06f;                       // s
+  float esc_delay = 0.002f;                           // s, command transport + ESC latency
+  float drag_linear = 0.05f;                          // N/(m/s), body drag, linear part
+  float drag_quadratic = 0.01f;                       // N/(m/s)^2
+  float rotational_damping = 2e-5f;                   // N m/(rad/s)
   BatterySpec battery;
   ImuSpec imu;
   std::map<std::string, double> parameters;  // flight-core parameter overrides (tuned gains)

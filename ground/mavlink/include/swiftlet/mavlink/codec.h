@@ -46,25 +46,39 @@ struct Element<std::array<T, N>> {
 
 template <class T>
 constexpr const char* mavlink_type_name() {
-  if constexpr (std::is_same_v<T, char>) return "char";
-  else if constexpr (std::is_same_v<T, std::uint8_t>) return "uint8_t";
-  else if constexpr (std::is_same_v<T, std::int8_t>) return "int8_t";
-  else if constexpr (std::is_same_v<T, std::uint16_t>) return "uint16_t";
-  else if constexpr (std::is_same_v<T, std::int16_t>) return "int16_t";
-  else if constexpr (std::is_same_v<T, std::uint32_t>) return "uint32_t";
-  else if constexpr (std::is_same_v<T, std::int32_t>) return "int32_t";
-  else if constexpr (std::is_same_v<T, std::uint64_t>) return "uint64_t";
-  else if constexpr (std::is_same_v<T, std::int64_t>) return "int64_t";
-  else if constexpr (std::is_same_v<T, float>) return "float";
-  else static_assert(std::is_same_v<T, double>, "not a MAVLink field type");
+  if constexpr (std::is_same_v<T, char>)
+    return "char";
+  else if constexpr (std::is_same_v<T, std::uint8_t>)
+    return "uint8_t";
+  else if constexpr (std::is_same_v<T, std::int8_t>)
+    return "int8_t";
+  else if constexpr (std::is_same_v<T, std::uint16_t>)
+    return "uint16_t";
+  else if constexpr (std::is_same_v<T, std::int16_t>)
+    return "int16_t";
+  else if constexpr (std::is_same_v<T, std::uint32_t>)
+    return "uint32_t";
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return "int32_t";
+  else if constexpr (std::is_same_v<T, std::uint64_t>)
+    return "uint64_t";
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return "int64_t";
+  else if constexpr (std::is_same_v<T, float>)
+    return "float";
+  else
+    static_assert(std::is_same_v<T, double>, "not a MAVLink field type");
   return "double";
 }
 
 template <class T>
 auto as_unsigned(T v) {
-  if constexpr (std::is_same_v<T, float>) return std::bit_cast<std::uint32_t>(v);
-  else if constexpr (std::is_same_v<T, double>) return std::bit_cast<std::uint64_t>(v);
-  else return static_cast<std::make_unsigned_t<T>>(v);
+  if constexpr (std::is_same_v<T, float>)
+    return std::bit_cast<std::uint32_t>(v);
+  else if constexpr (std::is_same_v<T, double>)
+    return std::bit_cast<std::uint64_t>(v);
+  else
+    return static_cast<std::make_unsigned_t<T>>(v);
 }
 
 struct Sizer {
@@ -90,8 +104,10 @@ struct Writer {
   }
   template <class T>
   void operator()(const char*, const T& f) {
-    if constexpr (Element<T>::count == 1) put(f);
-    else for (const auto& e : f) put(e);
+    if constexpr (Element<T>::count == 1)
+      put(f);
+    else
+      for (const auto& e : f) put(e);
   }
 };
 
@@ -107,13 +123,17 @@ struct Reader {
     for (std::size_t i = 0; i < sizeof u; ++i, ++at) {
       if (at < size) u = static_cast<U>(u | (static_cast<U>(in[at]) << (8 * i)));
     }
-    if constexpr (std::is_floating_point_v<T>) return std::bit_cast<T>(u);
-    else return static_cast<T>(u);
+    if constexpr (std::is_floating_point_v<T>)
+      return std::bit_cast<T>(u);
+    else
+      return static_cast<T>(u);
   }
   template <class T>
   void operator()(const char*, T& f) {
-    if constexpr (Element<T>::count == 1) f = get<T>();
-    else for (auto& e : f) e = get<typename Element<T>::type>();
+    if constexpr (Element<T>::count == 1)
+      f = get<T>();
+    else
+      for (auto& e : f) e = get<typename Element<T>::type>();
   }
 };
 

@@ -30,7 +30,8 @@ inline constexpr std::uint8_t kIncompatSigned = 0x01;
 inline constexpr std::size_t kHeaderSize = 10;  // with the magic byte
 inline constexpr std::size_t kChecksumSize = 2;
 inline constexpr std::size_t kSignatureSize = 13;
-inline constexpr std::size_t kMaxFrame = kHeaderSize + kMaxPayload + kChecksumSize + kSignatureSize;  // 280
+// 280 bytes: the largest MAVLink 2 frame
+inline constexpr std::size_t kMaxFrame = kHeaderSize + kMaxPayload + kChecksumSize + kSignatureSize;
 
 // 10 us units since 2015-01-01 00:00 UTC (1 420 070 400 s after the Unix epoch).
 std::uint64_t signing_timestamp(std::uint64_t unix_us);
@@ -38,11 +39,11 @@ std::uint64_t signing_timestamp(std::uint64_t unix_us);
 struct Frame {
   std::uint8_t seq = 0, sysid = 0, compid = 0;
   std::uint32_t msgid = 0;
-  std::uint8_t payload_length = 0;      // as received (maybe trimmed)
+  std::uint8_t payload_length = 0;                  // as received (maybe trimmed)
   std::array<std::uint8_t, kMaxPayload> payload{};  // zero beyond payload_length
   bool is_signed = false;
   std::uint8_t link_id = 0;
-  std::uint64_t timestamp = 0;          // signed frames
+  std::uint64_t timestamp = 0;  // signed frames
   template <class M>
   M as() const {
     return decode_payload<M>(payload.data(), payload_length);
@@ -50,9 +51,9 @@ struct Frame {
 };
 
 struct ParserStats {
-  std::uint64_t frames = 0;            // accepted
-  std::uint64_t signed_frames = 0;     // accepted with a good signature
-  std::uint64_t garbage_bytes = 0;     // bytes skipped looking for a frame
+  std::uint64_t frames = 0;         // accepted
+  std::uint64_t signed_frames = 0;  // accepted with a good signature
+  std::uint64_t garbage_bytes = 0;  // bytes skipped looking for a frame
   std::uint64_t truncated = 0;
   std::uint64_t bad_flags = 0;
   std::uint64_t bad_crc = 0;
@@ -60,11 +61,11 @@ struct ParserStats {
   std::uint64_t mavlink1 = 0;
   std::uint64_t unsigned_refused = 0;  // signed-only mode
   std::uint64_t bad_signature = 0;
-  std::uint64_t replayed = 0;          // timestamp not newer than the stream's last
-  std::uint64_t too_old = 0;           // a new stream more than 60 s behind our clock
+  std::uint64_t replayed = 0;  // timestamp not newer than the stream's last
+  std::uint64_t too_old = 0;   // a new stream more than 60 s behind our clock
   std::uint64_t dropped() const {
-    return truncated + bad_flags + bad_crc + unknown_id + mavlink1 + unsigned_refused + bad_signature + replayed +
-           too_old;
+    return truncated + bad_flags + bad_crc + unknown_id + mavlink1 + unsigned_refused +
+           bad_signature + replayed + too_old;
   }
 };
 
@@ -134,7 +135,8 @@ class Parser {
   // bytes consumed (at least 1), sets has_frame_, and whole_ when a whole (if refused) frame
   // was consumed. A 0xFE byte is taken for a MAVLink 1 frame only at a boundary; elsewhere it
   // is garbage (random bytes are full of them).
-  std::size_t next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us, bool boundary);
+  std::size_t next(const std::uint8_t* data, std::size_t size, std::uint64_t unix_us,
+                   bool boundary);
 
   Signing* signing_;
   ParserStats stats_;
@@ -159,8 +161,8 @@ class Encoder {
   std::uint8_t compid() const { return compid_; }
 
  private:
-  std::size_t frame(std::uint32_t msgid, std::uint8_t crc_extra, const std::uint8_t* payload, std::size_t size,
-                    std::uint8_t (&out)[kMaxFrame], std::uint64_t unix_us);
+  std::size_t frame(std::uint32_t msgid, std::uint8_t crc_extra, const std::uint8_t* payload,
+                    std::size_t size, std::uint8_t (&out)[kMaxFrame], std::uint64_t unix_us);
   std::uint8_t sysid_, compid_;
   std::uint8_t seq_ = 0;
   Signing* signing_;

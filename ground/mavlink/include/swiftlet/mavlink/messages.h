@@ -451,9 +451,11 @@ struct AutopilotVersion {
   static constexpr const char* kName = "AUTOPILOT_VERSION";
   static constexpr std::uint8_t kCrcExtra = 178;
   std::uint64_t capabilities = 0, uid = 0;
-  std::uint32_t flight_sw_version = 0, middleware_sw_version = 0, os_sw_version = 0, board_version = 0;
+  std::uint32_t flight_sw_version = 0, middleware_sw_version = 0, os_sw_version = 0,
+                board_version = 0;
   std::uint16_t vendor_id = 0, product_id = 0;
-  std::array<std::uint8_t, 8> flight_custom_version{}, middleware_custom_version{}, os_custom_version{};
+  std::array<std::uint8_t, 8> flight_custom_version{}, middleware_custom_version{},
+      os_custom_version{};
   std::array<std::uint8_t, 18> uid2{};
   template <class M, class V>
   static void fields(M& m, V&& v) {
@@ -524,9 +526,10 @@ struct ProtocolVersion {
 template <class... M>
 struct MessageList {};
 using KnownMessages =
-    MessageList<Heartbeat, SysStatus, SystemTime, ParamRequestRead, ParamRequestList, ParamValue, ParamSet, Attitude,
-                AttitudeQuaternion, MissionRequestList, MissionCount, MissionAck, ManualControl, VfrHud, CommandInt,
-                CommandLong, CommandAck, HighresImu, Altitude, BatteryStatus, AutopilotVersion, MessageInterval,
-                StatusText, ProtocolVersion>;
+    MessageList<Heartbeat, SysStatus, SystemTime, ParamRequestRead, ParamRequestList, ParamValue,
+                ParamSet, Attitude, AttitudeQuaternion, MissionRequestList, MissionCount,
+                MissionAck, ManualControl, VfrHud, CommandInt, CommandLong, CommandAck, HighresImu,
+                Altitude, BatteryStatus, AutopilotVersion, MessageInterval, StatusText,
+                ProtocolVersion>;
 
 }  // namespace swiftlet::mavlink

@@ -37,10 +37,16 @@ inline constexpr std::uint8_t kMavTypeQuadrotor = 2, kMavTypeGcs = 6;
 inline constexpr std::uint8_t kMavAutopilotGeneric = 0;
 inline constexpr std::uint16_t kCmdComponentArmDisarm = 400, kCmdGetMessageInterval = 510,
                                kCmdSetMessageInterval = 511, kCmdRequestMessage = 512,
-                               kCmdRequestProtocolVersion = 519, kCmdRequestAutopilotCapabilities = 520;
+                               kCmdRequestProtocolVersion = 519,
+                               kCmdRequestAutopilotCapabilities = 520;
 inline constexpr float kForceDisarmMagic = 21196.0f;  // MAV_CMD_COMPONENT_ARM_DISARM param2
 enum class Result : std::uint8_t {
-  kAccepted = 0, kTemporarilyRejected = 1, kDenied = 2, kUnsupported = 3, kFailed = 4, kInProgress = 5,
+  kAccepted = 0,
+  kTemporarilyRejected = 1,
+  kDenied = 2,
+  kUnsupported = 3,
+  kFailed = 4,
+  kInProgress = 5,
   kCancelled = 6
 };
 inline constexpr std::uint8_t kParamTypeInt32 = 6, kParamTypeReal32 = 9;
@@ -51,7 +57,7 @@ struct VehicleSettings {
   std::optional<SigningKey> key;  // signing on (frames we send are signed)
   bool signed_only = false;       // with a key: drop anything unsigned
   std::uint8_t link_id = 0;
-  std::uint64_t param_period_us = 5'000;      // PARAM_VALUE pacing while listing: 200/s
+  std::uint64_t param_period_us = 5'000;       // PARAM_VALUE pacing while listing: 200/s
   std::uint64_t peer_timeout_us = 10'000'000;  // a learned peer silent this long is dropped
   std::size_t max_peers = 8;
   std::string version;  // AUTOPILOT_VERSION's flight_sw_version, "major.minor.patch" (empty: 0)
@@ -60,20 +66,22 @@ struct VehicleSettings {
 struct VehicleStats {
   ParserStats parser;
   std::uint64_t sent = 0, send_bytes = 0;
-  std::uint64_t not_for_us = 0;        // addressed to another system or component
-  std::uint64_t ignored = 0;           // known messages a vehicle has nothing to do with
+  std::uint64_t not_for_us = 0;  // addressed to another system or component
+  std::uint64_t ignored = 0;     // known messages a vehicle has nothing to do with
   std::uint64_t gcs_heartbeats = 0;
   std::uint64_t commands = 0, commands_unsupported = 0, command_retries = 0;
   std::uint64_t manual_accepted = 0, manual_not_pilot = 0, manual_refused = 0;
   std::uint64_t params_sent = 0, param_sets = 0, param_unknown = 0;
-  std::uint64_t peers_refused = 0;     // a new peer while the table was full
+  std::uint64_t peers_refused = 0;  // a new peer while the table was full
   std::size_t peers = 0;
 };
 
 class MavlinkVehicle final : public ground::HubListener {
  public:
-  using Send = std::function<void(const hal::Endpoint& to, const std::uint8_t* data, std::size_t size)>;
-  using UnixClock = std::function<std::uint64_t()>;  // wall-clock microseconds (SYSTEM_TIME, signing)
+  using Send =
+      std::function<void(const hal::Endpoint& to, const std::uint8_t* data, std::size_t size)>;
+  // wall-clock microseconds (SYSTEM_TIME, signing)
+  using UnixClock = std::function<std::uint64_t()>;
 
   MavlinkVehicle(ground::Hub& hub, VehicleSettings s, Send send, UnixClock unix_clock);
   ~MavlinkVehicle();

@@ -20,11 +20,15 @@ namespace swiftlet::ros_node {
 geometry_msgs::Quaternion to_enu_flu(const double ned_frd_wxyz[4]);
 
 sensor_msgs::Imu to_imu(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n);
-geometry_msgs::TransformStamped to_transform(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n);
-sensor_msgs::BatteryState to_battery(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n);
+geometry_msgs::TransformStamped to_transform(const Snapshot& s, const ros::Time& stamp,
+                                             const NodeSettings& n);
+sensor_msgs::BatteryState to_battery(const Snapshot& s, const ros::Time& stamp,
+                                     const NodeSettings& n);
 // In the drone's own FRD convention (frame "<base>_frd").
-geometry_msgs::Vector3Stamped to_setpoint(const Snapshot& s, const ros::Time& stamp, const NodeSettings& n);
-diagnostic_msgs::DiagnosticArray to_diagnostics(const Snapshot& s, const VideoFigures& v, const ros::Time& stamp);
+geometry_msgs::Vector3Stamped to_setpoint(const Snapshot& s, const ros::Time& stamp,
+                                          const NodeSettings& n);
+diagnostic_msgs::DiagnosticArray to_diagnostics(const Snapshot& s, const VideoFigures& v,
+                                                const ros::Time& stamp);
 // A parameter's value (param/value) and a shown frame's status (camera/frame_status).
 diagnostic_msgs::DiagnosticStatus to_param_status(const ParamValue& p);
 diagnostic_msgs::DiagnosticStatus to_frame_status(const FrameInfo& f);

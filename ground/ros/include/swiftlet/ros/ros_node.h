@@ -20,7 +20,7 @@ struct Snapshot {
   double attitude_wxyz[4] = {1, 0, 0, 0};  // body to NED
   double rate_rad_s[3] = {0, 0, 0};        // FRD
   double accel_m_s2[3] = {0, 0, 0};        // specific force, FRD (level at rest: 0, 0, -g)
-  double setpoint[3] = {0, 0, 0};          // roll, pitch (rad, or rad/s in rate mode), yaw rate (rad/s)
+  double setpoint[3] = {0, 0, 0};  // roll, pitch (rad, or rad/s in rate mode), yaw rate (rad/s)
   bool has_height = false;
   double height_m = 0.0;
   double battery_v = 0.0;
@@ -85,7 +85,8 @@ class RosNode {
   RosNode& operator=(const RosNode&) = delete;
 
   // Stamps: `age_s` seconds before now, on ROS time (the capture or send time, not arrival).
-  void publish_telemetry(const Snapshot& s, double age_s);  // imu/data, attitude/setpoint, battery, /tf
+  void publish_telemetry(const Snapshot& s,
+                         double age_s);  // imu/data, attitude/setpoint, battery, /tf
   void publish_diagnostics(const Snapshot& s, const VideoFigures& v, double age_s);
   void publish_status(const std::string& text);
   void publish_param(const ParamValue& p);
