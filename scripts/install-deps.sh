@@ -14,8 +14,8 @@ packages=(
   # ground station server: Boost.Asio/Beast; curl and Debian's chromium (driven by npm's
   # playwright-core, installed below) for its end-to-end tests
   libboost-dev curl chromium
-  # fuzzing the link decoders (libFuzzer)
-  clang libclang-rt-14-dev
+  # fuzzing the link decoders (libFuzzer); the format and lint checks (scripts/check-*.sh)
+  clang libclang-rt-14-dev clang-format clang-tidy
   # ROS 1 front-end of the ground hub (docs/ros.md): roscpp and the standard messages, the
   # master and the command-line tools the tests and users run (roscore, rostopic, rosbag)
   ros-core-dev libroscpp-dev ros-geometry-msgs libsensor-msgs-dev ros-std-srvs ros-diagnostic-msgs
