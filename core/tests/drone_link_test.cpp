@@ -66,7 +66,6 @@ struct Received {
 };
 std::vector<Received> verified(const std::vector<Datagram>& sent, const MessageAuthenticator& mac) {
   std::vector<Received> out;
-  SenderTable senders;
   AdmissionPolicy at_ground;
   at_ground.from_drone = true;
   for (const Datagram& d : sent) {
@@ -379,8 +378,8 @@ TEST(DroneLink, OnlyThePilotFliesAnotherIsToldWhyAndTakesOverAfterTheTimeout) {
     return t.rfind("not the pilot: ground 0a0a0a0a is flying", 0) == 0;
   };
   EXPECT_EQ(std::count_if(told.begin(), told.end(), refusal),
-            1);                                            // once per second, not per command
-  EXPECT_TRUE(texts_to(r.udp.sent, kGround).size() >= 1);  // the pilot hears its own texts
+            1);                                         // once per second, not per command
+  EXPECT_FALSE(texts_to(r.udp.sent, kGround).empty());  // the pilot hears its own texts
   for (const std::string& t : texts_to(r.udp.sent, kGround)) EXPECT_FALSE(refusal(t)) << t;
   // The pilot stops (deadman released): after fs.timeout (0.5 s) the other program flies.
   std::uint64_t t = 420'000;

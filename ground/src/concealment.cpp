@@ -31,6 +31,15 @@ bool parse_concealment(const char* name, Concealment& out) {
 
 namespace {
 
+// Offset of channel c of pixel (x, y) in an interleaved RGB buffer `width` pixels wide, computed
+// in size_t so that no int product can overflow.
+std::size_t rgb_index(int width, int x, int y, int c) {
+  return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+          static_cast<std::size_t>(x)) *
+             3 +
+         static_cast<std::size_t>(c);
+}
+
 // Integer luma (BT.601 weights 0.299/0.587/0.114 in 1/256) of a whole image.
 void luma_plane(const jpeg::Image& im, std::vector<std::uint8_t>& out) {
   const std::size_t n = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height);
@@ -104,13 +113,8 @@ void copy_block(jpeg::Image& dst, const jpeg::Image& src, int x0, int y0, int bw
     const int sy = std::clamp(y + v.dy, 0, src.height - 1);
     for (int x = x0; x < x1; ++x) {
       const int sx = std::clamp(x + v.dx, 0, src.width - 1);
-      const std::size_t d = (static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) +
-                             static_cast<std::size_t>(x)) *
-                            3;
-      const std::size_t s = (static_cast<std::size_t>(sy) * static_cast<std::size_t>(src.width) +
-                             static_cast<std::size_t>(sx)) *
-                            3;
-      std::memcpy(&dst.rgb[d], &src.rgb[s], 3);
+      std::memcpy(&dst.rgb[rgb_index(dst.width, x, y, 0)],
+                  &src.rgb[rgb_index(src.width, sx, sy, 0)], 3);
     }
   }
 }
@@ -139,10 +143,7 @@ void Concealer::fill_paper(DecodedFrame& f) const {
     const int x0 = static_cast<int>(m % f.mcus_x) * bw, y0 = static_cast<int>(m / f.mcus_x) * bh;
     for (int y = y0; y < std::min(y0 + bh, im.height); ++y)
       for (int x = x0; x < std::min(x0 + bw, im.width); ++x)
-        std::memset(&im.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) +
-                             static_cast<std::size_t>(x)) *
-                            3],
-                    128, 3);
+        std::memset(&im.rgb[rgb_index(im.width, x, y, 0)], 128, 3);
   }
   // Gaussian blur (5-tap binomial 1 4 6 4 1, separable) over each lost MCU and a 4-pixel margin,
   // reading from a copy, so the grey patch fades into its surroundings.
@@ -150,12 +151,7 @@ void Concealer::fill_paper(DecodedFrame& f) const {
   constexpr int kMargin = 4;
   constexpr int kTaps[5] = {1, 4, 6, 4, 1};
   const int w = im.width, h = im.height;
-  auto index = [w](int x, int y, int c) {
-    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
-            static_cast<std::size_t>(x)) *
-               3 +
-           static_cast<std::size_t>(c);
-  };
+  auto index = [w](int x, int y, int c) { return rgb_index(w, x, y, c); };
   std::vector<int> rows;  // the horizontal pass over the region plus 2 rows each side
   for (std::uint32_t m = 0; m < f.mcu_count(); ++m) {
     if (f.mcu_ok[m]) continue;
@@ -164,7 +160,7 @@ void Concealer::fill_paper(DecodedFrame& f) const {
     const int y0 = std::max(0, static_cast<int>(m / f.mcus_x) * bh - kMargin);
     const int y1 = std::min(h, static_cast<int>(m / f.mcus_x) * bh + bh + kMargin);
     const int rw = x1 - x0, rh = y1 - y0 + 4;
-    rows.assign(static_cast<std::size_t>(rw * rh * 3), 0);
+    rows.assign(rgb_index(rw, 0, rh, 0), 0);
     for (int j = 0; j < rh; ++j) {
       const int y = std::clamp(y0 - 2 + j, 0, h - 1);
       for (int i = 0; i < rw; ++i)
@@ -172,15 +168,14 @@ void Concealer::fill_paper(DecodedFrame& f) const {
           int sum = 0;
           for (int t = 0; t < 5; ++t)
             sum += kTaps[t] * src.rgb[index(std::clamp(x0 + i + t - 2, 0, w - 1), y, c)];
-          rows[static_cast<std::size_t>((j * rw + i) * 3 + c)] = sum;
+          rows[rgb_index(rw, i, j, c)] = sum;
         }
     }
     for (int j = 0; j < y1 - y0; ++j)
       for (int i = 0; i < rw; ++i)
         for (int c = 0; c < 3; ++c) {
           int sum = 0;
-          for (int t = 0; t < 5; ++t)
-            sum += kTaps[t] * rows[static_cast<std::size_t>(((j + t) * rw + i) * 3 + c)];
+          for (int t = 0; t < 5; ++t) sum += kTaps[t] * rows[rgb_index(rw, i, j + t, c)];
           im.rgb[index(x0 + i, y0 + j, c)] = static_cast<std::uint8_t>((sum + 128) / 256);
         }
   }

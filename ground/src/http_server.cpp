@@ -77,12 +77,12 @@ void HttpServer::set_websocket_handlers(WebSocketHandlers handlers) {
   state_->handlers = std::move(handlers);
 }
 
-void HttpServer::publish_frame(std::shared_ptr<const MjpegFrame> frame) {
+void HttpServer::publish_frame(const std::shared_ptr<const MjpegFrame>& frame) {
   const auto clients = state_->mjpeg;  // a failed write may erase from the set
   for (const auto& c : clients) c->offer(frame);
 }
 
-void HttpServer::publish_telemetry(std::shared_ptr<const std::string> json) {
+void HttpServer::publish_telemetry(const std::shared_ptr<const std::string>& json) {
   state_->telemetry = json;
   const auto clients = state_->sockets;  // a stalled client is closed and erased on the way
   for (const auto& [id, c] : clients) c->offer_telemetry(json);

@@ -68,7 +68,7 @@ TEST(VideoChunk, NonJpegFramesAreSentWithoutResyncPoints) {
 TEST(VideoChunk, MalformedChunksAreRejected) {
   const auto f = testing::panning_jpeg(0);
   const auto chunks = chunk_frame(f, {});
-  const std::vector<std::uint8_t> good = chunks[3];
+  const std::vector<std::uint8_t>& good = chunks[3];
   VideoChunkMessage m;
   ASSERT_EQ(decode(good.data(), good.size(), m), LinkError::kOk);
   auto mutate = [&](std::size_t at, std::uint8_t v) {

@@ -226,7 +226,7 @@ TEST(Concealer, NeverWritesOutsideLostMcus) {
     EXPECT_EQ(c.conceal(d, testing::decode_or_die(f1)), 6u);
     for (int my = 0; my < 60; ++my)
       for (int mx = 0; mx < 40; ++mx)
-        if (d.mcu_ok[static_cast<std::size_t>(my * 40 + mx)]) {
+        if (d.mcu_ok[static_cast<std::size_t>(my) * 40 + static_cast<std::size_t>(mx)]) {
           ASSERT_TRUE(same_mcu(d.image, before, mx, my));
         }
     EXPECT_EQ(d.image.rgb.size(), before.rgb.size());

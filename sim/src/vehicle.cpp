@@ -152,7 +152,7 @@ Vehicle load_vehicle(const std::string& path) {
 
 std::string preset_path(const std::string& name_or_path) {
   if (std::filesystem::exists(name_or_path)) return name_or_path;
-  const std::string preset = std::string(SWIFTLET_VEHICLE_DIR) + "/" + name_or_path + ".json";
+  std::string preset = std::string(SWIFTLET_VEHICLE_DIR) + "/" + name_or_path + ".json";
   if (std::filesystem::exists(preset)) return preset;
   throw std::runtime_error("no vehicle file '" + name_or_path + "' and no preset of that name in " +
                            SWIFTLET_VEHICLE_DIR);

@@ -26,7 +26,7 @@ namespace {
 std::string fresh_key(const std::string& name, ports::LinkKey& key) {
   const std::string dir = ::testing::TempDir() + name;
   std::filesystem::create_directories(dir);
-  const std::string path = dir + "/key";
+  std::string path = dir + "/key";
   std::filesystem::remove(path);
   std::string error;
   EXPECT_TRUE(ports::load_key(path, true, key, error)) << error;

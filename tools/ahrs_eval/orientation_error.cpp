@@ -32,10 +32,12 @@ ErrorAngles orientation_error(const ReferenceQuaternion& estimate,
   return a;
 }
 
-ReferenceQuaternion ned_to_enu(const Quaternion& q) {
+ReferenceQuaternion ned_to_enu(const Quaternion& body_to_ned) {
   // ENU <- NED: x_enu = y_ned, y_enu = x_ned, z_enu = -z_ned; 180 deg about (1, 1, 0)/sqrt 2.
   constexpr double h = 0.70710678118654752440;
-  return multiply({0.0, h, h, 0.0}, {q.w, q.x, q.y, q.z});
+  const Quaternion& q = body_to_ned;
+  return multiply({0.0, h, h, 0.0}, {static_cast<double>(q.w), static_cast<double>(q.x),
+                                     static_cast<double>(q.y), static_cast<double>(q.z)});
 }
 
 OrientationErrors evaluate(const BroadTrial& trial, AttitudeEstimator& estimator, bool use_mag) {

@@ -59,7 +59,7 @@ void run_bench(const BenchOptions& o) {
   float control_hz = 0.0f;
   for (int r = 0; r < o.repeat; ++r) {
     sim::SimConfig c;
-    c.seed = static_cast<std::uint64_t>(r + 1);
+    c.seed = static_cast<std::uint64_t>(r) + 1;
     sim::Simulation s(v, c);
     sim::ScriptedPilot pilot(s);
     pilot.arm();

@@ -34,7 +34,7 @@ struct Fill {
     else if constexpr (std::is_signed_v<T>)
       return static_cast<T>((k % 2 ? -1 : 1) * (k * 37 + 5) % 120);
     else
-      return static_cast<T>(k * 53 + 3);
+      return static_cast<T>(static_cast<std::uint64_t>(k) * 53 + 3);
   }
   template <class T>
   void operator()(const char*, T& f) {

@@ -47,7 +47,8 @@ std::string param_number(double v) {
 
 }  // namespace
 
-geometry_msgs::Quaternion to_enu_flu(const double q[4]) {
+geometry_msgs::Quaternion to_enu_flu(const double ned_frd_wxyz[4]) {
+  const double* q = ned_frd_wxyz;
   // ENU <- NED: (n, e, d) -> (e, n, -d), a half turn about (1, 1, 0)/sqrt(2);
   // FRD <- FLU: a half turn about x.
   const double s = std::sqrt(0.5);

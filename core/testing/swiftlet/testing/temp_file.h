@@ -11,7 +11,7 @@
 namespace swiftlet::testing {
 
 inline std::string write_temp_file(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << body;
   return path;
 }

@@ -97,9 +97,9 @@ class HttpServer {
   std::uint16_t port() const;
   void set_websocket_handlers(WebSocketHandlers handlers);
   // Sends one frame to every MJPEG client that is ready for it.
-  void publish_frame(std::shared_ptr<const MjpegFrame> frame);
+  void publish_frame(const std::shared_ptr<const MjpegFrame>& frame);
   // The newest telemetry: kept for /api/telemetry, and sent to each WebSocket client when ready.
-  void publish_telemetry(std::shared_ptr<const std::string> json);
+  void publish_telemetry(const std::shared_ptr<const std::string>& json);
   // Queued text messages to one client / all clients (parameter values, errors, status texts).
   void send(WebClientId client, std::string text);
   void broadcast(const std::string& text);

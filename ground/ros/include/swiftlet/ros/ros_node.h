@@ -91,7 +91,7 @@ class RosNode {
   void publish_status(const std::string& text);
   void publish_param(const ParamValue& p);
   // camera/image/compressed, camera/frame_status (what the frame is) and camera_info.
-  void publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameInfo& info, double age_s);
+  void publish_frame(const std::vector<std::uint8_t>& jpeg, const FrameInfo& f, double age_s);
   void publish_raw(int width, int height, std::vector<std::uint8_t> rgb, double age_s);
   bool wants_frames() const;  // someone subscribes to the compressed or raw image or camera_info
   bool wants_raw() const;
