@@ -23,7 +23,8 @@ add_library(swiftlet_core STATIC
   src/link/authenticator.cpp
   src/link/drone_link.cpp
   src/link/pairing.cpp
-  src/link/protocol.cpp
+  src/link/framing.cpp
+  src/link/messages.cpp
   src/link/sender_table.cpp
   src/flight/controller_settings.cpp
   src/flight/flight_controller.cpp

@@ -11,7 +11,7 @@
 
 #include "hmac_authenticator.h"
 #include "swiftlet/link/authenticator.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 #include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::bench {

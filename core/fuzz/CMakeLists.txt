@@ -2,7 +2,8 @@
 # drone's JPEG scanner (from the camera-format frames ground/fuzz generates).
 swiftlet_fuzz_target(fuzz_link_decoders
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link_decoders.cpp
-          ${CMAKE_SOURCE_DIR}/core/src/link/protocol.cpp
+          ${CMAKE_SOURCE_DIR}/core/src/link/framing.cpp
+          ${CMAKE_SOURCE_DIR}/core/src/link/messages.cpp
           ${CMAKE_SOURCE_DIR}/core/src/link/authenticator.cpp
           ${CMAKE_SOURCE_DIR}/core/src/link/sender_table.cpp
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/link_decoders

@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "swiftlet/link/authenticator.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 #include "swiftlet/link/sender_table.h"
 
 namespace {

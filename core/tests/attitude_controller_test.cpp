@@ -97,7 +97,7 @@ TEST(AttitudeController, FixedPointBankTracksFloatBank) {
 TEST(AttitudeController, BetaflightLawUsesItsRateController) {
   AttitudeController c;
   c.configure(from_params([](ParameterTable& p) { p.set(ParamId::kCtlLaw, 2.0f); }));
-  EXPECT_EQ(c.settings().rate_law, RateLaw::kBetaflightStyle);
+  EXPECT_EQ(c.settings().law, ControlLaw::kBetaflightStyle);
   EXPECT_EQ(c.settings().structure, ControlStructure::kCascade);
   const TorqueCommand t = c.update({false, 100.0f, 0.0f, 0.0f}, level(), {});
   EXPECT_NEAR(t.roll, 0.0025f * 100.0f + 0.02f * 100.0f / 400.0f, 0.02f);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "swiftlet/link/byte_io.h"
 #include "swiftlet/link/sender_table.h"
 #include "swiftlet/testing/drone_parameters.h"
 #include "swiftlet/testing/test_link.h"

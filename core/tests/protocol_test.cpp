@@ -1,5 +1,3 @@
-#include "swiftlet/link/protocol.h"
-
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -8,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "swiftlet/link/authenticator.h"
+#include "swiftlet/link/messages.h"
 #include "swiftlet/link/sender_table.h"
+#include "swiftlet/params/parameters.h"
 #include "swiftlet/testing/test_link.h"
 
 namespace swiftlet::link {

@@ -22,7 +22,7 @@ add_custom_target(fuzz_video_corpus ALL DEPENDS ${_corpus}/stamp)
 file(GLOB _video_core ${CMAKE_SOURCE_DIR}/core/src/video/*.cpp)
 swiftlet_fuzz_target(fuzz_video_receiver
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_video_receiver.cpp ${_video_core}
-          ${CMAKE_SOURCE_DIR}/core/src/link/protocol.cpp ${CMAKE_SOURCE_DIR}/core/src/text/text_writer.cpp
+          ${CMAKE_SOURCE_DIR}/core/src/link/framing.cpp ${CMAKE_SOURCE_DIR}/core/src/text/text_writer.cpp
           ${CMAKE_SOURCE_DIR}/ground/src/frame_reassembler.cpp
           ${CMAKE_SOURCE_DIR}/ground/src/frame_decoder.cpp
           ${CMAKE_SOURCE_DIR}/ground/src/concealment.cpp

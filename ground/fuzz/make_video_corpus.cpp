@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "jpeg_codec.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 #include "swiftlet/sim/camera_scene.h"
 #include "swiftlet/video/chunker.h"
 

@@ -1,7 +1,7 @@
 #include "swiftlet/ground/video_service.h"
 
 #include "swiftlet/ground/steady_clock.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 
 namespace swiftlet::ground {
 

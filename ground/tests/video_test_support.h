@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "jpeg_codec.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 #include "swiftlet/sim/camera_scene.h"
 #include "swiftlet/video/chunker.h"
 

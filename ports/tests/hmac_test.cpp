@@ -5,7 +5,7 @@
 
 #include "hmac_authenticator.h"
 #include "sha256.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 #include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::ports {

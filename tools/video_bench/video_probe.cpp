@@ -6,7 +6,7 @@
 #include <cstring>
 #include <vector>
 
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 #include "swiftlet/video/chunker.h"
 #include "swiftlet/video/resync_index.h"
 #include "video_bench.h"

@@ -49,7 +49,11 @@ void AttitudeController::configure(const AttitudeControllerSettings& s) {
     float_bank_.reset();
     fixed_bank_.reset();
   }
-  if (s.rate_law != s_.rate_law || s.structure != s_.structure) reset();
+  // A different rate loop or structure starts clean; classical <-> hybrid keeps its state.
+  if (uses_betaflight_rate_loop(s.law) != uses_betaflight_rate_loop(s_.law) ||
+      s.structure != s_.structure) {
+    reset();
+  }
   s_ = s;
   float_bank_.configure(s, 1.0f);
   fixed_bank_.configure(s, kFixedTorqueScale);
@@ -83,7 +87,7 @@ TorqueCommand AttitudeController::run(PidBank<T>& bank, float inv_scale,
   in.downstream_saturated = flags.mixer_saturated;
 
   const bool single_loop = target.angle_mode && s_.structure == ControlStructure::kSingleLoop &&
-                           s_.rate_law == RateLaw::kPid;
+                           !uses_betaflight_rate_loop(s_.law);
   for (int a = 0; a < 2; ++a) {
     terms_[a] = {};
     if (!target.angle_mode) continue;
@@ -112,7 +116,7 @@ TorqueCommand AttitudeController::run(PidBank<T>& bank, float inv_scale,
     if (a < 2 && single_loop) continue;
     if (a == 2) terms_[a] = {};
     terms_[a].rate_setpoint = rate_setpoint[a];
-    if (s_.rate_law == RateLaw::kBetaflightStyle) {
+    if (uses_betaflight_rate_loop(s_.law)) {
       BetaflightStyleInput bi;
       bi.setpoint = rate_setpoint[a];
       bi.gyro = m.rate_dps[a];

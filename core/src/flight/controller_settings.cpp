@@ -56,7 +56,7 @@ AttitudeControllerSettings attitude_settings(const ParameterTable& p) {
   AttitudeControllerSettings s;
   const auto law = static_cast<ControlLaw>(p.get_int(P::kCtlLaw));
   s.structure = static_cast<ControlStructure>(p.get_int(P::kCtlStructure));
-  s.rate_law = law == ControlLaw::kBetaflightStyle ? RateLaw::kBetaflightStyle : RateLaw::kPid;
+  s.law = law;
   s.fixed_point = p.get_bool(P::kCtlFixedPoint);
 
   const float rate_limit = p.get(P::kCtlAngleRateLimit);

@@ -1,5 +1,6 @@
 #include "swiftlet/link/authenticator.h"
 
+#include "swiftlet/link/byte_io.h"
 #include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::link {

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <initializer_list>
 
+#include "swiftlet/params/parameters.h"
+
 namespace swiftlet::link {
 
 namespace {

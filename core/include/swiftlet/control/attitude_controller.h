@@ -10,56 +10,21 @@
 
 #include <cstdint>
 
+#include "swiftlet/control/attitude_types.h"
 #include "swiftlet/control/betaflight_style_pid.h"
 #include "swiftlet/control/pid.h"
 #include "swiftlet/math/fixed_point.h"
 
 namespace swiftlet {
 
-enum class ControlStructure : std::uint8_t { kCascade = 0, kSingleLoop = 1 };
-enum class RateLaw : std::uint8_t { kPid = 0, kBetaflightStyle = 1 };
-enum Axis : int { kRoll = 0, kPitch = 1, kYaw = 2 };
-
 struct AttitudeControllerSettings {
   ControlStructure structure = ControlStructure::kCascade;
-  RateLaw rate_law = RateLaw::kPid;
+  ControlLaw law = ControlLaw::kClassical;
   bool fixed_point = false;
   PidSettings angle[2];   // roll, pitch: deg -> deg/s (output_limit = rate set-point limit)
   PidSettings rate[3];    // roll, pitch, yaw: deg/s -> torque
   PidSettings single[2];  // roll, pitch: deg -> torque
   BetaflightStyleSettings betaflight[3];
-};
-
-struct AttitudeTarget {
-  bool angle_mode = true;  // false: roll/pitch are rates
-  float roll = 0.0f;       // deg (angle mode) or deg/s
-  float pitch = 0.0f;
-  float yaw_rate = 0.0f;  // deg/s
-};
-
-struct AttitudeMeasurement {
-  float roll_deg = 0.0f;
-  float pitch_deg = 0.0f;
-  float rate_dps[3] = {0.0f, 0.0f, 0.0f};  // body rates p, q, r
-  float throttle = 0.0f;                   // for throttle-dependent filtering
-};
-
-struct ControlFlags {
-  bool allow_integration = true;
-  bool mixer_saturated = false;
-};
-
-struct TorqueCommand {
-  float roll = 0.0f, pitch = 0.0f, yaw = 0.0f;  // normalised, mixer input
-};
-
-// Per-axis terms of the last update (outer loop first, then the loop feeding the mixer).
-struct AxisTerms {
-  float angle_p = 0.0f, angle_i = 0.0f, angle_d = 0.0f, angle_brake = 0.0f;
-  float selective_factor = 1.0f;
-  float rate_setpoint = 0.0f;  // deg/s
-  float p = 0.0f, i = 0.0f, d = 0.0f, ff = 0.0f, brake = 0.0f;
-  float output = 0.0f;  // torque
 };
 
 inline constexpr float kFixedTorqueScale = 1000.0f;

@@ -10,8 +10,6 @@
 
 namespace swiftlet {
 
-enum class ControlLaw : std::uint8_t { kClassical = 0, kHybrid = 1, kBetaflightStyle = 2 };
-
 AttitudeControllerSettings attitude_settings(const ParameterTable& p);
 MixerSettings mixer_settings(const ParameterTable& p);
 FlightStateSettings flight_state_settings(const ParameterTable& p);

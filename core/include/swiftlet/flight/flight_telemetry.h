@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "swiftlet/control/attitude_controller.h"
+#include "swiftlet/control/attitude_types.h"
 #include "swiftlet/flight/flight_state.h"
 #include "swiftlet/hal/motor_outputs.h"
 #include "swiftlet/math/quaternion.h"

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 
 namespace swiftlet::link {
 

@@ -31,8 +31,8 @@
 #include "swiftlet/flight/pilot_command.h"
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/authenticator.h"
+#include "swiftlet/link/messages.h"
 #include "swiftlet/link/param_requests.h"
-#include "swiftlet/link/protocol.h"
 #include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::link {

@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "swiftlet/exchange/spsc_queue.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 
 namespace swiftlet::link {
 

@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "swiftlet/link/authenticator.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 
 namespace swiftlet::link {
 

@@ -11,11 +11,10 @@
 
 #include <cstdint>
 
+#include "swiftlet/params/param_types.h"
 #include "swiftlet/params/parameter_list.h"
 
 namespace swiftlet {
-
-enum class ParamType : std::uint8_t { kFloat, kInt, kBool, kEnum };
 
 enum class ParamId : std::uint16_t {
 #define SWIFTLET_PARAM_ID(id, ...) id,
@@ -36,18 +35,6 @@ struct ParamDef {
   const char* description;
   bool boot_only;  // takes effect at the next start (SWIFTLET_BOOT_ONLY_PARAMETERS)
 };
-
-enum class ParamError : std::uint8_t {
-  kOk,
-  kUnknownName,
-  kNotANumber,
-  kOutOfRange,
-  kNotWhole,       // an int, bool or enum given a fractional value
-  kBootOnlyArmed,  // a boot-only parameter changed while armed
-};
-
-const char* to_string(ParamError e);
-const char* to_string(ParamType t);
 
 // Definitions in id order; index with static_cast<int>(ParamId).
 const ParamDef& param_def(ParamId id);

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 
 namespace swiftlet::video {
 

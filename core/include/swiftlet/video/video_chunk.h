@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 #include "swiftlet/video/resync_index.h"
 
 namespace swiftlet::video {

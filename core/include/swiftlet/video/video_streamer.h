@@ -8,7 +8,7 @@
 
 #include "swiftlet/hal/camera.h"
 #include "swiftlet/hal/udp.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 #include "swiftlet/video/camera_rate.h"
 #include "swiftlet/video/chunker.h"
 #include "swiftlet/video/frame_fifo.h"

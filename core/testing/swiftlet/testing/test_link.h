@@ -7,6 +7,7 @@
 
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/authenticator.h"
+#include "swiftlet/link/messages.h"
 
 namespace swiftlet::testing {
 

@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 
 namespace swiftlet::ground {
 

@@ -13,7 +13,7 @@
 #include "swiftlet/ground/drone_clock.h"
 #include "swiftlet/hal/udp.h"
 #include "swiftlet/link/authenticator.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 #include "swiftlet/link/sender_table.h"
 
 namespace swiftlet::ground {

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 
 namespace swiftlet::ground {
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "swiftlet/flight/flight_state.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/messages.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
 

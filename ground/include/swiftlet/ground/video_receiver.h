@@ -13,7 +13,7 @@
 #include "swiftlet/ground/frame_decoder.h"
 #include "swiftlet/ground/frame_reassembler.h"
 #include "swiftlet/ground/latency_window.h"
-#include "swiftlet/link/protocol.h"
+#include "swiftlet/link/framing.h"
 
 namespace swiftlet::ground {
 

@@ -1,13 +1,8 @@
-// The Swiftlet wire protocol, version 3 (spec: docs/protocol.md). Little-endian datagrams:
-//
-//   header (24 B) | payload (payload_length B) | [auth: counter u64, tag 8 B] if flags.signed
-//
-// The header names the sender (a random id per ground program; 0 for the drone), the direction
-// and the drone's boot session, all inside the signed part, so a reflected or replayed datagram
-// fails a check instead of moving anyone's anti-replay window.
+// The Swiftlet wire protocol's messages (spec: docs/protocol.md, Messages): the payloads of
+// the flight and parameter datagrams, framed as framing.h says.
 //
 // Every decoder checks every length and range and returns a typed LinkError; none reads outside
-// the datagram. Encoders write into caller buffers and fail (returning 0) rather than overflow.
+// the payload. Encoders write into caller buffers and fail (returning 0) rather than overflow.
 #pragma once
 
 #include <cstddef>
@@ -16,88 +11,14 @@
 
 #include "swiftlet/flight/flight_telemetry.h"
 #include "swiftlet/flight/pilot_command.h"
-#include "swiftlet/link/byte_io.h"
-#include "swiftlet/params/parameters.h"
+#include "swiftlet/link/framing.h"
+#include "swiftlet/params/param_types.h"
 
 namespace swiftlet::link {
 
-inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
-// 5: boot-only parameters, wake source and sample age; 4: specific force; 3: sender, session,
-// direction; 2: height
-inline constexpr std::uint8_t kVersion = 5;
-inline constexpr std::size_t kHeaderSize = 24;
-inline constexpr std::size_t kAuthSize = 16;  // 64-bit counter + 8-byte truncated HMAC
-inline constexpr std::size_t kTagSize = 8;
-inline constexpr std::size_t kMaxPacket = 1200;  // a 1000-byte video chunk plus framing fits
-inline constexpr std::size_t kMaxTelemetryPacket = 256;
 inline constexpr std::size_t kMaxNameLength = 24;  // parameter names
-inline constexpr std::size_t kMaxStatusText = 96;
 inline constexpr std::size_t kMaxParamUnit = 20;          // ParamValue: the unit's text
 inline constexpr std::size_t kMaxParamDescription = 160;  // ParamValue: what it does
-
-enum class MessageType : std::uint8_t {
-  kCommand = 1,
-  kTelemetry = 2,
-  kParamGet = 3,
-  kParamSet = 4,
-  kParamValue = 5,
-  kParamList = 6,
-  kHeartbeat = 7,
-  kStatusText = 8,
-  kVideoChunk = 9,  // to the video port; payload codec in swiftlet/video/video_chunk.h
-};
-
-inline constexpr std::uint8_t kFlagSigned = 0x01;
-inline constexpr std::uint8_t kFlagFromDrone = 0x02;  // direction: set on every drone datagram
-
-inline constexpr std::uint32_t kDroneSender = 0;  // the drone's sender id; ground ids are random
-
-// Which way each message type may travel (docs/protocol.md, Messages).
-bool sent_by_drone(MessageType t);
-bool sent_by_ground(MessageType t);
-
-enum class LinkError : std::uint8_t {
-  kOk = 0,
-  kTooShort,  // shorter than a header, or than the header says
-  kTooLong,   // longer than the header says, or than kMaxPacket
-  kBadMagic,
-  kBadVersion,
-  kUnknownType,
-  kBadFlags,    // unknown flag bits or a non-zero reserved byte
-  kBadLength,   // the payload length does not fit the message type
-  kOutOfRange,  // a field outside its documented range
-  kUnsigned,    // signing required, packet not signed
-  kBadSignature,
-  kReplayed,  // counter already seen
-  kStale,     // counter older than the replay window, or a new sender's older than a minute
-  kBufferTooSmall,
-  kWrongDirection,  // a drone datagram sent to the drone (or the reverse): a reflection
-  kWrongSession,    // authentic, but for another boot of the drone (a replay after a reboot)
-};
-inline constexpr int kLinkErrorCount = static_cast<int>(LinkError::kWrongSession) + 1;
-
-const char* to_string(LinkError e);
-
-struct Header {
-  MessageType type = MessageType::kHeartbeat;
-  std::uint8_t flags = 0;
-  std::uint16_t payload_length = 0;
-  std::uint32_t sequence = 0;      // per sender, wraps
-  std::uint32_t timestamp_us = 0;  // sender's monotonic clock, wraps every 71.6 min
-  std::uint32_t sender = 0;        // kDroneSender, or the ground program's random id
-  // The drone's boot session: its own on drone datagrams; on ground datagrams the session they
-  // are meant for (0 until the ground has heard the drone). The drone draws it at boot.
-  std::uint32_t session = 0;
-  std::uint64_t counter = 0;  // signed datagrams: the anti-replay counter (auth block); else 0
-  bool is_signed() const { return (flags & kFlagSigned) != 0; }
-  bool from_drone() const { return (flags & kFlagFromDrone) != 0; }
-};
-
-// Checks magic, version, type, flags and that the datagram is exactly header + payload (+ auth);
-// reads the counter of a signed datagram.
-LinkError parse_header(const std::uint8_t* data, std::size_t size, Header& out);
-
-// --- messages ------------------------------------------------------------------------------
 
 // Ground -> drone, the pilot's sticks and switches (10 bytes on the wire).
 struct CommandMessage {
@@ -200,11 +121,5 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, TelemetryMessage
 
 inline constexpr std::size_t kCommandPayloadSize = 10;
 inline constexpr std::size_t kTelemetryPayloadSize = 169;
-
-// Frames a payload under `h` (type, flags, sequence, timestamp, sender, session; the length is
-// payload_size), leaving room for the auth block when h is signed (sign() fills it). Returns
-// the datagram size so far (header + payload), 0 when it does not fit.
-std::size_t frame(const Header& h, const std::uint8_t* payload, std::size_t payload_size,
-                  std::uint8_t* out, std::size_t capacity);
 
 }  // namespace swiftlet::link
