@@ -20,6 +20,7 @@ include(SwiftletFuzz)
 
 if(SWIFTLET_BUILD_TESTS)
   enable_testing()
+  include(SwiftletTesting)
 endif()
 
 add_subdirectory(core)

@@ -1,18 +1,22 @@
 # Swiftlet's front door. `make` builds into build/ (CLI at build/bin/swiftlet), `make test`
 # runs every test (unit, cross builds, QEMU self-test), `make bench` the benchmarks.
+# `make check` is the inner loop (DEVELOPERS.md): the unit tests only, PART=core|ports|sim|
+# ground|mavlink|ros|tools|firmware|web for one part's; no cross builds, browser or real time.
 # PRESET=asan|tsan picks a sanitizer build; SWIFTLET_WERROR=1 turns warnings into errors (CI).
 # `make fuzz SECONDS=n` runs every fuzz harness for n seconds; `make firmware` builds the
 # ESP32-S3 firmware when an ESP-IDF environment is active.
 
 PRESET ?= dev
+BUILD_DIR := $(if $(filter dev,$(PRESET)),build,build-$(PRESET))
 CMAKE_FLAGS := $(if $(SWIFTLET_WERROR),-DSWIFTLET_WERROR=ON,)
 
 SECONDS ?= 60
+JOBS ?= $(shell nproc)
 PORT ?= 8080
 DRONE_PORT ?= 14650
 VIDEO_PORT ?= 14651
 
-.PHONY: all build test bench demo deps clean fuzz firmware
+.PHONY: all build test check bench demo deps clean fuzz firmware
 
 all: build
 
@@ -24,7 +28,15 @@ build: deps
 	@cmake --build --preset $(PRESET)
 
 test: build
-	@ctest --preset $(PRESET)
+	@ctest --preset $(PRESET) -j $(JOBS)
+
+# Configures only when the build directory is new (ninja re-runs CMake when a CMakeLists
+# changes), builds the unit-test programs, runs the unit tests.
+check:
+	@[ -f $(BUILD_DIR)/build.ninja ] || { scripts/install-deps.sh && cmake --preset $(PRESET) $(CMAKE_FLAGS) >/dev/null; }
+	@cmake --build --preset $(PRESET) --target unit_tests$(if $(PART),_$(PART))
+	@ctest --preset $(PRESET) -j $(JOBS) --progress \
+	  -L '^($(if $(PART),$(PART),core|ports|sim|ground|mavlink|ros|tools|firmware|web))$$'
 
 bench: deps
 	@cmake --preset release $(CMAKE_FLAGS) >/dev/null

@@ -23,8 +23,7 @@ if(SWIFTLET_BUILD_TESTS)
   add_executable(ports_tests tests/hmac_test.cpp tests/posix_test.cpp)
   target_link_libraries(ports_tests PRIVATE swiftlet_ports_mbedtls swiftlet_ports_posix GTest::gtest_main)
   swiftlet_host_warnings(ports_tests)
-  include(GoogleTest)
-  gtest_discover_tests(ports_tests DISCOVERY_TIMEOUT 60)
+  swiftlet_unit_tests(ports_tests ports)
 endif()
 
 # libjpeg-turbo (Debian libjpeg62-turbo-dev): encoding for the simulated camera, decoding and

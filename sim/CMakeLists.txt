@@ -33,8 +33,7 @@ if(SWIFTLET_BUILD_TESTS)
   target_compile_definitions(sim_tests PRIVATE
     SWIFTLET_VEHICLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
   swiftlet_host_warnings(sim_tests)
-  include(GoogleTest)
-  gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+  swiftlet_unit_tests(sim_tests sim)
 endif()
 
 # The simulated drone on the network (real time, threads, sockets, mbedTLS).
@@ -49,5 +48,6 @@ if(SWIFTLET_BUILD_TESTS)
   target_link_libraries(sim_realtime_tests PRIVATE swiftlet_sim_realtime swiftlet_ground GTest::gtest_main)
   target_compile_definitions(sim_realtime_tests PRIVATE SWIFTLET_VEHICLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/vehicles")
   swiftlet_host_warnings(sim_realtime_tests)
-  gtest_discover_tests(sim_realtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL ON TIMEOUT 120)
+  gtest_discover_tests(sim_realtime_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES RUN_SERIAL ON TIMEOUT 120 LABELS realtime)
 endif()

@@ -32,8 +32,7 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE swiftlet_core swiftlet_core_testing GTest::gtest_main
                                          Threads::Threads)
 swiftlet_warnings(core_tests)
-include(GoogleTest)
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+swiftlet_unit_tests(core_tests core)
 
 # The wait-free exchange under ThreadSanitizer: header-only, so it builds alone with -fsanitize.
 if(SWIFTLET_TSAN_TEST)
@@ -43,7 +42,7 @@ target_include_directories(core_tsan_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/incl
 target_compile_options(core_tsan_tests PRIVATE -fsanitize=thread -O1 -g)
 target_link_options(core_tsan_tests PRIVATE -fsanitize=thread)
 add_test(NAME tsan.triple_buffer COMMAND core_tsan_tests)
-set_tests_properties(tsan.triple_buffer PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1")
+set_tests_properties(tsan.triple_buffer PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1" LABELS tsan)
 endif()
 
 # The self-test built for the host, to compare its output hashes with the Cortex-M4F run.
@@ -53,3 +52,5 @@ target_link_libraries(core_selftest_host PRIVATE swiftlet_core swiftlet_core_tes
 target_compile_options(core_selftest_host PRIVATE -fno-exceptions -fno-rtti)
 swiftlet_warnings(core_selftest_host)
 add_test(NAME core.selftest_host COMMAND core_selftest_host)
+set_tests_properties(core.selftest_host PROPERTIES LABELS core)
+swiftlet_unit_test_dependencies(core core_selftest_host)

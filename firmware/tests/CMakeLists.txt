@@ -7,5 +7,4 @@ target_compile_definitions(firmware_tests PRIVATE
   SWIFTLET_KCONFIG="${CMAKE_SOURCE_DIR}/firmware/esp32s3/main/Kconfig.projbuild")
 target_link_libraries(firmware_tests PRIVATE GTest::gtest_main)
 swiftlet_host_warnings(firmware_tests)
-include(GoogleTest)
-gtest_discover_tests(firmware_tests DISCOVERY_TIMEOUT 60)
+swiftlet_unit_tests(firmware_tests firmware)

@@ -28,9 +28,8 @@ if(SWIFTLET_BUILD_TESTS)
   target_link_libraries(ros_conversion_tests PRIVATE swiftlet_ros_node GTest::gtest_main)
   set_target_properties(ros_conversion_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
   swiftlet_host_warnings(ros_conversion_tests)
-  include(GoogleTest)
-  gtest_discover_tests(ros_joy_tests DISCOVERY_TIMEOUT 60)
-  gtest_discover_tests(ros_conversion_tests DISCOVERY_TIMEOUT 60)
+  swiftlet_unit_tests(ros_joy_tests ros)
+  swiftlet_unit_tests(ros_conversion_tests ros)
   # With a master of its own, `swiftlet sim` and `swiftlet gcs --ros`: a roscpp node that
   # watches and flies (tests/ros_check.cpp), then rosbag (tests/ros_e2e.sh).
   add_executable(ros_check tests/ros_check.cpp)
@@ -40,5 +39,5 @@ if(SWIFTLET_BUILD_TESTS)
   swiftlet_host_warnings(ros_check)
   add_test(NAME ros.end_to_end
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/ros_e2e.sh $<TARGET_FILE:swiftlet> $<TARGET_FILE:ros_check>)
-  set_tests_properties(ros.end_to_end PROPERTIES TIMEOUT 300 RUN_SERIAL ON)
+  set_tests_properties(ros.end_to_end PROPERTIES TIMEOUT 300 RUN_SERIAL ON LABELS e2e)
 endif()

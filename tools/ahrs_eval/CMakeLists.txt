@@ -12,6 +12,5 @@ if(SWIFTLET_BUILD_TESTS)
   target_compile_definitions(ahrs_eval_tests PRIVATE
     SWIFTLET_BROAD_DIR="${CMAKE_SOURCE_DIR}/../shared/data/broad")
   swiftlet_warnings(ahrs_eval_tests)
-  include(GoogleTest)
-  gtest_discover_tests(ahrs_eval_tests DISCOVERY_TIMEOUT 60)
+  swiftlet_unit_tests(ahrs_eval_tests tools)
 endif()

@@ -60,7 +60,7 @@ if(SWIFTLET_BUILD_TESTS)
   # check that frames flow and arrive complete at 5 FPS, not the 25 FPS rate.
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     set_tests_properties(video.loopback_end_to_end gcs.loopback_end_to_end PROPERTIES
-                         ENVIRONMENT "SWIFTLET_MIN_FPS=5" LABELS sanitizer-relaxed)
+                         ENVIRONMENT "SWIFTLET_MIN_FPS=5")
   endif()
   # The page in Debian's chromium (playwright-core from npm); the screenshot is kept as an artifact.
   add_test(NAME web.page_e2e
@@ -93,5 +93,21 @@ if(SWIFTLET_BUILD_TESTS)
 endif()
 
 # `make firmware` without ESP-IDF: a clear message and exit 0, whichever part is missing.
+# Labels (cmake/SwiftletTesting.cmake): the scripts that run programs against each other are
+# e2e, the browser's unit tests web, everything else here cli.
+if(SWIFTLET_BUILD_TESTS)
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(_t ${_tests})
+    if(_t MATCHES "loopback|web.page_e2e|demo.script|gcs.token")
+      set_tests_properties(${_t} PROPERTIES LABELS e2e)
+    elseif(_t STREQUAL "web.units")
+      set_tests_properties(${_t} PROPERTIES LABELS web)
+    else()
+      set_tests_properties(${_t} PROPERTIES LABELS cli)
+    endif()
+  endforeach()
+endif()
+
 add_test(NAME firmware.build_without_idf
          COMMAND sh -c "out=$(env -u IDF_PATH sh ${CMAKE_SOURCE_DIR}/scripts/build-firmware.sh) && echo \"$out\" | grep -q 'no ESP-IDF environment (IDF_PATH is not set)' && out=$(IDF_PATH=/nonexistent PATH=/usr/bin:/bin sh ${CMAKE_SOURCE_DIR}/scripts/build-firmware.sh) && echo \"$out\" | grep -q 'idf.py is not on PATH'")
+set_tests_properties(firmware.build_without_idf PROPERTIES LABELS cli)

@@ -16,7 +16,6 @@ inline bool uses_betaflight_rate_loop(ControlLaw law) {
 }
 enum Axis : int { kRoll = 0, kPitch = 1, kYaw = 2 };
 
-
 struct AttitudeTarget {
   bool angle_mode = true;  // false: roll/pitch are rates
   float roll = 0.0f;       // deg (angle mode) or deg/s

@@ -16,7 +16,7 @@
 
 namespace swiftlet::link {
 
-inline constexpr std::size_t kMaxNameLength = 24;  // parameter names
+inline constexpr std::size_t kMaxNameLength = 24;         // parameter names
 inline constexpr std::size_t kMaxParamUnit = 20;          // ParamValue: the unit's text
 inline constexpr std::size_t kMaxParamDescription = 160;  // ParamValue: what it does
 
