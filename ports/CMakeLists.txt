@@ -11,8 +11,9 @@ swiftlet_host_warnings(swiftlet_ports_mbedtls)
 
 
 
-# POSIX sockets and the key file: the host's network port.
-add_library(swiftlet_ports_posix STATIC posix/udp_socket.cpp posix/key_file.cpp)
+# POSIX sockets, the key file, the monotonic clock and thread placement: the host's port.
+add_library(swiftlet_ports_posix STATIC posix/udp_socket.cpp posix/key_file.cpp
+                                        posix/monotonic_clock.cpp posix/host_thread.cpp)
 target_include_directories(swiftlet_ports_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/posix)
 target_link_libraries(swiftlet_ports_posix PUBLIC swiftlet_core)
 swiftlet_host_warnings(swiftlet_ports_posix)

@@ -7,7 +7,7 @@
 
 #include <boost/asio/post.hpp>
 
-#include "swiftlet/ground/steady_clock.h"
+#include "monotonic_clock.h"
 
 namespace swiftlet::ground {
 
@@ -26,7 +26,7 @@ GcsRuntime::GcsRuntime(const link::MessageAuthenticator& mac, GcsSettings settin
     throw std::runtime_error(std::string("cannot serve on ") + s_.http.address + ":" +
                              std::to_string(s_.http.port) + ": " + e.what());
   }
-  hub_ = std::make_unique<Hub>(*link_, steady_now_us, s_.hub);
+  hub_ = std::make_unique<Hub>(*link_, ports::monotonic_us, s_.hub);
   station_ = std::make_unique<GroundStation>(*hub_, *server_);
   Hub* hub = hub_.get();
   video_ = std::make_unique<VideoService>(
@@ -64,7 +64,7 @@ void GcsRuntime::tick() {
   } catch (const std::exception&) {
     ++tick_errors_;
   }
-  if (stop_at_us_ != 0 && steady_now_us() >= stop_at_us_) {
+  if (stop_at_us_ != 0 && ports::monotonic_us() >= stop_at_us_) {
     io_.stop();
     return;
   }
@@ -75,7 +75,8 @@ void GcsRuntime::tick() {
 }
 
 void GcsRuntime::run(double seconds) {
-  stop_at_us_ = seconds > 0.0 ? steady_now_us() + static_cast<std::uint64_t>(seconds * 1e6) : 0;
+  stop_at_us_ =
+      seconds > 0.0 ? ports::monotonic_us() + static_cast<std::uint64_t>(seconds * 1e6) : 0;
   running_ = true;
   asio::post(io_, [this] { tick(); });
   io_.run();

@@ -1,6 +1,6 @@
 #include "swiftlet/ground/video_service.h"
 
-#include "swiftlet/ground/steady_clock.h"
+#include "monotonic_clock.h"
 #include "swiftlet/link/framing.h"
 
 namespace swiftlet::ground {
@@ -69,10 +69,11 @@ void VideoService::run() {
     for (; received < 512; ++received) {
       const std::size_t n = socket_.receive(buffer, sizeof buffer - 1, from);
       if (n == hal::kNoDatagram) break;
-      receiver_.on_datagram(buffer, n,
-                            steady_now_us());  // oversized ones arrive as capacity + 1: rejected
+      receiver_.on_datagram(
+          buffer, n,
+          ports::monotonic_us());  // oversized ones arrive as capacity + 1: rejected
     }
-    const bool shown = receiver_.poll(steady_now_us());
+    const bool shown = receiver_.poll(ports::monotonic_us());
     if (shown) on_shown(receiver_.shown());
     if (shown && viewers_.load(std::memory_order_relaxed) > 0 && sink_) {
       const ShownFrame& shown_frame = receiver_.shown();

@@ -16,7 +16,7 @@
 #include <boost/beast/websocket.hpp>
 #include <gtest/gtest.h>
 
-#include "swiftlet/ground/steady_clock.h"
+#include "monotonic_clock.h"
 #include "swiftlet/testing/test_link.h"
 #include "video_test_support.h"
 
@@ -57,7 +57,7 @@ class GcsRuntimeTest : public ::testing::Test {
   }
   // The drone's own clock: far from the station's (another machine, booted at another time).
   static std::uint32_t drone_clock_us() {
-    return static_cast<std::uint32_t>(steady_now_us() - 7'000'000'123ull);
+    return static_cast<std::uint32_t>(ports::monotonic_us() - 7'000'000'123ull);
   }
   // The drone's side: a hello is answered with a heartbeat naming the drone's session (so the
   // station connects), and a heartbeat stamped with its clock goes out every 20 ms (as its

@@ -5,11 +5,10 @@
 #include <ctime>
 #include <thread>
 
-#include <pthread.h>
-#include <sched.h>
-
 #include "hmac_authenticator.h"
+#include "host_thread.h"
 #include "key_file.h"
+#include "monotonic_clock.h"
 #include "swiftlet/runtime/comms_task.h"
 #include "swiftlet/sim/jitter_histogram.h"
 #include "swiftlet/sim/sim_board.h"
@@ -17,22 +16,12 @@
 
 namespace swiftlet::sim {
 
-std::uint64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000ull +
-         static_cast<std::uint64_t>(ts.tv_nsec);
-}
+using ports::make_realtime;
+using ports::monotonic_ns;
+using ports::pin_to_cpu;
+using ports::sleep_until_ns;
 
 namespace {
-
-void sleep_until_ns(std::uint64_t t) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(t / 1'000'000'000ull);
-  ts.tv_nsec = static_cast<long>(t % 1'000'000'000ull);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
 
 // Sleeps to `spin_ns` before the deadline, then spins: the kernel's wake-up latency on a shared
 // host is hundreds of microseconds at p99, a spin on the dedicated control CPU is not. (On the
@@ -43,22 +32,7 @@ void wait_until_ns(std::uint64_t deadline, std::uint64_t spin_ns) {
   }
 }
 
-// Real-time priority for the control thread where allowed (root or CAP_SYS_NICE): without it
-// the kernel's wake-up latency, not the flight code, dominates the jitter. Best effort.
-bool make_realtime(int priority) {
-  sched_param p{};
-  p.sched_priority = priority;
-  return pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
-}
-
 }  // namespace
-
-bool pin_to_cpu(std::size_t cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
-}
 
 RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& o, std::atomic<bool>& stop) {
   RealtimeSummary summary;

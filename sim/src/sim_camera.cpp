@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "monotonic_clock.h"
 #include "swiftlet/sim/realtime_drone.h"
 
 namespace swiftlet::sim {
@@ -26,28 +27,28 @@ void SimCamera::stop() {
 
 void SimCamera::capture_loop() {
   const auto period_ns = static_cast<std::uint64_t>(1e9 / static_cast<double>(settings_.fps));
-  std::uint64_t next = monotonic_ns();
+  std::uint64_t next = ports::monotonic_ns();
   CameraPose pose{{0.0f, 0.0f, -0.1f}, {}};
   jpeg::Image image;
   jpeg::EncodeOptions encode;
   encode.quality = settings_.quality;
   while (running_.load()) {
-    const std::uint64_t now = monotonic_ns();
+    const std::uint64_t now = ports::monotonic_ns();
     if (now < next) {
       std::this_thread::sleep_for(std::chrono::nanoseconds(next - now));
       continue;
     }
     next = now > next + period_ns ? now + period_ns : next + period_ns;  // no catch-up bursts
     pose_.read(pose);
-    const std::uint64_t t0 = monotonic_ns();
+    const std::uint64_t t0 = ports::monotonic_ns();
     renderer_.render(pose.position, pose.attitude, image, settings_.width, settings_.height);
     // A frame counter in the corner, like an FPV camera's OSD: the picture changes even when
     // the drone sits still, so a viewer (and the browser test) can tell the stream is live.
     if (settings_.frame_counter)
       draw_counter(image, static_cast<int>(sequence_ % 10000), 8, settings_.height - 44);
-    const std::uint64_t t1 = monotonic_ns();
+    const std::uint64_t t1 = ports::monotonic_ns();
     std::vector<std::uint8_t> jpeg = jpeg::encode(image, encode);
-    const std::uint64_t t2 = monotonic_ns();
+    const std::uint64_t t2 = ports::monotonic_ns();
     const std::uint32_t stamp = clock_us_ ? clock_us_() : static_cast<std::uint32_t>(t2 / 1000);
 
     std::lock_guard<std::mutex> lock(mutex_);

@@ -13,6 +13,7 @@
 
 #include "hmac_authenticator.h"
 #include "key_file.h"
+#include "monotonic_clock.h"
 #include "swiftlet/ground/ground_link.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/sim/random.h"
@@ -36,9 +37,9 @@ std::string fresh_key(const std::string& name, ports::LinkKey& key) {
 // Hello, then the drone's answer naming its boot session: only then are commands accepted.
 bool connect(ground::GroundLink& client, ports::PosixUdp& udp) {
   for (int i = 0; i < 300 && !client.has_session(); ++i) {
-    if (i % 25 == 0) client.send_heartbeat(monotonic_ns() / 1000);  // again every 250 ms
+    if (i % 25 == 0) client.send_heartbeat(ports::monotonic_ns() / 1000);  // again every 250 ms
     udp.wait_readable(10);
-    client.poll(monotonic_ns() / 1000);
+    client.poll(ports::monotonic_ns() / 1000);
   }
   return client.has_session();
 }
@@ -81,9 +82,9 @@ TEST(Realtime, GarbageFloodDoesNotSlowTheControlLoop) {
   ground::GroundLink client(udp, mac, o.bind, ports::host_counter_start());
   ASSERT_TRUE(connect(client, udp));
   for (int i = 0; i < 150; ++i) {  // 3 s of commands at 50 Hz
-    client.send_command(link::CommandMessage{}, monotonic_ns() / 1000);
+    client.send_command(link::CommandMessage{}, ports::monotonic_ns() / 1000);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    client.poll(monotonic_ns() / 1000);
+    client.poll(ports::monotonic_ns() / 1000);
   }
   flooding.store(false);
   flood.join();
@@ -179,16 +180,16 @@ TEST(Realtime, LinkCutByARelayEndsLandedAndUpright) {
     Random rng(seed, 7);
     const double cut_after = 4.0 + 3.0 * static_cast<double>(rng.uniform());  // s of flight
     link::CommandMessage c;
-    const std::uint64_t start = monotonic_ns();
-    auto seconds = [&] { return static_cast<double>(monotonic_ns() - start) * 1e-9; };
+    const std::uint64_t start = ports::monotonic_ns();
+    auto seconds = [&] { return static_cast<double>(ports::monotonic_ns() - start) * 1e-9; };
     while (seconds() < 1.6 + cut_after) {  // arm switch off 1.2 s, on with throttle down, fly
       const double t = seconds();
       c.arm = t > 1.2;
       c.throttle = t < 1.5 ? 0.0f
                            : std::clamp(hover_stick + 0.3f * (z.load() + 1.5f) + 0.2f * vz.load(),
                                         0.0f, 1.0f);
-      client.send_command(c, monotonic_ns() / 1000);
-      client.poll(monotonic_ns() / 1000);
+      client.send_command(c, ports::monotonic_ns() / 1000);
+      client.poll(ports::monotonic_ns() / 1000);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     ASSERT_EQ(state.load(), static_cast<int>(FlightState::kArmed)) << "seed " << seed;
@@ -250,8 +251,8 @@ TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
   Program page, status, recorder, intruder;
   start_program(page);
   link::CommandMessage c;
-  const std::uint64_t t0 = monotonic_ns();
-  auto seconds = [&] { return static_cast<double>(monotonic_ns() - t0) * 1e-9; };
+  const std::uint64_t t0 = ports::monotonic_ns();
+  auto seconds = [&] { return static_cast<double>(ports::monotonic_ns() - t0) * 1e-9; };
   bool others_started = false;
   std::uint32_t recorded_at_start = 0;
   std::vector<std::string> intruder_heard;
@@ -259,7 +260,7 @@ TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
     const double t = seconds();
     c.arm = t > 1.2;  // arm switch off first, then on with the throttle down: it arms
     c.throttle = 0.0f;
-    page.link->send_command(c, monotonic_ns() / 1000);
+    page.link->send_command(c, ports::monotonic_ns() / 1000);
     if (t > 2.0 && !others_started) {  // armed: now the others join
       others_started = true;
       start_program(status);
@@ -271,14 +272,16 @@ TEST(Realtime, SeveralGroundProgramsAtOnceThePilotKeepsFlying) {
       link::CommandMessage hijack;
       hijack.kill = false;
       hijack.arm = false;  // would disarm the drone if it were obeyed
-      intruder.link->send_command(hijack, monotonic_ns() / 1000);
-      if (static_cast<int>(t * 50) % 25 == 0) recorder.link->send_heartbeat(monotonic_ns() / 1000);
-      for (Program* p : {&status, &recorder, &intruder}) p->link->poll(monotonic_ns() / 1000);
+      intruder.link->send_command(hijack, ports::monotonic_ns() / 1000);
+      if (static_cast<int>(t * 50) % 25 == 0)
+        recorder.link->send_heartbeat(ports::monotonic_ns() / 1000);
+      for (Program* p : {&status, &recorder, &intruder})
+        p->link->poll(ports::monotonic_ns() / 1000);
       for (const auto& text : intruder.link->take_status_texts())
         intruder_heard.emplace_back(text.text);
       EXPECT_NE(state.load(), static_cast<int>(FlightState::kDisarmed)) << "at " << t << " s";
     }
-    page.link->poll(monotonic_ns() / 1000);
+    page.link->poll(ports::monotonic_ns() / 1000);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const bool page_is_pilot = page.link->is_pilot();
@@ -329,13 +332,13 @@ TEST(Realtime, BootOnlyParameterWaitsForTheNextStartAndIsRefusedArmed) {
   ground::GroundLink client(udp, mac, o.bind, ports::host_counter_start());
   ASSERT_TRUE(connect(client, udp));
   std::vector<link::ParamValueMessage> answers;
-  const std::uint64_t t0 = monotonic_ns();
-  auto seconds = [&] { return static_cast<double>(monotonic_ns() - t0) * 1e-9; };
+  const std::uint64_t t0 = ports::monotonic_ns();
+  auto seconds = [&] { return static_cast<double>(ports::monotonic_ns() - t0) * 1e-9; };
   bool asked_disarmed = false, asked_armed = false;
   link::CommandMessage c;
   while (seconds() < 4.5) {
     const double t = seconds();
-    const std::uint64_t now = monotonic_ns() / 1000;
+    const std::uint64_t now = ports::monotonic_ns() / 1000;
     if (!asked_disarmed && t > 0.3) {
       asked_disarmed = client.set_param("ctl.rate_hz", 800.0f, now);
     }
@@ -346,7 +349,7 @@ TEST(Realtime, BootOnlyParameterWaitsForTheNextStartAndIsRefusedArmed) {
                     client.set_param("ang.roll.kp", 4.5f, now);
     }
     udp.wait_readable(20);
-    client.poll(monotonic_ns() / 1000);
+    client.poll(ports::monotonic_ns() / 1000);
     for (const auto& v : client.take_param_values()) answers.push_back(v);
   }
   stop.store(true);
@@ -428,8 +431,8 @@ TEST(Realtime, CommandsCapturedBeforeARestartAreRefusedAfterIt) {
     link::CommandMessage c;
     for (int i = 0; i < 100; ++i) {  // arm switch off, then on: these commands armed it
       c.arm = i >= 60;
-      client.send_command(c, monotonic_ns() / 1000);
-      client.poll(monotonic_ns() / 1000);
+      client.send_command(c, ports::monotonic_ns() / 1000);
+      client.poll(ports::monotonic_ns() / 1000);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     stop.store(true);

@@ -1,6 +1,8 @@
 // Subcommands of the `swiftlet` command-line tool, one registration function each.
 #pragma once
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -44,6 +46,18 @@ bool parse_frame_size(const std::string& text, Size& out) {
   out.width = static_cast<decltype(out.width)>(w);
   out.height = static_cast<decltype(out.height)>(h);
   return true;
+}
+
+// Ctrl-C and SIGTERM set this flag once stop_on_signals() ran; long-running commands poll it.
+inline std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> requested{false};
+  return requested;
+}
+inline void on_stop_signal(int) { stop_requested().store(true); }
+inline void stop_on_signals() {
+  stop_requested();  // the flag exists before a handler can touch it
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
 }
 
 // Prints "error: ..." and exits the command with status 1.

@@ -16,7 +16,9 @@
 
 #include "commands.h"
 #include "hmac_authenticator.h"
+#include "host_thread.h"
 #include "key_file.h"
+#include "monotonic_clock.h"
 #include "swiftlet/ground/ground_link.h"
 #include "swiftlet/sim/realtime_drone.h"
 #include "swiftlet/sim/response_metrics.h"
@@ -72,7 +74,7 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
 
   // The client stands in for a ground station on another machine: keep it off the control CPU.
-  sim::pin_to_cpu(0);
+  ports::pin_to_cpu(0);
   ports::LinkKey key{};
   std::string error;
   ports::load_key(key_path, false, key, error);
@@ -81,17 +83,17 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
   ports::HmacAuthenticator mac(key);
   ground::GroundLink client(udp, mac, r.bind, ports::host_counter_start());
   client.set_wants_video(true);  // the synthetic comms load comes here, as video would
-  const std::uint64_t start = sim::monotonic_ns();
+  const std::uint64_t start = ports::monotonic_ns();
   client.send_heartbeat(start / 1000);  // hello: the drone answers with its session
   const auto period = static_cast<std::uint64_t>(1e9 / command_hz);
   std::uint64_t next = start;
   std::uint32_t sequence = 0;  // of the newest command sent
   std::uint64_t telemetry_from = 0;
-  while (sim::monotonic_ns() < start + static_cast<std::uint64_t>(seconds * 1e9)) {
-    const std::uint64_t now = sim::monotonic_ns();
+  while (ports::monotonic_ns() < start + static_cast<std::uint64_t>(seconds * 1e9)) {
+    const std::uint64_t now = ports::monotonic_ns();
     if (now >= next) {
       link::CommandMessage c;  // disarmed, centred: only the timing matters here
-      const std::uint64_t stamp = sim::monotonic_ns();
+      const std::uint64_t stamp = ports::monotonic_ns();
       if (client.send_command(c, now / 1000)) {
         sequence = client.last_sequence();
         sent_ns[sequence % kSlots] = stamp;
@@ -99,7 +101,7 @@ Run fly(const sim::Vehicle& v, const std::string& key_path, std::uint16_t port, 
       next += period;
     }
     udp.wait_readable(1);
-    client.poll(sim::monotonic_ns() / 1000);
+    client.poll(ports::monotonic_us());
     if (telemetry_from == 0 && now > start + 1'000'000'000ull)
       telemetry_from = client.stats().telemetry;
   }

@@ -1,7 +1,5 @@
-// `swiftlet sim` (the simulated drone on the network) and `swiftlet link ...` (a scriptable
-// ground client for a real or simulated drone).
+// `swiftlet link ...`: a scriptable ground client for a real or simulated drone.
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -17,130 +15,21 @@
 #include "commands.h"
 #include "hmac_authenticator.h"
 #include "key_file.h"
+#include "monotonic_clock.h"
 #include "swiftlet/ground/flight_log.h"
 #include "swiftlet/ground/ground_link.h"
 #include "swiftlet/ground/json_text.h"
 #include "swiftlet/ground/telemetry_json.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
-#include "swiftlet/sim/realtime_drone.h"
+#include "swiftlet/params/parameters.h"
 #include "udp_socket.h"
 
 namespace swiftlet::cli {
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop.store(true); }
-
-std::uint64_t now_us() { return sim::monotonic_ns() / 1000; }
-
-// --- swiftlet sim ----------------------------------------------------------------------------
-
-struct SimOptions {
-  std::string address = "127.0.0.1:14650";
-  std::string ground;
-  std::string vehicle = "micro_s3_cam";
-  std::string threads = "dual";
-  std::string key;
-  std::string mount = "hover";
-  float telemetry_hz = 50.0f;
-  double duration = 0.0;
-  double load = 0.0;
-  std::uint64_t seed = 1;
-  float rate_hz = 0.0f;  // 0: the vehicle's ctl.rate_hz (400 by default)
-  bool json = false;
-  bool camera = true;
-  std::string video_to;
-  int video_quality = 50;
-  int video_parity = 0;
-  float video_fps = 25.0f;
-  std::string imu_timing = "timer";
-  double imu_drift_ppm = 2000.0;
-  double data_ready_lost = -1.0;
-};
-
-sim::ImuTiming imu_timing_from(const std::string& name) {
-  if (name == "at-tick") return sim::ImuTiming::kAtTick;
-  if (name == "data-ready") return sim::ImuTiming::kDataReady;
-  return sim::ImuTiming::kTimer;
-}
-
-void run_sim(const SimOptions& o) {
-  sim::RealtimeOptions r;
-  if (!ports::parse_endpoint(o.address, 14650, r.bind))
-    fail_with("bad --address '" + o.address + "'");
-  if (!o.ground.empty() && !ports::parse_endpoint(o.ground, 14650, r.ground))
-    fail_with("bad --ground '" + o.ground + "'");
-  r.dual_threads = o.threads == "dual";
-  r.telemetry_hz = o.telemetry_hz;
-  r.duration_s = o.duration;
-  r.key_path = o.key;
-  r.sim.seed = o.seed;
-  r.sim.mount = o.mount == "rig" ? sim::Mount::kRig : sim::Mount::kFree;
-  r.sim.imu_clock.timing = imu_timing_from(o.imu_timing);
-  r.sim.imu_clock.drift_ppm = o.imu_drift_ppm;
-  r.sim.imu_clock.data_ready_lost_s = o.data_ready_lost;
-  r.comms_load_bytes_per_s = o.load;
-  r.camera = o.camera;
-  r.camera_settings.quality = o.video_quality;
-  r.camera_settings.fps = o.video_fps;
-  r.chunker.parity_chunks = static_cast<std::uint8_t>(o.video_parity);
-  if (!o.video_to.empty() &&
-      !ports::parse_endpoint(o.video_to, video::kDefaultVideoPort, r.video_to)) {
-    fail_with("bad --video-to '" + o.video_to + "'");
-  }
-  sim::Vehicle v = sim::load_vehicle(sim::preset_path(o.vehicle));
-  if (o.rate_hz > 0.0f) v.parameters["ctl.rate_hz"] = o.rate_hz;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::cerr << "swiftlet sim: " << v.name << " listening on " << ports::to_string(r.bind) << " ("
-            << o.threads << " thread" << (r.dual_threads ? "s" : "") << "), Ctrl-C to stop\n";
-  const sim::RealtimeSummary s = sim::run_realtime(v, r, g_stop);
-  if (!s.error.empty()) fail_with(s.error);
-  nlohmann::json j = {{"ticks", s.ticks},
-                      {"seconds", s.seconds},
-                      {"rate_hz", s.achieved_rate_hz},
-                      {"jitter_p50_us", s.jitter_p50_us},
-                      {"jitter_p99_us", s.jitter_p99_us},
-                      {"jitter_max_us", s.jitter_max_us},
-                      {"overruns", s.overruns},
-                      {"threads", o.threads},
-                      {"imu_timing", o.imu_timing},
-                      {"woken_by_at_end", to_string(s.wake)},
-                      {"sample_age_p50_us",
-                       s.sample_age_known ? nlohmann::json(s.sample_age_p50_us) : nlohmann::json()},
-                      {"sample_age_p99_us",
-                       s.sample_age_known ? nlohmann::json(s.sample_age_p99_us) : nlohmann::json()},
-                      {"received", s.link.received},
-                      {"rejected", s.link.rejected},
-                      {"telemetry_sent", s.link.telemetry_sent},
-                      {"video_frames_captured", s.camera.captured},
-                      {"video_frames_sent", s.video.frames_sent},
-                      {"video_frames_dropped", s.video.frames_dropped + s.camera.skipped},
-                      {"video_chunks_sent", s.video.chunks_sent},
-                      {"video_last_frame_bytes", s.camera.last_bytes}};
-  if (o.json) {
-    std::cout << j.dump() << "\n";
-  } else {
-    std::printf(
-        "ran %.1f s: %.2f Hz, jitter p50 %u us, p99 %u us, max %u us, %u overruns; link: %u "
-        "accepted, %u rejected, %u telemetry sent\n",
-        s.seconds, s.achieved_rate_hz, s.jitter_p50_us, s.jitter_p99_us, s.jitter_max_us,
-        s.overruns, s.link.received, s.link.rejected, s.link.telemetry_sent);
-    if (s.sample_age_known) {
-      std::printf("IMU %s: sample age p50 %u us, p99 %u us; loop woken by the %s at the end\n",
-                  o.imu_timing.c_str(), s.sample_age_p50_us, s.sample_age_p99_us,
-                  to_string(s.wake));
-    }
-    if (o.camera) {
-      std::printf(
-          "video: %u frames captured, %u sent (%u chunks), %u dropped; last frame %zu bytes\n",
-          s.camera.captured, s.video.frames_sent, s.video.chunks_sent,
-          s.video.frames_dropped + s.camera.skipped, s.camera.last_bytes);
-    }
-  }
-}
+std::uint64_t now_us() { return ports::monotonic_us(); }
 
 // --- swiftlet link ---------------------------------------------------------------------------
 
@@ -174,7 +63,7 @@ struct Client {
   // Polls for up to `seconds`, calling `each` every ~10 ms; stops early when it returns true.
   bool wait(double seconds, const std::function<bool()>& done) {
     const std::uint64_t end = now_us() + static_cast<std::uint64_t>(seconds * 1e6);
-    while (now_us() < end && !g_stop.load()) {
+    while (now_us() < end && !stop_requested().load()) {
       udp.wait_readable(10);
       link->poll(now_us());
       if (done()) return true;
@@ -333,11 +222,12 @@ struct TelemetryRecorder {
 
 void run_record(const LinkOptions& o) {
   Client c(o);
-  std::signal(SIGINT, on_signal);
+  stop_on_signals();
   const std::uint64_t start = now_us();
   TelemetryRecorder rec(o.record, start);
   std::uint64_t next_heartbeat = start;
-  while (!g_stop.load() && now_us() - start < static_cast<std::uint64_t>(o.value * 1e6f)) {
+  while (!stop_requested().load() &&
+         now_us() - start < static_cast<std::uint64_t>(o.value * 1e6f)) {
     if (now_us() >= next_heartbeat) {  // proves the key so the drone sends telemetry here
       c.link->send_heartbeat(now_us());
       next_heartbeat += 500'000;
@@ -354,13 +244,13 @@ void run_record(const LinkOptions& o) {
 void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
   Client c(o);
   c.connect(o);
-  std::signal(SIGINT, on_signal);
+  stop_on_signals();
   const std::uint64_t start = now_us();
   TelemetryRecorder rec(o.record, start);
   std::size_t row = 0;
   const double end_t = script.back().t;
   std::uint64_t next_send = start;
-  while (!g_stop.load()) {
+  while (!stop_requested().load()) {
     const double t = static_cast<double>(now_us() - start) * 1e-6;
     if (t > end_t) break;
     while (row + 1 < script.size() && script[row + 1].t <= t) ++row;
@@ -376,7 +266,7 @@ void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
   }
   if (!c.link->has_telemetry()) c.no_answer(o);
   print_status(c.link->telemetry(), o.json);
-  if (g_stop.load()) {  // Ctrl-C: the script did not run to its end
+  if (stop_requested().load()) {  // Ctrl-C: the script did not run to its end
     std::cerr
         << "swiftlet link fly: interrupted; commands stopped, the drone's failsafe takes over\n";
     throw CLI::RuntimeError(130);
@@ -386,53 +276,6 @@ void run_fly(const LinkOptions& o, const std::vector<ScriptRow>& script) {
 }  // namespace
 
 void add_link_commands(CLI::App& app) {
-  // swiftlet sim: no sub-command runs the drone; `replay` is registered by sim_commands.cpp.
-  CLI::App* sim = group(app, "sim", "the simulator");
-  sim->require_subcommand(0, 1);
-  auto so = std::make_shared<SimOptions>();
-  sim->add_option("--address", so->address, "UDP address to listen on (ip[:port])");
-  sim->add_option("--vehicle", so->vehicle, "vehicle file or preset name");
-  sim->add_option(
-      "--ground", so->ground,
-      "send telemetry to this ground station (ip:port) instead of the last authenticated sender");
-  sim->add_option("--threads", so->threads, "dual (control on CPU 1, comms on CPU 0) or single")
-      ->check(CLI::IsMember({"dual", "single"}));
-  sim->add_option("--key", so->key,
-                  "link key file (default ~/.config/swiftlet/link.key, created if absent)");
-  sim->add_option("--mount", so->mount, "hover or rig")->check(CLI::IsMember({"hover", "rig"}));
-  sim->add_option("--telemetry-hz", so->telemetry_hz, "telemetry rate")
-      ->check(CLI::Range(1.0f, 200.0f));
-  sim->add_option("--duration", so->duration, "stop after S seconds (default: Ctrl-C)")
-      ->check(CLI::Range(0.0, 1e7));
-  sim->add_option("--comms-load", so->load, "synthetic video-like load on the comms side, bytes/s")
-      ->check(CLI::Range(0.0, 1e8));
-  sim->add_option("--seed", so->seed, "sensor noise seed");
-  sim->add_option("--rate", so->rate_hz, "control loop rate, Hz (default 400)")
-      ->check(CLI::Range(100.0f, 2000.0f));
-  sim->add_flag("--json", so->json, "print the exit summary as JSON");
-  sim->add_option("--imu-timing", so->imu_timing,
-                  "what wakes the control loop: timer (the IMU samples on its own clock; default), "
-                  "data-ready "
-                  "(the IMU's interrupt), at-tick (sampled at the tick, age 0)")
-      ->check(CLI::IsMember({"timer", "data-ready", "at-tick"}));
-  sim->add_option("--imu-drift-ppm", so->imu_drift_ppm, "the IMU's clock against the timer")
-      ->check(CLI::Range(-20000.0, 20000.0));
-  sim->add_option("--data-ready-lost", so->data_ready_lost,
-                  "data-ready stops after S seconds (the loop falls back to its timer)")
-      ->check(CLI::Range(0.0, 1e7));
-  sim->add_flag("--camera,!--no-camera", so->camera, "render and stream the camera (default on)");
-  sim->add_option("--video-to", so->video_to,
-                  "send video here (ip[:port]; default: the ground station's address, port 14651)");
-  sim->add_option("--video-quality", so->video_quality, "JPEG quality of the simulated camera")
-      ->check(CLI::Range(5, 95));
-  sim->add_option("--video-parity", so->video_parity, "erasure-code parity chunks per frame")
-      ->check(CLI::Range(0, 8));
-  sim->add_option("--video-fps", so->video_fps, "camera frame rate")
-      ->check(CLI::Range(1.0f, 60.0f));
-  sim->callback(guarded([sim, so] {
-    if (sim->get_subcommands().empty()) run_sim(*so);
-  }));
-
   CLI::App* link = group(app, "link", "talk to a drone (real or `swiftlet sim`)");
   auto lo = std::make_shared<LinkOptions>();
   auto common = [lo](CLI::App* c) {

@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "jpeg_codec.h"
+#include "monotonic_clock.h"
 #include "swiftlet/ground/video_receiver.h"
 #include "swiftlet/sim/realtime_drone.h"
 #include "swiftlet/video/video_streamer.h"
@@ -19,9 +20,6 @@
 namespace swiftlet::cli {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop.store(true); }
 
 struct WatchOptions {
   std::string address = "127.0.0.1:14651";
@@ -45,21 +43,21 @@ void watch(const WatchOptions& o) {
   ports::PosixUdp udp;
   if (!udp.open(bind)) fail_with(udp.error());
   ground::VideoReceiver rx(settings);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  stop_on_signals();
   if (!o.json)
     std::cerr << "swiftlet video: listening on " << ports::to_string(bind) << ", Ctrl-C to stop\n";
-  const std::uint64_t t0 = sim::monotonic_ns() / 1000;
+  const std::uint64_t t0 = ports::monotonic_us();
   std::uint8_t buffer[link::kMaxPacket + 1];
   std::uint64_t now = t0;
-  while (!g_stop.load() && (o.seconds <= 0.0 || static_cast<double>(now - t0) < o.seconds * 1e6)) {
+  while (!stop_requested().load() &&
+         (o.seconds <= 0.0 || static_cast<double>(now - t0) < o.seconds * 1e6)) {
     hal::Endpoint from;
     std::size_t n;
     while ((n = udp.receive(buffer, sizeof buffer - 1, from)) != hal::kNoDatagram) {
-      now = sim::monotonic_ns() / 1000;
+      now = ports::monotonic_us();
       rx.on_datagram(buffer, n, now);  // an oversized datagram arrives as capacity + 1: rejected
     }
-    now = sim::monotonic_ns() / 1000;
+    now = ports::monotonic_us();
     rx.poll(now);
     udp.wait_readable(2);
   }

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "host_thread.h"
 #include "swiftlet/ground/video_receiver.h"
 #include "swiftlet/sim/camera_scene.h"
 #include "swiftlet/sim/realtime_drone.h"
@@ -189,7 +190,7 @@ Result run_swiftlet(const Sequence& seq, const LossModel& loss, const SwiftletOp
 
   std::vector<double> fps;
   std::vector<jpeg::Image> shown(seq.jpegs.size());
-  sim::pin_to_cpu(1);  // best effort: timings are medians either way
+  ports::pin_to_cpu(1);  // best effort: timings are medians either way
   for (int rep = 0; rep < std::max(1, options.repeats); ++rep) {
     ground::VideoReceiverSettings rs;
     rs.concealment = options.concealment;

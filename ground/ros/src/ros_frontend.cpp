@@ -9,9 +9,9 @@
 #include <boost/asio/post.hpp>
 
 #include "jpeg_codec.h"
+#include "monotonic_clock.h"
 #include "swiftlet/ground/arm_request.h"
 #include "swiftlet/ground/latency_window.h"
-#include "swiftlet/ground/steady_clock.h"
 #include "swiftlet/params/parameters.h"
 #include "swiftlet/ros/joy_input.h"
 
@@ -29,7 +29,7 @@ constexpr auto kServiceWait = std::chrono::seconds(3);  // the hub answers withi
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 double age_s(std::uint64_t steady_us) {
-  const std::uint64_t now = ground::steady_now_us();
+  const std::uint64_t now = ports::monotonic_us();
   return now > steady_us ? static_cast<double>(now - steady_us) * 1e-6 : 0.0;
 }
 
@@ -209,9 +209,8 @@ struct RosFrontend::Impl {
       }
       jpeg::Image image;
       if (!jpeg::decode(frame->jpeg.data(), frame->jpeg.size(), image)) continue;
-      node->publish_raw(
-          image.width, image.height, std::move(image.rgb),
-          age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
+      node->publish_raw(image.width, image.height, std::move(image.rgb),
+                        age_s(frame->capture_us != 0 ? frame->capture_us : ports::monotonic_us()));
       count([](RosStats& st) { ++st.raw_published; });
     }
   }
@@ -313,9 +312,8 @@ void RosFrontend::on_frame(const std::shared_ptr<const ground::MjpegFrame>& fram
   // Stamped with the camera's capture time (on the hub's clock), not the arrival.
   const ros_node::FrameInfo info{frame->frame_id, frame->as_received, frame->mcus,
                                  frame->mcus_concealed};
-  d.node->publish_frame(
-      frame->jpeg, info,
-      age_s(frame->capture_us != 0 ? frame->capture_us : ground::steady_now_us()));
+  d.node->publish_frame(frame->jpeg, info,
+                        age_s(frame->capture_us != 0 ? frame->capture_us : ports::monotonic_us()));
   if (d.node->wants_raw()) {
     {
       std::lock_guard lock(d.raw_mutex);

@@ -76,10 +76,6 @@ struct RealtimeSummary {
   std::string error;                         // non-empty: it could not start
 };
 
-std::uint64_t monotonic_ns();
-// Pins the calling thread to one CPU (best effort: false where the host does not allow it).
-bool pin_to_cpu(std::size_t cpu);
-
 // Runs until `stop` becomes true or the duration elapses.
 RealtimeSummary run_realtime(const Vehicle& v, const RealtimeOptions& options,
                              std::atomic<bool>& stop);
