@@ -71,31 +71,54 @@ AttitudeTarget FlightController::target_for(const PilotCommand& command, float& 
   return t;
 }
 
+// The tick's pipeline; each stage below is one function.
 MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& command,
                                     std::uint64_t now_us) {
   if (params_.version() != applied_version_) apply_parameters();
+  record_timing(imu, now_us);
+  ++tick_;
+  const AttitudeEstimate estimate = update_estimate(imu);
+  update_flight_state(imu, command, estimate, now_us);
+  float throttle = 0.0f;
+  const AttitudeTarget target = target_for(command, throttle);
+  const MixerResult out =
+      state_machine_.armed() ? fly(target, estimate, throttle, now_us) : on_the_ground(now_us);
+  finish_motor_test();
+  mixer_saturated_ = out.saturated;
+  fill_telemetry(imu, command, estimate, target, throttle, out, now_us);
+  return out.motors;
+}
+
+void FlightController::record_timing(const ImuSample& imu, std::uint64_t now_us) {
   loop_stats_.on_tick(now_us);
   if (imu.healthy && imu.measured) {
     const std::uint64_t age = now_us > imu.timestamp_us ? now_us - imu.timestamp_us : 0;
     loop_stats_.on_sample_age(age > 0xFFFFFFFFull ? 0xFFFFFFFFu : static_cast<std::uint32_t>(age));
   }
-  ++tick_;
+}
 
+FlightController::AttitudeEstimate FlightController::update_estimate(const ImuSample& imu) {
   if (imu.healthy) {
     estimator_.update(imu, estimator_dt(imu));
   } else {
     ++imu_errors_;
   }
-  const Quaternion q = estimator_.attitude();
-  const EulerZyx euler = euler_from_quaternion(q);
-  const float rates[3] = {rad_to_deg(imu.gyro_rad_s.x), rad_to_deg(imu.gyro_rad_s.y),
-                          rad_to_deg(imu.gyro_rad_s.z)};
+  AttitudeEstimate e;
+  e.attitude = estimator_.attitude();
+  e.euler = euler_from_quaternion(e.attitude);
+  e.rate_dps[0] = rad_to_deg(imu.gyro_rad_s.x);
+  e.rate_dps[1] = rad_to_deg(imu.gyro_rad_s.y);
+  e.rate_dps[2] = rad_to_deg(imu.gyro_rad_s.z);
+  return e;
+}
 
+void FlightController::update_flight_state(const ImuSample& imu, const PilotCommand& command,
+                                           const AttitudeEstimate& estimate, std::uint64_t now_us) {
   FlightStateInputs in;
   in.now_us = now_us;
   in.command = command;
   // Tilt only matters to the arming check: skip its acos while flying.
-  in.tilt_deg = state_machine_.armed() ? 0.0f : rad_to_deg(tilt_angle(q));
+  in.tilt_deg = state_machine_.armed() ? 0.0f : rad_to_deg(tilt_angle(estimate.attitude));
   in.imu_healthy = imu.healthy;
   in.estimator_ready = estimator_.ready();
   in.loop_rate_ok = loop_stats_.rate_ok(min_loop_ratio_);
@@ -104,41 +127,46 @@ MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& co
   in.accel_g = norm(imu.accel_m_s2) * kInvGravity;
   in.gyro_dps = rad_to_deg(norm(imu.gyro_rad_s));
   state_machine_.update(in);
+}
 
-  float throttle = 0.0f;
-  const AttitudeTarget target = target_for(command, throttle);
-  MotorOutputs motors = MotorOutputs::stopped();
-  bool saturated = false;
-  if (state_machine_.armed()) {
-    AttitudeMeasurement m;
-    m.roll_deg = rad_to_deg(euler.roll);
-    m.pitch_deg = rad_to_deg(euler.pitch);
-    for (int a = 0; a < 3; ++a) m.rate_dps[a] = rates[a];
-    m.throttle = throttle;
-    ControlFlags flags;
-    flags.allow_integration = throttle >= iterm_throttle_;
-    flags.mixer_saturated = mixer_saturated_;
-    const TorqueCommand torque = controller_.update(target, m, flags);
-    const MixerResult mix = mixer_.mix({throttle, torque.roll, torque.pitch, torque.yaw});
-    motors = mix.motors;
-    saturated = mix.saturated;
-    if (motor_test_.running())
-      motor_test_.request(0, 0.0f, 0.0f, now_us);  // arming ends a bench test
-  } else {
-    controller_.reset();  // integrators, filters and braking state start clean on every arm
-    if (motor_test_requested_) {
-      motor_test_.request(params_.get_int(ParamId::kMotTestMotor),
-                          params_.get(ParamId::kMotTestThrottle),
-                          params_.get(ParamId::kMotTestTime), now_us);
-    }
-    motors = motor_test_.outputs(now_us, state_machine_.link_fresh());
+MixerResult FlightController::fly(const AttitudeTarget& target, const AttitudeEstimate& estimate,
+                                  float throttle, std::uint64_t now_us) {
+  AttitudeMeasurement m;
+  m.roll_deg = rad_to_deg(estimate.euler.roll);
+  m.pitch_deg = rad_to_deg(estimate.euler.pitch);
+  for (int a = 0; a < 3; ++a) m.rate_dps[a] = estimate.rate_dps[a];
+  m.throttle = throttle;
+  ControlFlags flags;
+  flags.allow_integration = throttle >= iterm_throttle_;
+  flags.mixer_saturated = mixer_saturated_;
+  const TorqueCommand torque = controller_.update(target, m, flags);
+  if (motor_test_.running()) motor_test_.request(0, 0.0f, 0.0f, now_us);  // arming ends a test
+  return mixer_.mix({throttle, torque.roll, torque.pitch, torque.yaw});
+}
+
+MixerResult FlightController::on_the_ground(std::uint64_t now_us) {
+  controller_.reset();  // integrators, filters and braking state start clean on every arm
+  if (motor_test_requested_) {
+    motor_test_.request(params_.get_int(ParamId::kMotTestMotor),
+                        params_.get(ParamId::kMotTestThrottle), params_.get(ParamId::kMotTestTime),
+                        now_us);
   }
+  MixerResult out;
+  out.motors = motor_test_.outputs(now_us, state_machine_.link_fresh());
+  return out;
+}
+
+void FlightController::finish_motor_test() {
   motor_test_requested_ = false;
   if (motor_test_.take_finished() && params_.get_int(ParamId::kMotTestMotor) != 0) {
     params_.set(ParamId::kMotTestMotor, 0.0f);  // done: a later set starts a new spin
   }
-  mixer_saturated_ = saturated;
+}
 
+void FlightController::fill_telemetry(const ImuSample& imu, const PilotCommand& command,
+                                      const AttitudeEstimate& estimate,
+                                      const AttitudeTarget& target, float throttle,
+                                      const MixerResult& out, std::uint64_t now_us) {
   FlightTelemetry& t = telemetry_;
   t.timestamp_us = now_us;
   t.tick = tick_;
@@ -149,26 +177,25 @@ MotorOutputs FlightController::step(const ImuSample& imu, const PilotCommand& co
   t.mode = command.mode;
   t.link_fresh = state_machine_.link_fresh();
   t.imu_healthy = imu.healthy;
-  t.estimator_ready = in.estimator_ready;
-  t.mixer_saturated = saturated;
-  t.attitude = q;
-  t.roll_deg = rad_to_deg(euler.roll);
-  t.pitch_deg = rad_to_deg(euler.pitch);
-  t.yaw_deg = rad_to_deg(euler.yaw);
+  t.estimator_ready = estimator_.ready();
+  t.mixer_saturated = out.saturated;
+  t.attitude = estimate.attitude;
+  t.roll_deg = rad_to_deg(estimate.euler.roll);
+  t.pitch_deg = rad_to_deg(estimate.euler.pitch);
+  t.yaw_deg = rad_to_deg(estimate.euler.yaw);
   for (int a = 0; a < 3; ++a) {
-    t.rate_dps[a] = rates[a];
+    t.rate_dps[a] = estimate.rate_dps[a];
     t.axes[a] = controller_.terms(a);
   }
   t.accel_m_s2 = imu.accel_m_s2;
   t.target = target;
   t.throttle = throttle;
-  t.motors = motors;
+  t.motors = out.motors;
   t.loop = loop_stats_.timing();
   t.hover_throttle = state_machine_.hover_throttle_estimate();
   t.command_sequence = command.sequence;
   t.imu_errors = imu_errors_;
   t.param_version = params_.version();
-  return motors;
 }
 
 }  // namespace swiftlet

@@ -22,6 +22,8 @@
 #include "swiftlet/flight/pilot_command.h"
 #include "swiftlet/hal/imu_sample.h"
 #include "swiftlet/hal/motor_outputs.h"
+#include "swiftlet/math/euler.h"
+#include "swiftlet/math/quaternion.h"
 #include "swiftlet/params/parameters.h"
 #include "swiftlet/timing/loop_stats.h"
 
@@ -56,9 +58,28 @@ class FlightController {
   const EstimatorBank& estimators() const { return estimators_; }
 
  private:
+  // This tick's attitude and body rates, as the controller and telemetry use them.
+  struct AttitudeEstimate {
+    Quaternion attitude;
+    EulerZyx euler;
+    float rate_dps[3] = {0.0f, 0.0f, 0.0f};
+  };
+
+  // The stages of step(), in order.
   void apply_parameters();
+  void record_timing(const ImuSample& imu, std::uint64_t now_us);
+  AttitudeEstimate update_estimate(const ImuSample& imu);
   float estimator_dt(const ImuSample& imu);
+  void update_flight_state(const ImuSample& imu, const PilotCommand& command,
+                           const AttitudeEstimate& estimate, std::uint64_t now_us);
   AttitudeTarget target_for(const PilotCommand& command, float& throttle) const;
+  MixerResult fly(const AttitudeTarget& target, const AttitudeEstimate& estimate, float throttle,
+                  std::uint64_t now_us);
+  MixerResult on_the_ground(std::uint64_t now_us);  // stopped, or the bench motor test
+  void finish_motor_test();
+  void fill_telemetry(const ImuSample& imu, const PilotCommand& command,
+                      const AttitudeEstimate& estimate, const AttitudeTarget& target,
+                      float throttle, const MixerResult& out, std::uint64_t now_us);
 
   EstimatorBank estimators_;
   AttitudeEstimator& estimator_;
