@@ -25,6 +25,57 @@ void copy_terms(const PidTerms<T>& t, float inv_scale, AxisTerms& out) {
   out.brake = to_float(t.brake) * inv_scale;
   out.selective_factor = to_float(t.selective_factor);
 }
+template <typename T>
+PidInput<T> pid_input(const ControlFlags& flags, float setpoint, float measurement) {
+  PidInput<T> in;
+  in.setpoint = T(setpoint);
+  in.measurement = T(measurement);
+  in.allow_integration = flags.allow_integration;
+  in.downstream_saturated = flags.mixer_saturated;
+  return in;
+}
+
+// Single-loop structure (the paper's): angle error -> torque, with its terms.
+template <typename T>
+float single_loop_axis(Pid<T>& pid, const PidInput<T>& in, float inv_torque_scale,
+                       AxisTerms& terms) {
+  const float torque = to_float(pid.update(in)) * inv_torque_scale;
+  copy_terms(pid.terms(), inv_torque_scale, terms);
+  terms.output = torque;
+  return torque;
+}
+
+// Cascade's outer loop: angle error -> rate set-point (deg/s), its terms in the angle_* fields.
+template <typename T>
+float angle_loop_axis(Pid<T>& pid, const PidInput<T>& in, AxisTerms& terms) {
+  const float rate_setpoint = to_float(pid.update(in));
+  const PidTerms<T>& t = pid.terms();
+  terms.angle_p = to_float(t.p);
+  terms.angle_i = to_float(t.i);
+  terms.angle_d = to_float(t.d);
+  terms.angle_brake = to_float(t.brake);
+  terms.selective_factor = to_float(t.selective_factor);
+  return rate_setpoint;
+}
+
+float betaflight_rate_axis(BetaflightStylePid& pid, float rate_setpoint, float gyro_dps,
+                           float throttle, const ControlFlags& flags, AxisTerms& terms) {
+  BetaflightStyleInput in;
+  in.setpoint = rate_setpoint;
+  in.gyro = gyro_dps;
+  in.throttle = throttle;
+  in.allow_integration = flags.allow_integration;
+  in.downstream_saturated = flags.mixer_saturated;
+  const float torque = pid.update(in);
+  const BetaflightStyleTerms& t = pid.terms();
+  terms.p = t.p;
+  terms.i = t.i;
+  terms.d = t.d;
+  terms.ff = t.ff;
+  terms.brake = 0.0f;
+  return torque;
+}
+
 }  // namespace
 
 template <typename T>
@@ -73,70 +124,43 @@ TorqueCommand AttitudeController::update(const AttitudeTarget& target, const Att
                         : run(float_bank_, 1.0f, target, m, flags);
 }
 
+// Roll and pitch through the outer loop (angle -> rate set-point, or angle -> torque in the
+// single-loop structure), then every axis the outer loop did not finish through the rate loop.
 template <typename T>
-TorqueCommand AttitudeController::run(PidBank<T>& bank, float inv_scale,
+TorqueCommand AttitudeController::run(PidBank<T>& bank, float inv_torque_scale,
                                       const AttitudeTarget& target, const AttitudeMeasurement& m,
                                       const ControlFlags& flags) {
-  const float angle_deg[2] = {m.roll_deg, m.pitch_deg};
-  const float angle_target[2] = {target.roll, target.pitch};
-  float torque[3] = {0.0f, 0.0f, 0.0f};
-  float rate_setpoint[3] = {target.roll, target.pitch, target.yaw_rate};
-
-  PidInput<T> in;
-  in.allow_integration = flags.allow_integration;
-  in.downstream_saturated = flags.mixer_saturated;
-
   const bool single_loop = target.angle_mode && s_.structure == ControlStructure::kSingleLoop &&
                            !uses_betaflight_rate_loop(s_.law);
+  float torque[3] = {0.0f, 0.0f, 0.0f};
+  float rate_setpoint[3] = {target.roll, target.pitch, target.yaw_rate};
+  const float angle_target[2] = {target.roll, target.pitch};
+  const float angle_deg[2] = {m.roll_deg, m.pitch_deg};
   for (int a = 0; a < 2; ++a) {
     terms_[a] = {};
     if (!target.angle_mode) continue;
-    in.setpoint = T(angle_target[a]);
-    in.measurement = T(angle_deg[a]);
+    PidInput<T> in = pid_input<T>(flags, angle_target[a], angle_deg[a]);
     in.measurement_rate = T(m.rate_dps[a]);  // body rate as the angle's rate (small angles)
     in.has_measurement_rate = true;
-    Pid<T>& outer = single_loop ? bank.single[a] : bank.angle[a];
-    const float out = to_float(outer.update(in));
-    const PidTerms<T>& t = outer.terms();
     if (single_loop) {
-      torque[a] = out * inv_scale;
-      copy_terms(t, inv_scale, terms_[a]);
-      terms_[a].output = torque[a];
+      torque[a] = single_loop_axis(bank.single[a], in, inv_torque_scale, terms_[a]);
     } else {
-      rate_setpoint[a] = out;
-      terms_[a].angle_p = to_float(t.p);
-      terms_[a].angle_i = to_float(t.i);
-      terms_[a].angle_d = to_float(t.d);
-      terms_[a].angle_brake = to_float(t.brake);
-      terms_[a].selective_factor = to_float(t.selective_factor);
+      rate_setpoint[a] = angle_loop_axis(bank.angle[a], in, terms_[a]);
     }
   }
-
   for (int a = 0; a < 3; ++a) {
     if (a < 2 && single_loop) continue;
     if (a == 2) terms_[a] = {};
     terms_[a].rate_setpoint = rate_setpoint[a];
     if (uses_betaflight_rate_loop(s_.law)) {
-      BetaflightStyleInput bi;
-      bi.setpoint = rate_setpoint[a];
-      bi.gyro = m.rate_dps[a];
-      bi.throttle = m.throttle;
-      bi.allow_integration = flags.allow_integration;
-      bi.downstream_saturated = flags.mixer_saturated;
-      torque[a] = betaflight_[a].update(bi);
-      const BetaflightStyleTerms& t = betaflight_[a].terms();
-      terms_[a].p = t.p;
-      terms_[a].i = t.i;
-      terms_[a].d = t.d;
-      terms_[a].ff = t.ff;
-      terms_[a].brake = 0.0f;
+      torque[a] = betaflight_rate_axis(betaflight_[a], rate_setpoint[a], m.rate_dps[a], m.throttle,
+                                       flags, terms_[a]);
     } else {
-      in.setpoint = T(rate_setpoint[a]);
-      in.measurement = T(m.rate_dps[a]);
-      in.has_measurement_rate = false;  // D on the differenced gyro (angular acceleration)
-      torque[a] = to_float(bank.rate[a].update(in)) * inv_scale;
+      // D on the differenced gyro (angular acceleration): no measurement rate.
+      const PidInput<T> in = pid_input<T>(flags, rate_setpoint[a], m.rate_dps[a]);
       const float keep_s = terms_[a].selective_factor;
-      copy_terms(bank.rate[a].terms(), inv_scale, terms_[a]);
+      torque[a] = to_float(bank.rate[a].update(in)) * inv_torque_scale;
+      copy_terms(bank.rate[a].terms(), inv_torque_scale, terms_[a]);
       if (a < 2) terms_[a].selective_factor = keep_s;  // S(e) of interest is the angle loop's
     }
     terms_[a].output = torque[a];
