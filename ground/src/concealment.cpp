@@ -119,6 +119,159 @@ void copy_block(jpeg::Image& dst, const jpeg::Image& src, int x0, int y0, int bw
   }
 }
 
+// Where each MCU of a frame sits, in pixels.
+struct McuGrid {
+  explicit McuGrid(const DecodedFrame& f)
+      : bw(f.mcu_width), bh(f.mcu_height), mcus_x(f.mcus_x), mcus_y(f.mcus_y) {}
+  int bw, bh;
+  int mcus_x, mcus_y;
+  std::uint32_t count() const {
+    return static_cast<std::uint32_t>(mcus_x) * static_cast<std::uint32_t>(mcus_y);
+  }
+  int x(std::uint32_t m) const {
+    return static_cast<int>(m % static_cast<std::uint32_t>(mcus_x)) * bw;
+  }
+  int y(std::uint32_t m) const {
+    return static_cast<int>(m / static_cast<std::uint32_t>(mcus_x)) * bh;
+  }
+};
+
+// A block whose luma spans less than this (sampled every other pixel) is flat: any vector
+// matches it, so it says nothing about the motion.
+constexpr int kMinTextureSpan = 24;
+
+bool textured(const Planes& p, int x0, int y0, int bw, int bh) {
+  int lo = 255, hi = 0;
+  for (int y = 0; y < bh; y += 2)
+    for (int x = 0; x < bw; x += 2) {
+      const int v = p.at(p.cur, x0 + x, y0 + y);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  return hi - lo >= kMinTextureSpan;
+}
+
+// Global motion: block matching of textured received MCUs on a sparse grid (a coarse search at
+// 2-pixel steps on every other pixel, refined at full resolution, also tried around the last
+// frame's vector), then the component-wise median, robust to moving objects. Keeps `last`
+// when no MCU qualifies.
+MotionVector global_motion(const Planes& p, const McuGrid& g, const std::vector<std::uint8_t>& ok,
+                           MotionVector last) {
+  std::vector<int> xs, ys;
+  constexpr int kRangeX = 24, kRangeY = 16;
+  constexpr int kGrid = 8;  // an 8 x 8 grid of candidate MCUs: enough for a robust median
+  const int step_x = std::max(1, g.mcus_x / kGrid), step_y = std::max(1, g.mcus_y / kGrid);
+  for (int my = step_y / 2; my < g.mcus_y; my += step_y) {
+    for (int mx = step_x / 2; mx < g.mcus_x; mx += step_x) {
+      const std::uint32_t m =
+          static_cast<std::uint32_t>(my) * static_cast<std::uint32_t>(g.mcus_x) +
+          static_cast<std::uint32_t>(mx);
+      if (!ok[m]) continue;
+      const int x0 = g.x(m), y0 = g.y(m);
+      if (!textured(p, x0, y0, g.bw, g.bh)) continue;
+      int coarse_cost = 0, predicted_cost = 0;
+      MotionVector v = search(p, x0, y0, g.bw, g.bh, {}, kRangeX, kRangeY, 2, 2, &coarse_cost);
+      const MotionVector w = search(p, x0, y0, g.bw, g.bh, last, 1, 1, 1, 2, &predicted_cost);
+      if (predicted_cost <= coarse_cost) v = w;
+      v = search(p, x0, y0, g.bw, g.bh, v, 1, 1, 1, 1);
+      xs.push_back(v.dx);
+      ys.push_back(v.dy);
+    }
+  }
+  if (xs.empty()) return last;
+  std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(xs.size() / 2), xs.end());
+  std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(ys.size() / 2), ys.end());
+  return {xs[xs.size() / 2], ys[ys.size() / 2]};
+}
+
+// A received MCU's own vector (a small search around the global one), found on first use.
+class LocalVectors {
+ public:
+  LocalVectors(const Planes& p, const McuGrid& g, MotionVector global)
+      : p_(p), g_(g), global_(global), vectors_(g.count()), known_(g.count(), 0) {}
+  MotionVector operator()(std::uint32_t m) {
+    if (!known_[m]) {
+      vectors_[m] = search(p_, g_.x(m), g_.y(m), g_.bw, g_.bh, global_, 3, 3, 1, 1);
+      known_[m] = 1;
+    }
+    return vectors_[m];
+  }
+
+ private:
+  const Planes& p_;
+  const McuGrid& g_;
+  MotionVector global_;
+  std::vector<MotionVector> vectors_;
+  std::vector<std::uint8_t> known_;
+};
+
+// Which of a lost MCU's four neighbours arrived.
+struct Neighbours {
+  bool up = false, down = false, left = false, right = false;
+  bool any() const { return up || down || left || right; }
+};
+
+Neighbours received_neighbours(const McuGrid& g, const std::vector<std::uint8_t>& ok,
+                               std::uint32_t m) {
+  const auto columns = static_cast<std::uint32_t>(g.mcus_x);
+  const std::uint32_t mx = m % columns, my = m / columns;
+  Neighbours n;
+  n.up = my > 0 && ok[m - columns];
+  n.down = my + 1 < static_cast<std::uint32_t>(g.mcus_y) && ok[m + columns];
+  n.left = mx > 0 && ok[m - 1];
+  n.right = mx + 1 < columns && ok[m + 1];
+  return n;
+}
+
+// How badly the previous frame's block displaced by v continues the received pixels just
+// outside the lost MCU: sum of absolute luma steps across each received edge.
+int boundary_cost(const Planes& p, const McuGrid& g, std::uint32_t m, MotionVector v,
+                  Neighbours n) {
+  const int x0 = g.x(m), y0 = g.y(m), bw = g.bw, bh = g.bh;
+  int cost = 0;
+  for (int x = 0; x < bw; ++x) {
+    if (n.up)
+      cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + v.dy) - p.at(p.cur, x0 + x, y0 - 1));
+    if (n.down)
+      cost +=
+          std::abs(p.at(p.prev, x0 + x + v.dx, y0 + bh - 1 + v.dy) - p.at(p.cur, x0 + x, y0 + bh));
+  }
+  for (int y = 0; y < bh; ++y) {
+    if (n.left)
+      cost += std::abs(p.at(p.prev, x0 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 - 1, y0 + y));
+    if (n.right)
+      cost +=
+          std::abs(p.at(p.prev, x0 + bw - 1 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 + bw, y0 + y));
+  }
+  return cost;
+}
+
+// Candidates {global, zero, the received neighbours' own vectors}, the lowest boundary cost
+// winning (global on a tie); an MCU with no received neighbour takes the global vector.
+MotionVector vector_for_lost_mcu(const Planes& p, const McuGrid& g,
+                                 const std::vector<std::uint8_t>& ok, std::uint32_t m,
+                                 MotionVector global, LocalVectors& local) {
+  const Neighbours n = received_neighbours(g, ok, m);
+  if (!n.any()) return global;
+  const auto columns = static_cast<std::uint32_t>(g.mcus_x);
+  MotionVector candidates[6] = {global, {}, global, global, global, global};
+  int count = 2;
+  if (n.up) candidates[count++] = local(m - columns);
+  if (n.down) candidates[count++] = local(m + columns);
+  if (n.left) candidates[count++] = local(m - 1);
+  if (n.right) candidates[count++] = local(m + 1);
+  MotionVector best = global;
+  int best_cost = boundary_cost(p, g, m, best, n);
+  for (int i = 1; i < count; ++i) {
+    const int cost = boundary_cost(p, g, m, candidates[i], n);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = candidates[i];
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::uint32_t Concealer::conceal(DecodedFrame& frame, const jpeg::Image& previous) {
@@ -189,110 +342,22 @@ void Concealer::fill_previous(DecodedFrame& f, const jpeg::Image& previous) cons
   }
 }
 
+// Motion-compensated concealment in three steps: the frame's global motion from its received
+// MCUs, then for each lost MCU the vector whose displaced block best continues its received
+// neighbours, then the copy.
 void Concealer::fill_motion(DecodedFrame& f, const jpeg::Image& previous) {
   Planes p;
   p.w = f.image.width;
   p.h = f.image.height;
   luma_plane(f.image, p.cur);
   luma_plane(previous, p.prev);
-  const int bw = f.mcu_width, bh = f.mcu_height;
-  auto origin_x = [&](std::uint32_t m) { return static_cast<int>(m % f.mcus_x) * bw; };
-  auto origin_y = [&](std::uint32_t m) { return static_cast<int>(m / f.mcus_x) * bh; };
-
-  // Global motion: block matching of textured received MCUs on a sparse grid (a coarse search
-  // at 2-pixel steps on every other pixel, refined at full resolution, also tried around last
-  // frame's vector), then the component-wise median, robust to moving objects.
-  std::vector<int> xs, ys;
-  constexpr int kRangeX = 24, kRangeY = 16;
-  constexpr int kGrid = 8;  // an 8 x 8 grid of candidate MCUs: enough for a robust median
-  const int step_x = std::max(1, f.mcus_x / kGrid), step_y = std::max(1, f.mcus_y / kGrid);
-  for (int my = step_y / 2; my < f.mcus_y; my += step_y) {
-    for (int mx = step_x / 2; mx < f.mcus_x; mx += step_x) {
-      const std::uint32_t m =
-          static_cast<std::uint32_t>(my) * f.mcus_x + static_cast<std::uint32_t>(mx);
-      if (!f.mcu_ok[m]) continue;
-      const int x0 = origin_x(m), y0 = origin_y(m);
-      int lo = 255, hi = 0;
-      for (int y = 0; y < bh; y += 2)
-        for (int x = 0; x < bw; x += 2) {
-          const int v = p.at(p.cur, x0 + x, y0 + y);
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
-      if (hi - lo < 24) continue;  // flat: any vector matches
-      int coarse_cost = 0, predicted_cost = 0;
-      MotionVector v = search(p, x0, y0, bw, bh, {}, kRangeX, kRangeY, 2, 2, &coarse_cost);
-      const MotionVector w = search(p, x0, y0, bw, bh, global_, 1, 1, 1, 2, &predicted_cost);
-      if (predicted_cost <= coarse_cost) v = w;
-      v = search(p, x0, y0, bw, bh, v, 1, 1, 1, 1);
-      xs.push_back(v.dx);
-      ys.push_back(v.dy);
-    }
-  }
-  if (!xs.empty()) {
-    std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(xs.size() / 2), xs.end());
-    std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(ys.size() / 2), ys.end());
-    global_ = {xs[xs.size() / 2], ys[ys.size() / 2]};
-  }
-
-  // Per lost MCU: candidates {global, zero, the received neighbours' own vectors}, scored by
-  // how well the displaced block's outer edge continues the received pixels next to it.
-  std::vector<MotionVector> local(f.mcu_count());
-  std::vector<std::uint8_t> have_local(f.mcu_count(), 0);
-  auto local_vector = [&](std::uint32_t m) {
-    if (!have_local[m]) {
-      local[m] = search(p, origin_x(m), origin_y(m), bw, bh, global_, 3, 3, 1, 1);
-      have_local[m] = 1;
-    }
-    return local[m];
-  };
-  auto boundary_cost = [&](std::uint32_t m, MotionVector v, bool up, bool down, bool left,
-                           bool right) {
-    const int x0 = origin_x(m), y0 = origin_y(m);
-    int cost = 0;
-    for (int x = 0; x < bw; ++x) {
-      if (up)
-        cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + v.dy) - p.at(p.cur, x0 + x, y0 - 1));
-      if (down)
-        cost += std::abs(p.at(p.prev, x0 + x + v.dx, y0 + bh - 1 + v.dy) -
-                         p.at(p.cur, x0 + x, y0 + bh));
-    }
-    for (int y = 0; y < bh; ++y) {
-      if (left)
-        cost += std::abs(p.at(p.prev, x0 + v.dx, y0 + y + v.dy) - p.at(p.cur, x0 - 1, y0 + y));
-      if (right)
-        cost += std::abs(p.at(p.prev, x0 + bw - 1 + v.dx, y0 + y + v.dy) -
-                         p.at(p.cur, x0 + bw, y0 + y));
-    }
-    return cost;
-  };
-
-  const jpeg::Image& src = previous;
-  for (std::uint32_t m = 0; m < f.mcu_count(); ++m) {
+  const McuGrid grid{f};
+  global_ = global_motion(p, grid, f.mcu_ok, global_);
+  LocalVectors local(p, grid, global_);
+  for (std::uint32_t m = 0; m < grid.count(); ++m) {
     if (f.mcu_ok[m]) continue;
-    const std::uint32_t mx = m % f.mcus_x, my = m / f.mcus_x;
-    const bool up = my > 0 && f.mcu_ok[m - f.mcus_x];
-    const bool down = my + 1 < f.mcus_y && f.mcu_ok[m + f.mcus_x];
-    const bool left = mx > 0 && f.mcu_ok[m - 1];
-    const bool right = mx + 1 < f.mcus_x && f.mcu_ok[m + 1];
-    MotionVector best = global_;
-    if (up || down || left || right) {
-      MotionVector candidates[6] = {global_, {}, global_, global_, global_, global_};
-      int n = 2;
-      if (up) candidates[n++] = local_vector(m - f.mcus_x);
-      if (down) candidates[n++] = local_vector(m + f.mcus_x);
-      if (left) candidates[n++] = local_vector(m - 1);
-      if (right) candidates[n++] = local_vector(m + 1);
-      int best_cost = boundary_cost(m, best, up, down, left, right);
-      for (int i = 1; i < n; ++i) {
-        const int cost = boundary_cost(m, candidates[i], up, down, left, right);
-        if (cost < best_cost) {
-          best_cost = cost;
-          best = candidates[i];
-        }
-      }
-    }
-    copy_block(f.image, src, origin_x(m), origin_y(m), bw, bh, best);
+    const MotionVector v = vector_for_lost_mcu(p, grid, f.mcu_ok, m, global_, local);
+    copy_block(f.image, previous, grid.x(m), grid.y(m), grid.bw, grid.bh, v);
   }
 }
 
