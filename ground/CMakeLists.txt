@@ -42,6 +42,7 @@ if(SWIFTLET_BUILD_TESTS)
     tests/host_policy_test.cpp
     tests/hub_test.cpp
     tests/static_files_test.cpp
+    tests/telemetry_json_test.cpp
     tests/http_server_test.cpp
     tests/page_messages_test.cpp
     tests/pilot_gate_test.cpp

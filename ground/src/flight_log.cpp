@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "swiftlet/flight/flight_state.h"
+#include "swiftlet/ground/axis_term_fields.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
 
@@ -27,10 +28,15 @@ void put(std::string& out, const char* text) {
 }  // namespace
 
 const std::string& flight_log_header() {
-  static const std::string header =
-      "time_s,tick,state,failsafe,arm_refusal,mode,roll_deg,pitch_deg,yaw_deg,p_dps,q_dps,r_dps,"
-      "target_roll,target_pitch,target_yaw_rate,throttle,m1,m2,m3,m4,height_m,battery_v,"
-      "loop_rate_hz,jitter_p99_us,overruns,rejected,command_age_ms";
+  static const std::string header = [] {
+    std::string h =
+        "time_s,tick,state,failsafe,arm_refusal,mode,roll_deg,pitch_deg,yaw_deg,p_dps,q_dps,"
+        "r_dps,target_roll,target_pitch,target_yaw_rate,throttle,m1,m2,m3,m4,height_m,battery_v,"
+        "loop_rate_hz,jitter_p99_us,overruns,rejected,command_age_ms";
+    for (const char* axis : kAxisNames)
+      for (const char* term : kAxisTermNames) h += std::string(",") + axis + "_" + term;
+    return h;
+  }();
   return header;
 }
 
@@ -55,6 +61,9 @@ std::string flight_log_fields(const link::TelemetryMessage& t) {
   put(out, static_cast<double>(f.loop.overruns));
   put(out, static_cast<double>(t.link.rejected));
   put(out, t.link.command_age_ms == 0xFFFF ? NAN : static_cast<double>(t.link.command_age_ms));
+  for (const AxisTerms& a : f.axes) {
+    for (float v : axis_term_values(a)) put(out, static_cast<double>(v));
+  }
   return out;
 }
 

@@ -49,7 +49,32 @@ TEST(FlightLog, EveryRowHasTheHeadersColumnsAndNoPlaceholders) {
   t.link.command_age_ms = 12;
   const auto flying = cells(flight_log_row(2.0, t));
   EXPECT_EQ(flying[18 + 2], "1.5");  // height_m is the 21st column
-  EXPECT_EQ(flying.back(), "12");
+  EXPECT_EQ(flying[26], "12");       // command_age_ms, the last before the controller's terms
+}
+
+TEST(FlightLog, TheControllersTermsHaveAColumnEach) {
+  link::TelemetryMessage t;
+  t.flight.axes[0].angle_brake = -1.5f;
+  t.flight.axes[0].selective_factor = 0.25f;
+  t.flight.axes[1].i = 0.0125f;
+  t.flight.axes[2].output = -0.5f;
+  const auto header = cells(flight_log_header());
+  const auto row = cells(flight_log_row(0.0, t));
+  ASSERT_EQ(row.size(), header.size());
+  EXPECT_EQ(header.size(), 27u + 3u * 11u);
+  auto at = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return row[i];
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::string();
+  };
+  EXPECT_EQ(at("roll_angle_brake"), "-1.5");
+  EXPECT_EQ(at("roll_selective"), "0.25");
+  EXPECT_EQ(at("pitch_i"), "0.0125");
+  EXPECT_EQ(at("yaw_torque"), "-0.5");
+  EXPECT_EQ(at("roll_torque"), "0");
+  EXPECT_EQ(header.back(), "yaw_torque");
 }
 
 }  // namespace

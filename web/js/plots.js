@@ -1,5 +1,6 @@
 // Rolling plots of the last 20 s with uPlot (vendored into the build from npm): attitude vs
-// set-points, motor outputs and throttle, height, loop rate and jitter, link quality. Redrawn
+// set-points, motor outputs and throttle, height, the roll controller's terms, loop rate and
+// jitter, link quality. Redrawn
 // at 10 Hz, not per sample.
 const WINDOW_S = 20;
 const MAX_POINTS = 50 * WINDOW_S + 50;
@@ -28,6 +29,23 @@ const SERIES = {
   loop: [
     ['loop Hz', '#bcbd22', (t) => t.loop_rate_hz],
     ['jitter p99 µs', '#ff7f0e', (t) => t.jitter_p99_us],
+  ],
+  // The controller's terms for roll (telemetry "pid"[0]): the outer loop in °/s, then the loop
+  // feeding the mixer in normalised torque with the angle loop's selective factor S(e), 0 … 1.
+  'roll angle loop °/s': [
+    ['P', '#d62728', (t) => t.pid?.[0].angle_p],
+    ['I', '#2ca02c', (t) => t.pid?.[0].angle_i],
+    ['D', '#1f77b4', (t) => t.pid?.[0].angle_d],
+    ['brake', '#ff7f0e', (t) => t.pid?.[0].angle_brake],
+  ],
+  'roll torque, S(e)': [
+    ['P', '#d62728', (t) => t.pid?.[0].p],
+    ['I', '#2ca02c', (t) => t.pid?.[0].i],
+    ['D', '#1f77b4', (t) => t.pid?.[0].d],
+    ['FF', '#9467bd', (t) => t.pid?.[0].ff],
+    ['brake', '#ff7f0e', (t) => t.pid?.[0].brake],
+    ['torque', '#000000', (t) => t.pid?.[0].torque],
+    ['S(e)', '#8c564b', (t) => t.pid?.[0].selective],
   ],
   link: [
     ['telemetry rx Hz', '#17becf', (t) => t.gcs.link_rx_hz],

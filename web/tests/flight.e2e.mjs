@@ -152,6 +152,14 @@ try {
   log('armed from the page');
   // This micro quad hovers near 72 % throttle (0.1 kg, 2 N of thrust at full command).
   await climb(page, 1.0);
+  // The roll controller's terms reach their plot while flying (telemetry "pid", plots.js).
+  const terms = await page.evaluate(() => {
+    const d = window.swiftlet.plots.data['roll torque, S(e)'];
+    const live = (column) => column.filter((v) => v !== null && v !== 0).length;
+    return { torque: live(d[6]), selective: live(d[7]) };
+  });
+  if (!(terms.torque > 0 && terms.selective > 0)) fail('roll controller terms not plotted while flying: ' + JSON.stringify(terms));
+  log(`roll controller terms plotted: ${terms.torque} non-zero torque points`);
   await setThrottle(page, 62);
   await until('drone landed', async () => (await height()) < 0.05, 20000);
   await page.keyboard.press('KeyX');  // throttle to zero

@@ -5,11 +5,20 @@
 #include <nlohmann/json.hpp>
 
 #include "swiftlet/flight/flight_state.h"
+#include "swiftlet/ground/axis_term_fields.h"
 #include "swiftlet/link/messages.h"
 #include "swiftlet/math/angle.h"
 #include "swiftlet/math/euler.h"
 
 namespace swiftlet::ground {
+
+// One axis's controller terms, named as axis_term_fields.h says.
+inline nlohmann::json axis_terms_to_json(const AxisTerms& a) {
+  nlohmann::json j = nlohmann::json::object();
+  const auto values = axis_term_values(a);
+  for (std::size_t i = 0; i < values.size(); ++i) j[kAxisTermNames[i]] = values[i];
+  return j;
+}
 
 inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
   const FlightTelemetry& f = t.flight;
@@ -29,6 +38,9 @@ inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
           {"target_pitch", f.target.pitch},
           {"target_yaw_rate", f.target.yaw_rate},
           {"throttle", f.throttle},
+          {"pid",
+           {axis_terms_to_json(f.axes[0]), axis_terms_to_json(f.axes[1]),
+            axis_terms_to_json(f.axes[2])}},
           {"hover_throttle", f.hover_throttle},
           {"motors",
            {f.motors.command[0], f.motors.command[1], f.motors.command[2], f.motors.command[3]}},
