@@ -53,5 +53,7 @@ if(SWIFTLET_BUILD_TESTS)
   )
   target_link_libraries(ground_tests PRIVATE swiftlet_ground swiftlet_sim swiftlet_core_testing GTest::gtest_main)
   swiftlet_host_warnings(ground_tests)
+  # No precompiled header: tried with GoogleTest, nlohmann-json and Boost.Asio, the 18 files
+  # took as long (6.8 s each); their time is Beast's and Asio's code generation, not parsing.
   swiftlet_unit_tests(ground_tests ground)
 endif()

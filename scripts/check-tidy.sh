@@ -12,9 +12,19 @@ runner=$(command -v run-clang-tidy-14 || command -v run-clang-tidy || true)
 [ -n "$runner" ] || { echo "check-tidy: run-clang-tidy missing (make deps installs clang-tidy)" >&2; exit 2; }
 [ -f "$build/compile_commands.json" ] || { echo "check-tidy: no $build/compile_commands.json (run make build first)" >&2; exit 2; }
 log=$(mktemp)
-trap 'rm -f "$log"' EXIT
+db=$(mktemp -d)
+trap 'rm -rf "$log" "$db"' EXIT
+# The build's compile commands without GCC's precompiled headers (clang cannot read a .gch;
+# and without the forced include every file must include what it uses).
+python3 - "$build/compile_commands.json" "$db/compile_commands.json" <<'PY'
+import json, re, sys
+entries = json.load(open(sys.argv[1]))
+for e in entries:
+    e["command"] = re.sub(r" -Winvalid-pch| -include \S*cmake_pch\.hxx", "", e["command"])
+json.dump(entries, open(sys.argv[2], "w"))
+PY
 # GCC's warning flags clang does not know are not findings; headers under /usr are not ours.
-if ! "$runner" -p "$build" -j "$(nproc)" -quiet -extra-arg=-Wno-unknown-warning-option \
+if ! "$runner" -p "$db" -j "$(nproc)" -quiet -extra-arg=-Wno-unknown-warning-option \
      -header-filter="^$root/(core|ports|sim|ground|tools|firmware)/" "$files" >"$log" 2>&1; then
   sed 's/\x1b\[[0-9;]*m//g' "$log" | grep -E 'error:|warning:' | sort -u >&2 || cat "$log" >&2
   echo "check-tidy: findings above (or clang-tidy failed)" >&2

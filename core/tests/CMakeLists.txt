@@ -32,6 +32,9 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE swiftlet_core swiftlet_core_testing GTest::gtest_main
                                          Threads::Threads)
 swiftlet_warnings(core_tests)
+# GoogleTest's header, parsed once for the 29 files rather than in each: measured 2.8 -> 2.2 s
+# per file.
+target_precompile_headers(core_tests PRIVATE <gtest/gtest.h>)
 swiftlet_unit_tests(core_tests core)
 
 # The wait-free exchange under ThreadSanitizer: header-only, so it builds alone with -fsanitize.
