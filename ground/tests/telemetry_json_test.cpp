@@ -33,7 +33,8 @@ TEST(TelemetryJson, EveryControllerTermIsNamedPerAxis) {
     const nlohmann::json& axis = j["pid"][static_cast<std::size_t>(a)];
     EXPECT_EQ(axis.size(), 11u);
     for (int k = 0; k < 11; ++k) {
-      EXPECT_EQ(axis.value(names[k], -1.0f), 100.0f * static_cast<float>(a + 1) + static_cast<float>(k + 1))
+      EXPECT_EQ(axis.value(names[k], -1.0f),
+                100.0f * static_cast<float>(a + 1) + static_cast<float>(k + 1))
           << "axis " << a << " " << names[k];
     }
   }

@@ -16,8 +16,8 @@ inline constexpr std::array<const char*, 11> kAxisTermNames = {
     "i",       "d",       "ff",      "brake",       "torque"};
 
 inline std::array<float, kAxisTermNames.size()> axis_term_values(const AxisTerms& a) {
-  return {a.angle_p, a.angle_i, a.angle_d, a.angle_brake, a.selective_factor, a.p,
-          a.i,       a.d,       a.ff,      a.brake,       a.output};
+  return {a.angle_p, a.angle_i, a.angle_d, a.angle_brake, a.selective_factor, a.p, a.i,
+          a.d,       a.ff,      a.brake,   a.output};
 }
 
 }  // namespace swiftlet::ground
