@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Checks every tracked C/C++ file against .clang-format (Debian's clang-format 14); exits 1 and
-# names the files that differ. With --fix, rewrites them instead.
+# Checks every C/C++ file (tracked or new) against .clang-format (Debian's clang-format 14);
+# exits 1 and names the files that differ. With --fix, rewrites them instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 format=$(command -v clang-format-14 || command -v clang-format || true)
 [ -n "$format" ] || { echo "check-format: clang-format missing (make deps installs it)" >&2; exit 2; }
-mapfile -t files < <(git ls-files '*.h' '*.hpp' '*.cpp' '*.cc' '*.c')
+# Tracked and new (not ignored) files, so a file not yet added is checked too.
+mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.h' '*.hpp' '*.cpp' '*.cc' '*.c')
 if [ "${1:-}" = "--fix" ]; then
   "$format" -i "${files[@]}"
   exit 0

@@ -6,7 +6,6 @@
 #include "swiftlet/ground/json_text.h"
 #include "swiftlet/ground/page_messages.h"
 #include "swiftlet/ground/telemetry_json.h"
-#include "swiftlet/params/parameters.h"
 
 namespace swiftlet::ground {
 

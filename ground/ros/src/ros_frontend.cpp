@@ -12,7 +12,7 @@
 #include "monotonic_clock.h"
 #include "swiftlet/ground/arm_request.h"
 #include "swiftlet/ground/latency_window.h"
-#include "swiftlet/params/parameters.h"
+#include "swiftlet/params/param_types.h"
 #include "swiftlet/ros/joy_input.h"
 
 namespace swiftlet::ros_frontend {
