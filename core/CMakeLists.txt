@@ -2,6 +2,7 @@
 # This file is also included by the cross builds (cmake/cross/CMakeLists.txt).
 add_library(swiftlet_core STATIC
   src/math/angle.cpp
+  src/math/arctangent.cpp
   src/math/euler.cpp
   src/math/quaternion.cpp
   src/math/vec3.cpp

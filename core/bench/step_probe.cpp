@@ -1,5 +1,6 @@
 // core_step_probe MODE [N]: runs N calls of one workload for callgrind to count instructions
 // (scripts/count-instructions.sh). Only calls inside the measure_* functions are counted there.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -27,6 +28,11 @@ __attribute__((noinline)) float measure_estimator(AttitudeEstimator& e, const Im
   e.update(s, 0.0025f);
   return e.attitude().w;
 }
+// Exactly one float divide and one square root per call: scripts/check-step-divides.sh proves
+// with it that its counter sees them before it trusts a count of zero.
+__attribute__((noinline)) float measure_canary(const volatile float& a, const volatile float& b) {
+  return a / b + std::sqrt(a);
+}
 
 }  // namespace swiftlet::bench
 
@@ -36,7 +42,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: core_step_probe step|step-fixed|step-stub|pid-float|pid-fixed|mixer|"
-                 "madgwick6|madgwick9|inertial6|inertial9 [N]\n");
+                 "mixer-saturated|madgwick6|madgwick9|inertial6|inertial9|canary [N]\n");
     return 2;
   }
   const char* mode = argv[1];
@@ -70,6 +76,18 @@ int main(int argc, char** argv) {
       const float x = static_cast<float>(i % 100) * 0.01f - 0.5f;
       sink += measure_mixer(m, {0.5f, x, -0.5f * x, 0.2f * x});
     }
+  } else if (std::strcmp(mode, "mixer-saturated") == 0) {
+    // Every call cuts roll/pitch and yaw: the mixer's worst case.
+    Mixer m;
+    m.configure({});
+    for (long i = 0; i < n; ++i) {
+      const float x = static_cast<float>(i % 100) * 0.01f + 0.5f;
+      sink += measure_mixer(m, {0.9f, x, -0.8f * x, (i % 2 == 0 ? 1.0f : -1.0f) * x});
+    }
+  } else if (std::strcmp(mode, "canary") == 0) {
+    const volatile float a = 2.0f;
+    const volatile float b = 3.0f;
+    for (long i = 0; i < n; ++i) sink += measure_canary(a, b);
   } else if (std::strncmp(mode, "madgwick", 8) == 0 || std::strncmp(mode, "inertial", 8) == 0) {
     const bool mag = mode[std::strlen(mode) - 1] == '9';
     MadgwickSettings ms;

@@ -26,6 +26,7 @@ add_executable(core_tests
   pid_test.cpp
   protocol_test.cpp
   rate_scheduler_test.cpp
+  reciprocal_test.cpp
   runtime_test.cpp
   selective_derivative_test.cpp
   triple_buffer_test.cpp

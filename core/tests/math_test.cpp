@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -112,6 +114,45 @@ TEST(Vec3, CrossDotNorm) {
   EXPECT_FLOAT_EQ(norm(Vec3{3, 4, 12}), 13.0f);
   EXPECT_EQ(normalized(Vec3{}), Vec3{});
   EXPECT_NEAR(norm(normalized(Vec3{1, 1, 1})), 1.0f, 1e-6f);
+}
+
+double angle_difference(float got, double want) {
+  const double e = std::fabs(double{got} - want);
+  return e > 3.14159265358979 ? std::fabs(e - 6.28318530717959) : e;  // +pi and -pi are one
+}
+
+// The per-step Euler angles (arctangent2, and atan2 in place of asin) against what libm gives
+// for the same float expressions (roll, yaw) and against pitch in double, on random attitudes
+// and within 0.005 deg of +-90 deg of pitch.
+TEST(Euler, FromQuaternionWithinFloatRoundingOfLibm) {
+  std::mt19937 rng(5);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  double worst_roll_yaw = 0.0, worst_pitch = 0.0, worst_asinf = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    Quaternion q{n(rng), n(rng), n(rng), n(rng)};
+    if (i % 10 == 0) q = from_axis_angle({0, 1, 0}, (i % 20 == 0 ? 1.0f : -1.0f) * 1.5707f) * q;
+    q = normalized(q);
+    const EulerZyx e = euler_from_quaternion(q);
+    const float r32 = 2.0f * (q.w * q.x + q.y * q.z), r33 = 1.0f - 2.0f * (q.x * q.x + q.y * q.y);
+    const float r21 = 2.0f * (q.w * q.z + q.x * q.y), r11 = 1.0f - 2.0f * (q.y * q.y + q.z * q.z);
+    worst_roll_yaw = std::fmax(worst_roll_yaw, angle_difference(e.roll, std::atan2(r32, r33)));
+    worst_roll_yaw = std::fmax(worst_roll_yaw, angle_difference(e.yaw, std::atan2(r21, r11)));
+    // Near +-90 deg asin is ill-conditioned (a rounding of s moves it by 1e-4 rad there), so
+    // the reference is atan2(s, cos p) in double, and libm's asinf is compared below 45 deg.
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    const double s = 2 * (w * y - z * x);
+    const double pitch = std::atan2(s, std::hypot(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)));
+    worst_pitch = std::fmax(worst_pitch, angle_difference(e.pitch, pitch));
+    if (std::fabs(pitch) < 0.785) {
+      const float s_float = 2.0f * (q.w * q.y - q.z * q.x);
+      worst_asinf = std::fmax(worst_asinf, angle_difference(e.pitch, std::asin(s_float)));
+    }
+  }
+  EXPECT_LT(worst_roll_yaw, 5e-7);  // 2 ulp at pi: each is within 1 of the truth
+  EXPECT_LT(worst_pitch, 4e-7);
+  // asinf also carries the quaternion's norm error (|q| = 1 +- 1e-7 scales s; atan2(s, cos p)
+  // does not see a scale): measured 6.6e-7 rad.
+  EXPECT_LT(worst_asinf, 1e-6);
 }
 
 }  // namespace

@@ -143,5 +143,59 @@ TEST(Mixer, OutputsStayInRangeForAnyInput) {
   }
 }
 
+// The desaturation as it was before the mixer lost its divides (every motor pair's margin over
+// its closing rate, 17 divides at -O3): the new one must agree to float rounding.
+struct PairwiseScales {
+  float attitude = 1.0f;
+  float yaw = 1.0f;
+};
+PairwiseScales pairwise_scales(const MotorFactors* f, float range, const MixerInput& in) {
+  PairwiseScales k;
+  float lo = 1e30f, hi = -1e30f;
+  for (int m = 0; m < 4; ++m) {
+    const float v = f[m].roll * in.roll + f[m].pitch * in.pitch;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (hi - lo > range) k.attitude = range / (hi - lo);
+  float a[4];
+  for (int m = 0; m < 4; ++m) {
+    a[m] = f[m].roll * (in.roll * k.attitude) + f[m].pitch * (in.pitch * k.attitude);
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const float closing = (f[i].yaw - f[j].yaw) * in.yaw;
+      const float margin = range - (a[i] - a[j]);
+      // closing > 0: the old code lacked it, so a same-rotation pair left a hair over range by
+      // step 1's rounding gave -4.8e-8 / 0 = -inf and cut yaw to nothing.
+      if (closing > 0.0f && closing > margin) {
+        k.yaw = std::min(k.yaw, std::max(0.0f, margin / closing));
+      }
+    }
+  }
+  return k;
+}
+
+TEST(Mixer, AgreesWithThePairwiseDivisionToFloatRounding) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  int cut_attitude = 0, cut_yaw = 0;
+  for (MixerGeometry g : {MixerGeometry::kQuadX, MixerGeometry::kQuadPlus}) {
+    const Mixer m = mixer(g, 0.05f);
+    for (int i = 0; i < 50000; ++i) {
+      const MixerInput in{0.5f, u(rng), u(rng), u(rng)};
+      const MixerResult r = m.mix(in);
+      const PairwiseScales want = pairwise_scales(motor_factors(g), 0.95f, in);
+      ASSERT_NEAR(r.attitude_scale, want.attitude, 3e-7f * want.attitude) << i;  // 2.5 ulp
+      // The yaw delivered; the scale itself is ill-conditioned when |yaw| is tiny.
+      ASSERT_NEAR(in.yaw * r.yaw_scale, in.yaw * want.yaw, 1e-6f) << i;
+      cut_attitude += want.attitude < 1.0f;
+      cut_yaw += want.yaw < 1.0f;
+    }
+  }
+  EXPECT_GT(cut_attitude, 10000);  // both cuts are exercised, not only the easy path
+  EXPECT_GT(cut_yaw, 10000);
+}
+
 }  // namespace
 }  // namespace swiftlet

@@ -19,6 +19,18 @@ constexpr MotorFactors kQuadPlus[kMotorCount] = {
     {+1.0f, 0.0f, -1.0f},  // M4 left, CW
 };
 
+// The yaw cut in Mixer::mix relies on every yaw factor being +1 or -1.
+constexpr bool unit_yaw(const MotorFactors (&table)[kMotorCount]) {
+  for (const MotorFactors& m : table) {
+    if (m.yaw != 1.0f && m.yaw != -1.0f) return false;
+  }
+  return true;
+}
+static_assert(unit_yaw(kQuadX) && unit_yaw(kQuadPlus));
+
+// Below this, a yaw command moves no motor by a representable amount: never cut.
+constexpr float kNoYaw = 1e-30f;
+
 struct Spread {
   float low;
   float high;
@@ -55,8 +67,8 @@ MixerResult Mixer::mix(const MixerInput& in) const {
   const Spread rp = spread_of([&](int m) { return f[m].roll * in.roll + f[m].pitch * in.pitch; });
   const float rp_width = rp.high - rp.low;
   if (rp_width > range) {
-    // rare (saturation only): the divide is off the usual path
-    r.attitude_scale = range / rp_width;
+    // saturation only, and rp_width > range >= 0.51: within reciprocal()'s domain
+    r.attitude_scale = quotient_of(range, rp_width);
     r.saturated = true;
   }
   const float roll = in.roll * r.attitude_scale;
@@ -65,18 +77,23 @@ MixerResult Mixer::mix(const MixerInput& in) const {
   for (int m = 0; m < kMotorCount; ++m) attitude[m] = f[m].roll * roll + f[m].pitch * pitch;
 
   const Spread with_yaw = spread_of([&](int m) { return attitude[m] + f[m].yaw * in.yaw; });
-  if (with_yaw.high - with_yaw.low > range) {
-    // Largest yaw scale k in [0, 1] keeping every pair of motors within range:
-    // a_i - a_j + (f_i - f_j) yaw k <= range. Divides only when yaw must be cut.
-    for (int i = 0; i < kMotorCount; ++i) {
-      for (int j = 0; j < kMotorCount; ++j) {
-        const float closing = (f[i].yaw - f[j].yaw) * in.yaw;
-        const float margin = range - (attitude[i] - attitude[j]);
-        if (closing > margin) {  // k = 1 would overflow this pair (closing > 0 here)
-          r.yaw_scale = min_of(r.yaw_scale, max_of(0.0f, margin / closing));
-        }
+  const float yaw_magnitude = abs_of(in.yaw);
+  if (with_yaw.high - with_yaw.low > range && yaw_magnitude > kNoYaw) {
+    // Largest yaw scale k in [0, 1] keeping every motor pair within range. Yaw factors are +-1,
+    // so the pair that overflows first is the highest motor yawing with the command and the
+    // lowest yawing against it: a_with - a_against + 2 |yaw| k <= range. One reciprocal, only
+    // when yaw must be cut.
+    float high_with = -1e30f;
+    float low_against = 1e30f;
+    for (int m = 0; m < kMotorCount; ++m) {
+      if (f[m].yaw * in.yaw > 0.0f) {
+        high_with = max_of(high_with, attitude[m]);
+      } else {
+        low_against = min_of(low_against, attitude[m]);
       }
     }
+    const float room = max_of(0.0f, range - (high_with - low_against));
+    r.yaw_scale = min_of(1.0f, room * 0.5f * reciprocal(yaw_magnitude));
     r.saturated = true;
   }
   const float yaw = in.yaw * r.yaw_scale;

@@ -4,6 +4,8 @@
 
 #include "swiftlet/estimation/initial_attitude.h"
 #include "swiftlet/math/angle.h"
+#include "swiftlet/math/arctangent.h"
+#include "swiftlet/math/reciprocal.h"
 #include "swiftlet/math/scalar.h"
 
 namespace swiftlet {
@@ -22,7 +24,7 @@ Quaternion small_rotation(const Vec3& theta) {
 Vec3 clamp_norm(const Vec3& v, float max_norm) {
   const float n2 = norm_squared(v);
   if (n2 <= max_norm * max_norm) return v;
-  return v * (max_norm / std::sqrt(n2));
+  return v * (max_norm * inverse_sqrt(n2));
 }
 
 }  // namespace
@@ -114,8 +116,10 @@ void InertialLowPassAhrs::update(const ImuSample& sample, float dt_s) {
   const Vec3 down = normalized(-rotate(q_inc_, accel_i));  // should be (0, 0, 1)
   const float w2 = 0.5f * (1.0f + down.z);
   if (w2 > 1e-6f) {
-    const float w = std::sqrt(w2);
-    const float k = 0.5f / w;
+    // w = sqrt(w2) and k = 0.5 / w from one inverse square root.
+    const float inv_w = inverse_sqrt(w2);
+    const float w = w2 * inv_w;
+    const float k = 0.5f * inv_w;
     // Shortest rotation taking `down` to (0, 0, 1): axis down x z, half-angle identities.
     const Quaternion correction{w, down.y * k, -down.x * k, 0.0f};
     q_inc_ = normalized(correction * q_inc_);
@@ -183,9 +187,10 @@ void InertialLowPassAhrs::update_rest(const ImuSample& sample, float dt_s) {
 
 void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
   const Vec3 m = rotate(attitude(), mag);  // field in NED as currently estimated
-  const float horizontal = std::sqrt(m.x * m.x + m.y * m.y);
+  const float horizontal2 = m.x * m.x + m.y * m.y;
+  const float horizontal = horizontal2 > 0.0f ? horizontal2 * inverse_sqrt(horizontal2) : 0.0f;
   const float field = norm(m);
-  const float dip = std::atan2(m.z, horizontal);
+  const float dip = arctangent2(m.z, horizontal);
   const float dip_tol = deg_to_rad(s_.mag_dip_tolerance);
   const bool matches_reference =
       abs_of(field - mag_norm_ref_) <= s_.mag_norm_tolerance * mag_norm_ref_ &&
@@ -211,7 +216,7 @@ void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
   mag_candidate_s_ = 0.0f;
   if (horizontal <= 0.0f) return;
   // Heading error: the field's horizontal direction should be north (+x).
-  const float error = -std::atan2(m.y, m.x);
+  const float error = -arctangent2(m.y, m.x);
   if (!heading_set_) {  // first field sample: take its heading at once (sin/cos once)
     heading_ = from_axis_angle({0.0f, 0.0f, 1.0f}, error) * heading_;
     heading_set_ = true;

@@ -1,8 +1,7 @@
 #include "swiftlet/estimation/madgwick.h"
 
-#include <cmath>
-
 #include "swiftlet/estimation/initial_attitude.h"
+#include "swiftlet/math/reciprocal.h"
 
 namespace swiftlet {
 
@@ -70,7 +69,8 @@ void Madgwick::update(const ImuSample& sample, float dt_s) {
     if (use_mag) {
       const Vec3 m = normalized(sample.mag_ut);
       const Vec3 h = rotate(q_, m);  // field in the earth frame
-      float bx = std::sqrt(h.x * h.x + h.y * h.y);
+      const float bx2 = h.x * h.x + h.y * h.y;
+      float bx = bx2 > 0.0f ? bx2 * inverse_sqrt(bx2) : 0.0f;
       float bz = h.z;
       if (s_.mag_reference == MadgwickMagReference::kCCode) {
         bx *= 0.5f;
@@ -79,7 +79,7 @@ void Madgwick::update(const ImuSample& sample, float dt_s) {
       grad = grad + magnetic_gradient(q_, bx, bz, m);
     }
     const float n2 = norm_squared(grad);
-    if (n2 > 0.0f) q_dot = q_dot + grad * (-s_.beta / std::sqrt(n2));
+    if (n2 > 0.0f) q_dot = q_dot + grad * (-s_.beta * inverse_sqrt(n2));
   }
   q_ = normalized(q_ + q_dot * dt_s);
 }

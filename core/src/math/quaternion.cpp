@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include "swiftlet/math/reciprocal.h"
+
 namespace swiftlet {
 
 Quaternion normalized(const Quaternion& q) {
   const float n2 = norm_squared(q);
   if (n2 <= 0.0f) return Quaternion::identity();
-  return q * (1.0f / std::sqrt(n2));  // exact rsqrt: identical on every target (no bit hacks)
+  return q * inverse_sqrt(n2);
 }
 
 Vec3 rotate(const Quaternion& q, const Vec3& v) {

@@ -36,10 +36,10 @@ class SelectiveDerivative {
     if (k_ <= T(0.0f)) return T(0.0f);  // max(0, .): X + 1 > 0, so the sign is k's
     const T x = abs_of(error_deg - center_) * abs_of(error_deg + center_) * sigma_;
     const T denominator = x + T(1.0f);
-    // min(1, k / d) without dividing when the result clips to 1 (most of the flight):
-    // the S3 FPU has no divide instruction.
+    // min(1, k / d): the S3 FPU has no divide instruction, so 1 when it clips (most of the
+    // flight), else k times the reciprocal of d.
     if (denominator <= k_) return T(1.0f);
-    return k_ / denominator;
+    return quotient_of(k_, denominator);
   }
 
  private:

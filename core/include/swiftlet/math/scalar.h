@@ -2,6 +2,7 @@
 #pragma once
 
 #include "swiftlet/math/fixed_point.h"
+#include "swiftlet/math/reciprocal.h"
 
 namespace swiftlet {
 
@@ -29,6 +30,14 @@ constexpr T min_of(T a, T b) {
 template <typename T>
 constexpr T max_of(T a, T b) {
   return a < b ? b : a;
+}
+
+// a / b for 1e-37 <= b <= 1e37 on per-step paths: a float by reciprocal() (the S3 has no divide
+// instruction; within 1.5e-7 of a / b), a Fixed by its exact integer divide.
+constexpr float quotient_of(float a, float b) { return a * reciprocal(b); }
+template <int F>
+constexpr Fixed<F> quotient_of(Fixed<F> a, Fixed<F> b) {
+  return a / b;
 }
 
 // -1, 0 or +1 in the scalar's own type.

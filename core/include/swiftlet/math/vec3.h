@@ -43,7 +43,7 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 
 constexpr float norm_squared(const Vec3& v) { return dot(v, v); }
 
-// Euclidean norm (one sqrtf: keep it off hot paths where norm_squared will do).
+// Euclidean norm, by one inverse_sqrt (math/reciprocal.h): 14 operations, no square root.
 float norm(const Vec3& v);
 
 // v scaled to unit length; the zero vector is returned unchanged (there is no direction to keep).
