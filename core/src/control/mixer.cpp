@@ -36,13 +36,11 @@ struct Spread {
   float high;
 };
 
-template <typename Fn>
-Spread spread_of(Fn&& value_of) {
-  Spread s{value_of(0), value_of(0)};
+Spread spread_of(const float (&v)[kMotorCount]) {
+  Spread s{v[0], v[0]};
   for (int m = 1; m < kMotorCount; ++m) {
-    const float v = value_of(m);
-    s.low = min_of(s.low, v);
-    s.high = max_of(s.high, v);
+    s.low = min_of(s.low, v[m]);
+    s.high = max_of(s.high, v[m]);
   }
   return s;
 }
@@ -63,22 +61,26 @@ MixerResult Mixer::mix(const MixerInput& in) const {
   const MotorFactors* f = factors_ != nullptr ? factors_ : kQuadX;
   const float range = 1.0f - s_.idle;
 
-  // Step 1: fit roll/pitch, then yaw, into the usable range.
-  const Spread rp = spread_of([&](int m) { return f[m].roll * in.roll + f[m].pitch * in.pitch; });
+  // Step 1: fit roll/pitch, then yaw, into the usable range. Each is recomputed only when it
+  // was cut, so the usual tick mixes once.
+  float attitude[kMotorCount];
+  for (int m = 0; m < kMotorCount; ++m) attitude[m] = f[m].roll * in.roll + f[m].pitch * in.pitch;
+  const Spread rp = spread_of(attitude);
   const float rp_width = rp.high - rp.low;
   if (rp_width > range) {
     // saturation only, and rp_width > range >= 0.51: within reciprocal()'s domain
     r.attitude_scale = quotient_of(range, rp_width);
     r.saturated = true;
+    const float roll = in.roll * r.attitude_scale;
+    const float pitch = in.pitch * r.attitude_scale;
+    for (int m = 0; m < kMotorCount; ++m) attitude[m] = f[m].roll * roll + f[m].pitch * pitch;
   }
-  const float roll = in.roll * r.attitude_scale;
-  const float pitch = in.pitch * r.attitude_scale;
-  float attitude[kMotorCount];
-  for (int m = 0; m < kMotorCount; ++m) attitude[m] = f[m].roll * roll + f[m].pitch * pitch;
 
-  const Spread with_yaw = spread_of([&](int m) { return attitude[m] + f[m].yaw * in.yaw; });
+  float motor[kMotorCount];
+  for (int m = 0; m < kMotorCount; ++m) motor[m] = attitude[m] + f[m].yaw * in.yaw;
+  Spread final_spread = spread_of(motor);
   const float yaw_magnitude = abs_of(in.yaw);
-  if (with_yaw.high - with_yaw.low > range && yaw_magnitude > kNoYaw) {
+  if (final_spread.high - final_spread.low > range && yaw_magnitude > kNoYaw) {
     // Largest yaw scale k in [0, 1] keeping every motor pair within range. Yaw factors are +-1,
     // so the pair that overflows first is the highest motor yawing with the command and the
     // lowest yawing against it: a_with - a_against + 2 |yaw| k <= range. One reciprocal, only
@@ -95,10 +97,10 @@ MixerResult Mixer::mix(const MixerInput& in) const {
     const float room = max_of(0.0f, range - (high_with - low_against));
     r.yaw_scale = min_of(1.0f, room * 0.5f * reciprocal(yaw_magnitude));
     r.saturated = true;
+    const float yaw = in.yaw * r.yaw_scale;
+    for (int m = 0; m < kMotorCount; ++m) motor[m] = attitude[m] + f[m].yaw * yaw;
+    final_spread = spread_of(motor);
   }
-  const float yaw = in.yaw * r.yaw_scale;
-  for (int m = 0; m < kMotorCount; ++m) attitude[m] += f[m].yaw * yaw;
-  const Spread final_spread = spread_of([&](int m) { return attitude[m]; });
 
   // Step 2: shift the collective so every motor lies in [idle, 1].
   const float requested = clamp_of(in.throttle, 0.0f, 1.0f);
@@ -116,7 +118,7 @@ MixerResult Mixer::mix(const MixerInput& in) const {
   }
   r.throttle = throttle;
   for (int m = 0; m < kMotorCount; ++m) {
-    r.motors.command[static_cast<unsigned>(m)] = clamp_of(throttle + attitude[m], s_.idle, 1.0f);
+    r.motors.command[static_cast<unsigned>(m)] = clamp_of(throttle + motor[m], s_.idle, 1.0f);
   }
   return r;
 }

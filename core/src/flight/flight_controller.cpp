@@ -105,7 +105,7 @@ FlightController::AttitudeEstimate FlightController::update_estimate(const ImuSa
   }
   AttitudeEstimate e;
   e.attitude = estimator_.attitude();
-  e.euler = euler_from_quaternion(e.attitude);
+  e.tilt = roll_pitch_from_quaternion(e.attitude);
   e.rate_dps[0] = rad_to_deg(imu.gyro_rad_s.x);
   e.rate_dps[1] = rad_to_deg(imu.gyro_rad_s.y);
   e.rate_dps[2] = rad_to_deg(imu.gyro_rad_s.z);
@@ -122,18 +122,20 @@ void FlightController::update_flight_state(const ImuSample& imu, const PilotComm
   in.imu_healthy = imu.healthy;
   in.estimator_ready = estimator_.ready();
   in.loop_rate_ok = loop_stats_.rate_ok(min_loop_ratio_);
-  // Magnitudes for the land detector: two square roots per tick, the only ones outside the
-  // estimator.
-  in.accel_g = norm(imu.accel_m_s2) * kInvGravity;
-  in.gyro_dps = rad_to_deg(norm(imu.gyro_rad_s));
+  // Magnitudes for the land detector, which only a failsafe descent consults (a tick that
+  // enters failsafe starts it in its hold phase): not worked out on the other ticks.
+  if (state_machine_.state() == FlightState::kFailsafe) {
+    in.accel_g = norm(imu.accel_m_s2) * kInvGravity;
+    in.gyro_dps = rad_to_deg(norm(imu.gyro_rad_s));
+  }
   state_machine_.update(in);
 }
 
 MixerResult FlightController::fly(const AttitudeTarget& target, const AttitudeEstimate& estimate,
                                   float throttle, std::uint64_t now_us) {
   AttitudeMeasurement m;
-  m.roll_deg = rad_to_deg(estimate.euler.roll);
-  m.pitch_deg = rad_to_deg(estimate.euler.pitch);
+  m.roll_deg = rad_to_deg(estimate.tilt.roll);
+  m.pitch_deg = rad_to_deg(estimate.tilt.pitch);
   for (int a = 0; a < 3; ++a) m.rate_dps[a] = estimate.rate_dps[a];
   m.throttle = throttle;
   ControlFlags flags;
@@ -180,9 +182,8 @@ void FlightController::fill_telemetry(const ImuSample& imu, const PilotCommand& 
   t.estimator_ready = estimator_.ready();
   t.mixer_saturated = out.saturated;
   t.attitude = estimate.attitude;
-  t.roll_deg = rad_to_deg(estimate.euler.roll);
-  t.pitch_deg = rad_to_deg(estimate.euler.pitch);
-  t.yaw_deg = rad_to_deg(estimate.euler.yaw);
+  t.roll_deg = rad_to_deg(estimate.tilt.roll);
+  t.pitch_deg = rad_to_deg(estimate.tilt.pitch);
   for (int a = 0; a < 3; ++a) {
     t.rate_dps[a] = estimate.rate_dps[a];
     t.axes[a] = controller_.terms(a);

@@ -15,21 +15,22 @@ Quaternion quaternion_from_euler(const EulerZyx& e) {
           cr * cp * sy - sr * sp * cy};
 }
 
-// Runs every control step: no divide, square root or library call (math/arctangent.h).
-EulerZyx euler_from_quaternion(const Quaternion& q) {
-  EulerZyx e;
+RollPitch roll_pitch_from_quaternion(const Quaternion& q) {
   // Third row of the rotation matrix: (-sin p, sin r cos p, cos r cos p).
   const float r32 = 2.0f * (q.w * q.x + q.y * q.z);
   const float r33 = 1.0f - 2.0f * (q.x * q.x + q.y * q.y);
   float s = 2.0f * (q.w * q.y - q.z * q.x);
   s = s > 1.0f ? 1.0f : (s < -1.0f ? -1.0f : s);
-  e.roll = arctangent2(r32, r33);
   // pitch = asin(s) = atan2(s, cos p), cos p = |(r32, r33)|: better conditioned than asin near
   // +-90 deg, and no square root.
   const float c2 = r32 * r32 + r33 * r33;
-  e.pitch = arctangent2(s, c2 > 0.0f ? c2 * inverse_sqrt(c2) : 0.0f);
-  e.yaw = arctangent2(2.0f * (q.w * q.z + q.x * q.y), 1.0f - 2.0f * (q.y * q.y + q.z * q.z));
-  return e;
+  return {arctangent2(r32, r33), arctangent2(s, c2 > 0.0f ? c2 * inverse_sqrt(c2) : 0.0f)};
+}
+
+EulerZyx euler_from_quaternion(const Quaternion& q) {
+  const RollPitch rp = roll_pitch_from_quaternion(q);
+  return {rp.roll, rp.pitch,
+          arctangent2(2.0f * (q.w * q.z + q.x * q.y), 1.0f - 2.0f * (q.y * q.y + q.z * q.z))};
 }
 
 }  // namespace swiftlet

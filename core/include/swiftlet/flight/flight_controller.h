@@ -61,7 +61,7 @@ class FlightController {
   // This tick's attitude and body rates, as the controller and telemetry use them.
   struct AttitudeEstimate {
     Quaternion attitude;
-    EulerZyx euler;
+    RollPitch tilt;  // yaw is not needed: the yaw loop holds a rate
     float rate_dps[3] = {0.0f, 0.0f, 0.0f};
   };
 

@@ -25,7 +25,7 @@ struct FlightTelemetry {
   bool estimator_ready = false;
   bool mixer_saturated = false;
   Quaternion attitude;
-  float roll_deg = 0.0f, pitch_deg = 0.0f, yaw_deg = 0.0f;
+  float roll_deg = 0.0f, pitch_deg = 0.0f;  // the angle loop's; heading is in `attitude`
   float rate_dps[3] = {0.0f, 0.0f, 0.0f};
   Vec3 accel_m_s2;        // specific force of this tick's IMU sample, FRD (level at rest: 0, 0, -g)
   AttitudeTarget target;  // what the controller was asked for this tick
