@@ -5,7 +5,6 @@ add_library(swiftlet_core STATIC
   src/math/arctangent.cpp
   src/math/euler.cpp
   src/math/quaternion.cpp
-  src/math/vec3.cpp
   src/control/attitude_controller.cpp
   src/control/betaflight_style_pid.cpp
   src/control/low_pass.cpp

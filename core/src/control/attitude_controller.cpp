@@ -120,16 +120,15 @@ void AttitudeController::reset() {
 
 TorqueCommand AttitudeController::update(const AttitudeTarget& target, const AttitudeMeasurement& m,
                                          const ControlFlags& flags) {
-  return s_.fixed_point ? run(fixed_bank_, 1.0f / kFixedTorqueScale, target, m, flags)
-                        : run(float_bank_, 1.0f, target, m, flags);
+  return s_.fixed_point ? run(fixed_bank_, target, m, flags) : run(float_bank_, target, m, flags);
 }
 
 // Roll and pitch through the outer loop (angle -> rate set-point, or angle -> torque in the
 // single-loop structure), then every axis the outer loop did not finish through the rate loop.
 template <typename T>
-TorqueCommand AttitudeController::run(PidBank<T>& bank, float inv_torque_scale,
-                                      const AttitudeTarget& target, const AttitudeMeasurement& m,
-                                      const ControlFlags& flags) {
+TorqueCommand AttitudeController::run(PidBank<T>& bank, const AttitudeTarget& target,
+                                      const AttitudeMeasurement& m, const ControlFlags& flags) {
+  constexpr float inv_torque_scale = kInvTorqueScale<T>;
   const bool single_loop = target.angle_mode && s_.structure == ControlStructure::kSingleLoop &&
                            !uses_betaflight_rate_loop(s_.law);
   float torque[3] = {0.0f, 0.0f, 0.0f};

@@ -58,7 +58,7 @@ void InertialLowPassAhrs::configure(const InertialLowPassSettings& s) {
 void InertialLowPassAhrs::reset() {
   initialised_ = false;
   has_seed_ = false;
-  q_gyr_ = q_inc_ = Quaternion::identity();
+  q_gyr_ = q_inc_ = tilt_ = attitude_ = Quaternion::identity();
   heading_ = Quaternion::identity();
   bias_ = {};
   rest_s_ = 0.0f;
@@ -67,7 +67,7 @@ void InertialLowPassAhrs::reset() {
   heading_set_ = false;
 }
 
-Quaternion InertialLowPassAhrs::attitude() const { return heading_ * q_inc_ * q_gyr_; }
+Quaternion InertialLowPassAhrs::attitude() const { return attitude_; }
 
 void InertialLowPassAhrs::initialise(const ImuSample& sample) {
   const bool use_mag = s_.use_magnetometer && sample.has_mag;
@@ -77,6 +77,7 @@ void InertialLowPassAhrs::initialise(const ImuSample& sample) {
   has_seed_ = false;
   heading_set_ = seeded;  // a seeded heading is corrected gradually, not snapped
   q_inc_ = heading_ = Quaternion::identity();
+  tilt_ = attitude_ = q_gyr_;
   accel_lp_.reset_to(rotate(q_gyr_, sample.accel_m_s2));
   accel_short_lp_.reset_to(rotate(q_gyr_, sample.accel_m_s2));
   thrust_short_lp_.reset_to(-body_z_in_world(q_gyr_));
@@ -115,21 +116,25 @@ void InertialLowPassAhrs::update(const ImuSample& sample, float dt_s) {
   const Vec3 accel_i = rejected ? accel_lp_.s2 : accel_lp_.apply(specific_force_i);
   const Vec3 down = normalized(-rotate(q_inc_, accel_i));  // should be (0, 0, 1)
   const float w2 = 0.5f * (1.0f + down.z);
-  if (w2 > 1e-6f) {
+  const bool corrected = w2 > 1e-6f;
+  Quaternion correction;
+  if (corrected) {
     // w = sqrt(w2) and k = 0.5 / w from one inverse square root.
     const float inv_w = inverse_sqrt(w2);
     const float w = w2 * inv_w;
     const float k = 0.5f * inv_w;
     // Shortest rotation taking `down` to (0, 0, 1): axis down x z, half-angle identities.
-    const Quaternion correction{w, down.y * k, -down.x * k, 0.0f};
+    correction = {w, down.y * k, -down.x * k, 0.0f};
     q_inc_ = normalized(correction * q_inc_);
-    if (s_.bias_motion_gain > 0.0f && !at_rest()) {
-      // The correction this tick, seen in the body frame: persistent parts are gyro drift.
-      const Vec3 theta_earth{2.0f * correction.x, 2.0f * correction.y, 0.0f};
-      const Vec3 theta_body = rotate_inverse(q_inc_ * q_gyr_, theta_earth);
-      bias_ = clamp_norm(bias_ - theta_body * s_.bias_motion_gain, deg_to_rad(s_.max_bias));
-    }
   }
+  tilt_ = q_inc_ * q_gyr_;
+  if (corrected && s_.bias_motion_gain > 0.0f && !at_rest()) {
+    // The correction this tick, seen in the body frame: persistent parts are gyro drift.
+    const Vec3 theta_earth{2.0f * correction.x, 2.0f * correction.y, 0.0f};
+    const Vec3 theta_body = rotate_inverse(tilt_, theta_earth);
+    bias_ = clamp_norm(bias_ - theta_body * s_.bias_motion_gain, deg_to_rad(s_.max_bias));
+  }
+  attitude_ = heading_ * tilt_;
 
   // 3. Heading from the magnetometer, about the vertical only.
   if (s_.use_magnetometer && sample.has_mag && norm_squared(sample.mag_ut) > 0.0f) {
@@ -186,7 +191,7 @@ void InertialLowPassAhrs::update_rest(const ImuSample& sample, float dt_s) {
 }
 
 void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
-  const Vec3 m = rotate(attitude(), mag);  // field in NED as currently estimated
+  const Vec3 m = rotate(attitude_, mag);  // field in NED as currently estimated
   const float horizontal2 = m.x * m.x + m.y * m.y;
   const float horizontal = horizontal2 > 0.0f ? horizontal2 * inverse_sqrt(horizontal2) : 0.0f;
   const float field = norm(m);
@@ -220,10 +225,12 @@ void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
   if (!heading_set_) {  // first field sample: take its heading at once (sin/cos once)
     heading_ = from_axis_angle({0.0f, 0.0f, 1.0f}, error) * heading_;
     heading_set_ = true;
+    attitude_ = heading_ * tilt_;
     return;
   }
   // Small step: (1, 0, 0, step/2) normalised is the rotation to second order.
   heading_ = normalized(Quaternion{1.0f, 0.0f, 0.0f, 0.5f * error * k_mag_} * heading_);
+  attitude_ = heading_ * tilt_;
 }
 
 }  // namespace swiftlet

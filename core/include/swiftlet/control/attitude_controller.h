@@ -28,6 +28,11 @@ struct AttitudeControllerSettings {
 };
 
 inline constexpr float kFixedTorqueScale = 1000.0f;
+// What a bank's torque output is multiplied by: a constant, so the float bank's 1 folds away.
+template <typename T>
+inline constexpr float kInvTorqueScale = 1.0f / kFixedTorqueScale;
+template <>
+inline constexpr float kInvTorqueScale<float> = 1.0f;
 
 template <typename T>
 struct PidBank {
@@ -49,8 +54,8 @@ class AttitudeController {
 
  private:
   template <typename T>
-  TorqueCommand run(PidBank<T>& bank, float inv_torque_scale, const AttitudeTarget& target,
-                    const AttitudeMeasurement& m, const ControlFlags& flags);
+  TorqueCommand run(PidBank<T>& bank, const AttitudeTarget& target, const AttitudeMeasurement& m,
+                    const ControlFlags& flags);
 
   AttitudeControllerSettings s_;
   PidBank<float> float_bank_;

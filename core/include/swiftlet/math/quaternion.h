@@ -31,14 +31,24 @@ constexpr float norm_squared(const Quaternion& q) {
   return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
 }
 
-// Unit quaternion with one reciprocal square root; a zero quaternion becomes identity.
-Quaternion normalized(const Quaternion& q);
+// Unit quaternion with one inverse square root; a zero quaternion becomes identity.
+constexpr Quaternion normalized(const Quaternion& q) {
+  const float n2 = norm_squared(q);
+  return n2 > 0.0f ? q * inverse_sqrt(n2) : Quaternion::identity();
+}
 
 // Rotates a body-frame vector into the world frame.
-Vec3 rotate(const Quaternion& q, const Vec3& v_body);
+constexpr Vec3 rotate(const Quaternion& q, const Vec3& v_body) {
+  // v' = v + 2w(u x v) + 2 u x (u x v), u = vector part: 2 cross products, no full q*v*q^-1.
+  const Vec3 u{q.x, q.y, q.z};
+  const Vec3 t = cross(u, v_body) * 2.0f;
+  return v_body + t * q.w + cross(u, t);
+}
 
 // Rotates a world-frame vector into the body frame.
-Vec3 rotate_inverse(const Quaternion& q, const Vec3& v_world);
+constexpr Vec3 rotate_inverse(const Quaternion& q, const Vec3& v_world) {
+  return rotate(conjugate(q), v_world);
+}
 
 // The body z axis expressed in the world frame (third column of the rotation matrix): cheaper
 // than rotate(q, {0, 0, 1}) where only thrust direction is needed.

@@ -1,6 +1,8 @@
 // Vec3: a plain three-component float vector (body or world frame, units at the call site).
 #pragma once
 
+#include "swiftlet/math/reciprocal.h"
+
 namespace swiftlet {
 
 struct Vec3 {
@@ -43,10 +45,17 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 
 constexpr float norm_squared(const Vec3& v) { return dot(v, v); }
 
-// Euclidean norm, by one inverse_sqrt (math/reciprocal.h): 14 operations, no square root.
-float norm(const Vec3& v);
+// Euclidean norm, by one inverse_sqrt (math/reciprocal.h): no square root. Inline, as the
+// normalisations below, because the estimators call them every step.
+constexpr float norm(const Vec3& v) {
+  const float n2 = norm_squared(v);
+  return n2 > 0.0f ? n2 * inverse_sqrt(n2) : 0.0f;
+}
 
 // v scaled to unit length; the zero vector is returned unchanged (there is no direction to keep).
-Vec3 normalized(const Vec3& v);
+constexpr Vec3 normalized(const Vec3& v) {
+  const float n2 = norm_squared(v);
+  return n2 > 0.0f ? v * inverse_sqrt(n2) : v;
+}
 
 }  // namespace swiftlet
