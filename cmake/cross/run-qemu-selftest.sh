@@ -1,7 +1,10 @@
 #!/bin/sh
 # Runs the core self-test on an emulated Cortex-M4F (QEMU mps2-an386, semihosting) and on the
-# host, then checks that both produced the same control-output hash: the same source gives
-# bit-identical PID and mixer outputs on a 32-bit FPU target and on x86-64.
+# host, then checks that both produced the same hashes: the same source gives bit-identical PID
+# and mixer outputs, and bit-identical closed-loop flights (truth estimator and the flight's
+# own inertial AHRS), on a 32-bit FPU target and on x86-64. The flights can agree because the
+# control step calls no libm function (docs/core.md, "Divides and square roots"): picolibc's
+# and glibc's asinf differed in the last bit when the step still took pitch from asin.
 # usage: run-qemu-selftest.sh QEMU TARGET.ELF HOST_SELFTEST
 qemu=$1
 elf=$2
@@ -22,11 +25,14 @@ if [ "$target_hash" != "$host_hash" ]; then
   echo "error: PID/mixer outputs differ between Cortex-M4F ($target_hash) and host ($host_hash)" >&2
   exit 1
 fi
-t_loop=$(echo "$out" | grep '^closed_loop_hash=')
-h_loop=$(echo "$host_out" | grep '^closed_loop_hash=')
-if [ "$t_loop" = "$h_loop" ]; then
-  echo "closed loop (FlightController + libm trig): bit-identical on both"
-else
-  echo "closed loop (FlightController + libm trig): differs in the last bits - informational; picolibc and glibc sinf/asinf round differently (sqrtf and atan2f agree)"
-fi
+for name in closed_loop_hash estimator_loop_hash; do
+  t_loop=$(echo "$out" | grep "^$name=")
+  h_loop=$(echo "$host_out" | grep "^$name=")
+  [ -n "$t_loop" ] || { echo "error: no $name line from the target" >&2; exit 1; }
+  if [ "$t_loop" != "$h_loop" ]; then
+    echo "error: closed-loop flight differs between Cortex-M4F ($t_loop) and host ($h_loop)" >&2
+    exit 1
+  fi
+  echo "closed loop bit-identical on both: $h_loop"
+done
 echo "PID/mixer outputs bit-identical on Cortex-M4F and host: $host_hash"

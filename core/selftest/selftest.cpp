@@ -135,11 +135,15 @@ void control_hash_and_fixed_agreement() {
   g_result.control_hash = h;
 }
 
-void closed_loop_flight() {
+// own_estimator: the FlightController flies its own estimator (the default inertial AHRS) on
+// the plant's IMU samples; otherwise a truth stub, so the control part alone is hashed.
+std::uint32_t closed_loop_flight(bool own_estimator) {
   testing::TruthEstimator estimator;
   testing::ToyRotorPlant plant;
   plant.attitude = quaternion_from_euler({deg_to_rad(10.0f), deg_to_rad(-5.0f), 0.0f});
-  FlightController fc(estimator);
+  FlightController stubbed(estimator);
+  FlightController own;
+  FlightController& fc = own_estimator ? own : stubbed;
   PilotCommand cmd;
   std::uint64_t t = 1000;
   const std::uint64_t dt_us = 2500;
@@ -161,7 +165,8 @@ void closed_loop_flight() {
     if (i == 2300) {  // 5.75 s: levelled after 4 s of flight
       const EulerZyx e = euler_from_quaternion(plant.attitude);
       check(near(rad_to_deg(e.roll), 0.0f, 1.0f) && near(rad_to_deg(e.pitch), 0.0f, 1.0f),
-            "closed loop levels within 1 degree");
+            own_estimator ? "closed loop on the own estimator levels within 1 degree"
+                          : "closed loop levels within 1 degree");
     }
   }
   check(armed, "closed loop: armed");
@@ -169,7 +174,7 @@ void closed_loop_flight() {
   check(fc.state() == FlightState::kDisarmed &&
             fc.state_machine().last_disarm() == DisarmReason::kLanded,
         "closed loop: landed and disarmed after failsafe");
-  g_result.closed_loop_hash = h;
+  return h;
 }
 
 // The firmware's portable drivers on the target: the MPU-6050 sequence against the register
@@ -288,7 +293,8 @@ Result run() {
   check_state_refusal();
   check_drivers();
   check_control_task_body();
-  closed_loop_flight();
+  g_result.closed_loop_hash = closed_loop_flight(false);
+  g_result.estimator_loop_hash = closed_loop_flight(true);
   return g_result;
 }
 

@@ -10,8 +10,9 @@ namespace swiftlet::selftest {
 struct Result {
   int checks = 0;
   int failures = 0;
-  std::uint32_t control_hash = 0;      // PID (float and fixed) + mixer outputs
-  std::uint32_t closed_loop_hash = 0;  // FlightController closed loop (uses libm trig)
+  std::uint32_t control_hash = 0;         // PID (float and fixed) + mixer outputs
+  std::uint32_t closed_loop_hash = 0;     // FlightController closed loop, truth estimator
+  std::uint32_t estimator_loop_hash = 0;  // the same flown on the FlightController's estimator
 };
 
 Result run();
