@@ -3,6 +3,7 @@ idf_component_register(
        esp_i2c_bus.cpp esp_motors.cpp esp_spi_bus.cpp esp_system_port.cpp esp_udp.cpp nvs_store.cpp serial_console.cpp status_led.cpp wifi.cpp
   INCLUDE_DIRS .
   REQUIRES swiftlet_core
+  LDFRAGMENTS linker.lf
   # espressif/esp32-camera comes from idf_component.yml, which adds it to this component.
   # The driver components by name: from IDF 6.0 the `driver` component no longer pulls them in
   # (v6.0.2 components/driver/CMakeLists.txt); each exists under this name from 5.4 on.
