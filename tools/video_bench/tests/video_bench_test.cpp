@@ -174,9 +174,11 @@ TEST(VideoBench, PngOriginalsAreEncodedTheCamerasWay) {
   std::filesystem::create_directories(dir);
   for (std::size_t i = 0; i < synthetic.originals.size(); ++i) {
     std::string error;
-    ASSERT_TRUE(write_png_rgb((dir / ("f" + std::to_string(i) + ".png")).string(),
-                              synthetic.originals[i], error))
-        << error;
+    // Appended, not "f" + std::to_string(i): GCC 12 at -O3 warns falsely on that (-Wrestrict).
+    std::string name = "f";
+    name += std::to_string(i);
+    name += ".png";
+    ASSERT_TRUE(write_png_rgb((dir / name).string(), synthetic.originals[i], error)) << error;
   }
   const Sequence loaded = load_sequence(dir.string(), 40);
   ASSERT_EQ(loaded.jpegs.size(), 3u);
