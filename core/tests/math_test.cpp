@@ -130,7 +130,9 @@ TEST(Euler, FromQuaternionWithinFloatRoundingOfLibm) {
   double worst_roll_yaw = 0.0, worst_pitch = 0.0, worst_asinf = 0.0;
   for (int i = 0; i < 100000; ++i) {
     Quaternion q{n(rng), n(rng), n(rng), n(rng)};
-    if (i % 10 == 0) q = from_axis_angle({0, 1, 0}, (i % 20 == 0 ? 1.0f : -1.0f) * 1.5707f) * q;
+    if (i % 10 == 0) {  // pitch 89.994 deg, up or down, any roll and yaw
+      q = quaternion_from_euler({n(rng), (i % 20 == 0 ? 1.0f : -1.0f) * 1.5707f, n(rng)});
+    }
     q = normalized(q);
     const EulerZyx e = euler_from_quaternion(q);
     const float r32 = 2.0f * (q.w * q.x + q.y * q.z), r33 = 1.0f - 2.0f * (q.x * q.x + q.y * q.y);
