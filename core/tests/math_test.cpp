@@ -117,7 +117,7 @@ TEST(Vec3, CrossDotNorm) {
 }
 
 double angle_difference(float got, double want) {
-  const double e = std::fabs(double{got} - want);
+  const double e = std::fabs(static_cast<double>(got) - want);
   return e > 3.14159265358979 ? std::fabs(e - 6.28318530717959) : e;  // +pi and -pi are one
 }
 
@@ -137,17 +137,21 @@ TEST(Euler, FromQuaternionWithinFloatRoundingOfLibm) {
     const EulerZyx e = euler_from_quaternion(q);
     const float r32 = 2.0f * (q.w * q.x + q.y * q.z), r33 = 1.0f - 2.0f * (q.x * q.x + q.y * q.y);
     const float r21 = 2.0f * (q.w * q.z + q.x * q.y), r11 = 1.0f - 2.0f * (q.y * q.y + q.z * q.z);
-    worst_roll_yaw = std::fmax(worst_roll_yaw, angle_difference(e.roll, std::atan2(r32, r33)));
-    worst_roll_yaw = std::fmax(worst_roll_yaw, angle_difference(e.yaw, std::atan2(r21, r11)));
+    worst_roll_yaw = std::fmax(worst_roll_yaw,
+                               angle_difference(e.roll, static_cast<double>(std::atan2(r32, r33))));
+    worst_roll_yaw = std::fmax(worst_roll_yaw,
+                               angle_difference(e.yaw, static_cast<double>(std::atan2(r21, r11))));
     // Near +-90 deg asin is ill-conditioned (a rounding of s moves it by 1e-4 rad there), so
     // the reference is atan2(s, cos p) in double, and libm's asinf is compared below 45 deg.
-    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    const auto w = static_cast<double>(q.w), x = static_cast<double>(q.x),
+               y = static_cast<double>(q.y), z = static_cast<double>(q.z);
     const double s = 2 * (w * y - z * x);
     const double pitch = std::atan2(s, std::hypot(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)));
     worst_pitch = std::fmax(worst_pitch, angle_difference(e.pitch, pitch));
     if (std::fabs(pitch) < 0.785) {
       const float s_float = 2.0f * (q.w * q.y - q.z * q.x);
-      worst_asinf = std::fmax(worst_asinf, angle_difference(e.pitch, std::asin(s_float)));
+      worst_asinf = std::fmax(worst_asinf,
+                              angle_difference(e.pitch, static_cast<double>(std::asin(s_float))));
     }
   }
   EXPECT_LT(worst_roll_yaw, 5e-7);  // 2 ulp at pi: each is within 1 of the truth

@@ -22,7 +22,8 @@ TEST(Reciprocal, EveryFloatOfOneBinadeIsWithinBound) {
   const std::uint32_t end = std::bit_cast<std::uint32_t>(2.0f);
   for (std::uint32_t b = std::bit_cast<std::uint32_t>(1.0f); b < end; ++b) {
     const float x = std::bit_cast<float>(b);
-    worst = std::fmax(worst, std::fabs(double{reciprocal(x)} * double{x} - 1.0));
+    worst = std::fmax(worst,
+                      std::fabs(static_cast<double>(reciprocal(x)) * static_cast<double>(x) - 1.0));
   }
   EXPECT_LT(worst, kBound);
   EXPECT_GT(worst, 5e-8);  // not correctly rounded: the bound is the real figure, not slack
@@ -41,9 +42,9 @@ TEST(InverseSqrt, EveryFloatOfTwoBinadesIsWithinBound) {
 
 TEST(Reciprocal, HoldsAcrossTheDocumentedDomain) {
   for (const float x : {1e-37f, 3e-20f, 1e-3f, 0.51f, 7.0f, 4.5e12f, 1e37f}) {
-    const double xd = x;
-    EXPECT_LT(std::fabs(double{reciprocal(x)} * xd - 1.0), kBound) << x;
-    EXPECT_LT(std::fabs(double{inverse_sqrt(x)} * std::sqrt(xd) - 1.0), kBound) << x;
+    const auto xd = static_cast<double>(x);
+    EXPECT_LT(std::fabs(static_cast<double>(reciprocal(x)) * xd - 1.0), kBound) << x;
+    EXPECT_LT(std::fabs(static_cast<double>(inverse_sqrt(x)) * std::sqrt(xd) - 1.0), kBound) << x;
   }
   EXPECT_FLOAT_EQ(reciprocal(4.0f), 0.25f);
   EXPECT_FLOAT_EQ(inverse_sqrt(4.0f), 0.5f);
@@ -68,7 +69,8 @@ TEST(Arctangent2, WithinBoundOnEveryDirectionAndScale) {
       const double r = std::exp2(-30.0 + 0.6 * j);
       const auto y = static_cast<float>(r * std::sin(a));
       const auto x = static_cast<float>(r * std::cos(a));
-      worst = std::fmax(worst, angle_error(arctangent2(y, x), std::atan2(double{y}, double{x})));
+      worst = std::fmax(worst, angle_error(arctangent2(y, x), std::atan2(static_cast<double>(y),
+                                                                         static_cast<double>(x))));
     }
   }
   EXPECT_LT(worst, 3.1e-7);  // measured 2.97e-7, near +-pi (libm's atan2f: 2.26e-7 there)
