@@ -54,7 +54,6 @@ class ControlStepWorkload {
     return fc_.step(sample, cmd, now_);
   }
   bool armed() const { return fc_.state() == FlightState::kArmed; }
-  const FlightTelemetry& telemetry() const { return fc_.telemetry(); }
 
  private:
   struct Tick {

@@ -4,7 +4,8 @@
 // divide) and costs ~117 instructions on x86. This one reduces to t = min/max in [0, 1] with
 // reciprocal() (math/reciprocal.h) and evaluates the degree-17 odd polynomial of Abramowitz
 // and Stegun, Handbook of Mathematical Functions, 4.4.49 (|error| <= 2e-8 on [0, 1]).
-// Measured against atan2 in double: at most 1.2e-7 rad off (core/tests/arctangent_test.cpp).
+// Measured against atan2 in double on 400 000 points: at most 2.97e-7 rad off, near +-pi
+// (libm's atan2f: 2.26e-7 there; core/tests/reciprocal_test.cpp).
 #pragma once
 
 namespace swiftlet {

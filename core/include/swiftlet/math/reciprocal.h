@@ -8,10 +8,10 @@
 // -ffp-contract=off each one is a correctly rounded IEEE operation).
 //
 // Domain: 1e-37 <= x <= 1e37 (beyond it the seed leaves the normal range). Callers test for
-// zero first; the flight core takes these only of squared norms and widths it has checked. Measured
-// over 2 million values spread across the exponent range: relative error at most 1.5e-7 for both
-// (1.25 units in the last place; a correctly rounded result is within 0.5), against 1/x and
-// 1/sqrt(x) in double (core/tests/reciprocal_test.cpp).
+// zero first; the flight core takes these only of squared norms and widths it has checked.
+// Measured over every float of one period of the error (a binade for 1/x, two for 1/sqrt x,
+// which bounds the whole domain): relative error at most 1.483e-7 and 1.476e-7 against double
+// (a correctly rounded result would be within 6e-8; core/tests/reciprocal_test.cpp).
 #pragma once
 
 #include <bit>
