@@ -50,6 +50,16 @@ TEST(Reciprocal, HoldsAcrossTheDocumentedDomain) {
   EXPECT_FLOAT_EQ(inverse_sqrt(4.0f), 0.5f);
 }
 
+TEST(InverseSqrt, SquareRootIsXTimesIt) {
+  EXPECT_FLOAT_EQ(square_root(4.0f), 2.0f);
+  EXPECT_EQ(square_root(0.0f), 0.0f);
+  EXPECT_EQ(square_root(-1.0f), 0.0f);  // no direction, no length: never NaN
+  for (const float x : {1e-30f, 0.25f, 3.0f, 96.2f, 1e30f}) {
+    const auto want = std::sqrt(static_cast<double>(x));
+    EXPECT_LT(std::fabs(static_cast<double>(square_root(x)) / want - 1.0), 2e-7) << x;
+  }
+}
+
 TEST(Reciprocal, QuotientOfFloatAndFixed) {
   EXPECT_NEAR(quotient_of(50.0f, 61.0f), 50.0 / 61.0, 1e-7);
   // Fixed-point keeps its exact integer divide.

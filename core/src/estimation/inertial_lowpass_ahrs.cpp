@@ -192,8 +192,7 @@ void InertialLowPassAhrs::update_rest(const ImuSample& sample, float dt_s) {
 
 void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
   const Vec3 m = rotate(attitude_, mag);  // field in NED as currently estimated
-  const float horizontal2 = m.x * m.x + m.y * m.y;
-  const float horizontal = horizontal2 > 0.0f ? horizontal2 * inverse_sqrt(horizontal2) : 0.0f;
+  const float horizontal = square_root(m.x * m.x + m.y * m.y);
   const float field = norm(m);
   const float dip = arctangent2(m.z, horizontal);
   const float dip_tol = deg_to_rad(s_.mag_dip_tolerance);

@@ -69,8 +69,7 @@ void Madgwick::update(const ImuSample& sample, float dt_s) {
     if (use_mag) {
       const Vec3 m = normalized(sample.mag_ut);
       const Vec3 h = rotate(q_, m);  // field in the earth frame
-      const float bx2 = h.x * h.x + h.y * h.y;
-      float bx = bx2 > 0.0f ? bx2 * inverse_sqrt(bx2) : 0.0f;
+      float bx = square_root(h.x * h.x + h.y * h.y);
       float bz = h.z;
       if (s_.mag_reference == MadgwickMagReference::kCCode) {
         bx *= 0.5f;

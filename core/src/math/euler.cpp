@@ -24,7 +24,7 @@ RollPitch roll_pitch_from_quaternion(const Quaternion& q) {
   // pitch = asin(s) = atan2(s, cos p), cos p = |(r32, r33)|: better conditioned than asin near
   // +-90 deg, and no square root.
   const float c2 = r32 * r32 + r33 * r33;
-  return {arctangent2(r32, r33), arctangent2(s, c2 > 0.0f ? c2 * inverse_sqrt(c2) : 0.0f)};
+  return {arctangent2(r32, r33), arctangent2(s, square_root(c2))};
 }
 
 EulerZyx euler_from_quaternion(const Quaternion& q) {

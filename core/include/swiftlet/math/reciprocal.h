@@ -42,4 +42,7 @@ constexpr float inverse_sqrt(float x) {
   return y;
 }
 
+// sqrt(x) as x / sqrt(x), from inverse_sqrt: no square root; 0 for x <= 0 (a zero length).
+constexpr float square_root(float x) { return x > 0.0f ? x * inverse_sqrt(x) : 0.0f; }
+
 }  // namespace swiftlet

@@ -47,10 +47,7 @@ constexpr float norm_squared(const Vec3& v) { return dot(v, v); }
 
 // Euclidean norm, by one inverse_sqrt (math/reciprocal.h): no square root. Inline, as the
 // normalisations below, because the estimators call them every step.
-constexpr float norm(const Vec3& v) {
-  const float n2 = norm_squared(v);
-  return n2 > 0.0f ? n2 * inverse_sqrt(n2) : 0.0f;
-}
+constexpr float norm(const Vec3& v) { return square_root(norm_squared(v)); }
 
 // v scaled to unit length; the zero vector is returned unchanged (there is no direction to keep).
 constexpr Vec3 normalized(const Vec3& v) {
