@@ -137,8 +137,9 @@ void InertialLowPassAhrs::update(const ImuSample& sample, float dt_s) {
   attitude_ = heading_ * tilt_;
 
   // 3. Heading from the magnetometer, about the vertical only.
-  if (s_.use_magnetometer && sample.has_mag && norm_squared(sample.mag_ut) > 0.0f) {
-    update_heading(sample.mag_ut, dt_s);
+  if (s_.use_magnetometer && sample.has_mag && norm_squared(sample.mag_ut) > 0.0f &&
+      update_heading(sample.mag_ut, dt_s)) {
+    attitude_ = heading_ * tilt_;
   }
 }
 
@@ -190,7 +191,7 @@ void InertialLowPassAhrs::update_rest(const ImuSample& sample, float dt_s) {
   }
 }
 
-void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
+bool InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
   const Vec3 m = rotate(attitude_, mag);  // field in NED as currently estimated
   const float horizontal = square_root(m.x * m.x + m.y * m.y);
   const float field = norm(m);
@@ -212,24 +213,23 @@ void InertialLowPassAhrs::update_heading(const Vec3& mag, float dt_s) {
       mag_candidate_s_ = 0.0f;
     }
     mag_candidate_s_ += dt_s;
-    if (mag_candidate_s_ < s_.mag_reference_time) return;
+    if (mag_candidate_s_ < s_.mag_reference_time) return false;
     mag_norm_ref_ = mag_norm_candidate_;
     mag_dip_ref_ = mag_dip_candidate_;
     mag_disturbed_ = false;
   }
   mag_candidate_s_ = 0.0f;
-  if (horizontal <= 0.0f) return;
+  if (horizontal <= 0.0f) return false;
   // Heading error: the field's horizontal direction should be north (+x).
   const float error = -arctangent2(m.y, m.x);
   if (!heading_set_) {  // first field sample: take its heading at once (sin/cos once)
     heading_ = from_axis_angle({0.0f, 0.0f, 1.0f}, error) * heading_;
     heading_set_ = true;
-    attitude_ = heading_ * tilt_;
-    return;
+    return true;
   }
   // Small step: (1, 0, 0, step/2) normalised is the rotation to second order.
   heading_ = normalized(Quaternion{1.0f, 0.0f, 0.0f, 0.5f * error * k_mag_} * heading_);
-  attitude_ = heading_ * tilt_;
+  return true;
 }
 
 }  // namespace swiftlet

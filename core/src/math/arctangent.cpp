@@ -1,13 +1,12 @@
 #include "swiftlet/math/arctangent.h"
 
+#include "swiftlet/math/angle.h"
 #include "swiftlet/math/reciprocal.h"
 
 namespace swiftlet {
 
 namespace {
-constexpr float kPi = 3.14159265358979f;
-constexpr float kHalfPi = 1.57079632679490f;
-constexpr float kSmallest = 1e-37f;  // reciprocal()'s domain starts here
+constexpr float kHalfPi = 0.5f * kPi;
 
 // atan(t) for t in [0, 1]: t (1 + a2 t^2 + ... + a16 t^16), A&S 4.4.49, Horner in t^2.
 float arctangent_unit(float t) {
@@ -26,8 +25,8 @@ float arctangent2(float y, float x) {
   const bool steep = ay > ax;  // |angle from the x axis| above 45 deg: use the cotangent
   const float large = steep ? ay : ax;
   const float small = steep ? ax : ay;
-  if (!(large >= kSmallest)) {
-    return large < kSmallest ? 0.0f : x + y;  // too short to have a direction; a NaN stays one
+  if (!(large >= kReciprocalMin)) {
+    return large < kReciprocalMin ? 0.0f : x + y;  // too short to have a direction; a NaN stays one
   }
   float angle = arctangent_unit(small * reciprocal(large));
   if (steep) angle = kHalfPi - angle;

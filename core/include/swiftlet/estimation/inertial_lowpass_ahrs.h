@@ -101,7 +101,7 @@ class InertialLowPassAhrs final : public AttitudeEstimator {
 
   void initialise(const ImuSample& sample);
   void update_rest(const ImuSample& sample, float dt_s);
-  void update_heading(const Vec3& mag, float dt_s);
+  bool update_heading(const Vec3& mag, float dt_s);  // true when it turned heading_
 
   InertialLowPassSettings s_;
   bool initialised_ = false;

@@ -19,6 +19,8 @@
 
 namespace swiftlet {
 
+inline constexpr float kReciprocalMin = 1e-37f;  // the domain's lower end (above)
+
 // 1/x to float precision: the seed 0x7EF311C3 - bits(x), then three steps of y <- y (2 - x y)
 // (after two the error is still 7e-6).
 constexpr float reciprocal(float x) {
