@@ -134,7 +134,9 @@ void InertialLowPassAhrs::update(const ImuSample& sample, float dt_s) {
     const Vec3 theta_body = rotate_inverse(tilt_, theta_earth);
     bias_ = clamp_norm(bias_ - theta_body * s_.bias_motion_gain, deg_to_rad(s_.max_bias));
   }
-  attitude_ = heading_ * tilt_;
+  // Until a field sample sets it the heading is the identity, and the product would only copy
+  // (the usual 6-axis flight).
+  attitude_ = heading_set_ ? heading_ * tilt_ : tilt_;
 
   // 3. Heading from the magnetometer, about the vertical only.
   if (s_.use_magnetometer && sample.has_mag && norm_squared(sample.mag_ut) > 0.0f &&

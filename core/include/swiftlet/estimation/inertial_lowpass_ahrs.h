@@ -107,12 +107,12 @@ class InertialLowPassAhrs final : public AttitudeEstimator {
   bool initialised_ = false;
   bool has_seed_ = false;
   Quaternion seed_;
-  Quaternion q_gyr_;     // body -> I
-  Quaternion q_inc_;     // I -> heading-free earth frame
-  Quaternion heading_;   // about down: the heading-free frame -> NED (magnetic north)
-  Quaternion tilt_;      // q_inc_ q_gyr_: body -> heading-free earth frame
-  Quaternion attitude_;  // heading_ tilt_, kept up to date so attitude() costs nothing
-  bool heading_set_ = false;
+  Quaternion q_gyr_;          // body -> I
+  Quaternion q_inc_;          // I -> heading-free earth frame
+  Quaternion heading_;        // about down: the heading-free frame -> NED (magnetic north)
+  Quaternion tilt_;           // q_inc_ q_gyr_: body -> heading-free earth frame
+  Quaternion attitude_;       // heading_ tilt_, kept up to date so attitude() costs nothing
+  bool heading_set_ = false;  // false: heading_ is the identity (no field sample taken yet)
   Vec3 bias_;
   // True when this sample is thrust, not gravity (3b above; never during start-up).
   bool accelerating_now(const Vec3& accel_i, float dt_s);
