@@ -32,11 +32,39 @@ TEST(BatteryMonitor, CountsCellsAndFilters) {
   EXPECT_NEAR(three_cell.cell_volts(), 4.0f, 1e-3f);
 }
 
+// Low at 3.5 V per cell, critical at 3.3 V, each left only 0.1 V above its threshold.
+TEST(BatteryMonitor, LevelsEnterAtOnceAndLeaveWithHysteresis) {
+  BatteryMonitor b({1.0f, 0.0f});  // 1:1 divider, unfiltered: each reading is the voltage
+  const auto at = [&b](float volts) {
+    b.update(volts * 1000.0f, 0.01f);
+    return b.level();
+  };
+  EXPECT_EQ(at(4.1f), BatteryLevel::kOk);
+  EXPECT_EQ(b.cells(), 1);
+  EXPECT_EQ(at(3.51f), BatteryLevel::kOk);
+  EXPECT_EQ(at(3.49f), BatteryLevel::kLow);
+  EXPECT_EQ(at(3.55f), BatteryLevel::kLow);  // back above 3.5, not above 3.6: still low
+  EXPECT_TRUE(b.low());
+  EXPECT_FALSE(b.critical());
+  EXPECT_EQ(at(3.29f), BatteryLevel::kCritical);  // straight from low
+  EXPECT_EQ(at(3.39f), BatteryLevel::kCritical);
+  EXPECT_EQ(at(3.45f), BatteryLevel::kLow);  // cleared 3.3 + 0.1, not 3.5
+  EXPECT_EQ(at(3.61f), BatteryLevel::kOk);
+  EXPECT_EQ(at(3.2f), BatteryLevel::kCritical);  // ok straight to critical
+  EXPECT_EQ(at(4.2f), BatteryLevel::kOk);        // a fresh pack: all the way back
+  BatteryMonitor two_cell({1.0f, 0.0f});
+  two_cell.update(8000.0f, 0.01f);
+  EXPECT_EQ(two_cell.cells(), 2);
+  two_cell.update(6900.0f, 0.01f);  // 3.45 V per cell
+  EXPECT_EQ(two_cell.level(), BatteryLevel::kLow);
+}
+
 TEST(BatteryMonitor, NoBatteryAndBadReadings) {
   BatteryMonitor b;
   b.update(100.0f, 0.01f);  // 0.2 V: nothing plugged in
   EXPECT_FALSE(b.present());
   EXPECT_FALSE(b.low());  // no battery is not a low battery
+  EXPECT_EQ(b.level(), BatteryLevel::kOk);
   b.update(NAN, 0.01f);
   b.update(-5.0f, 0.01f);
   EXPECT_FALSE(b.present());

@@ -220,6 +220,8 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   f.loop.sample_age_p50_us = 17;
   f.loop.sample_age_p99_us = 70000;  // beyond 16 bits: clamped, never read as "unknown"
   m.port.battery_v = 3.912f;
+  m.port.battery_cells = 3;
+  m.port.battery_level = BatteryLevel::kLow;
   m.port.height_m = -1.23f;
   m.link.rejected = 17;
   m.link.has_pilot = true;
@@ -254,6 +256,8 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   EXPECT_EQ(d.flight.loop.jitter_p99_us, 42u);
   EXPECT_EQ(d.flight.loop.overruns, 3u);
   EXPECT_NEAR(d.port.battery_v, 3.912f, 1e-3f);
+  EXPECT_EQ(d.port.battery_cells, 3);
+  EXPECT_EQ(d.port.battery_level, BatteryLevel::kLow);
   EXPECT_NEAR(d.port.height_m, -1.23f, 0.005f);
   EXPECT_EQ(d.link.rejected, 17u);
   EXPECT_TRUE(d.link.has_pilot);
@@ -266,6 +270,20 @@ TEST(Protocol, TelemetryIsOneSnapshotUnder256BytesAndRoundTrips) {
   buf[n - 5] = 2;  // the has-pilot flag is 0 or 1
   EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
   buf[n - 5] = 1;
+  const std::size_t battery_byte = n - 18;  // after the battery's mV, before height and the link
+  ASSERT_EQ(buf[battery_byte], 0x13);       // 3 cells, level 1 (low)
+  buf[battery_byte] = 0x33;                 // level 3 does not exist
+  EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
+  buf[battery_byte] = 0x20;  // a level without a battery
+  EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
+  buf[battery_byte] = 0x23;
+  ASSERT_EQ(decode(buf, n, d), LinkError::kOk);
+  EXPECT_EQ(d.port.battery_level, BatteryLevel::kCritical);
+  m.port.battery_cells = 0;  // none sensed: sent as no level, whatever the field holds
+  TelemetryMessage no_battery;
+  ASSERT_EQ(decode(buf, encode(m, buf, sizeof buf), no_battery), LinkError::kOk);
+  EXPECT_EQ(no_battery.port.battery_cells, 0);
+  EXPECT_EQ(no_battery.port.battery_level, BatteryLevel::kOk);
   buf[4] = 9;  // state out of range
   EXPECT_EQ(decode(buf, n, d), LinkError::kOutOfRange);
   EXPECT_EQ(decode(buf, n - 1, d), LinkError::kBadLength);

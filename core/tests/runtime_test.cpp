@@ -111,19 +111,26 @@ struct CommsRig {
   ParameterChannel channel;
   ParameterTable table;  // the control side's
   ParameterUpdates control{channel};
-  link::DroneLink link{udp, mac, commands, telemetry, requests, replies, {}};
+  link::DroneLink link;
   ParameterService service{channel, requests, replies};
   FakeBoard board;
   ConsoleQueue console;
   CommsTask task;
   std::uint64_t now = 1'000'000;
 
-  explicit CommsRig(bool imu_ok = true)
-      : task(CommsTaskPorts{link, service, nullptr, &board, nullptr, board, board, board, console},
+  // `ground`: a fixed ground station the telemetry goes to (none: only to programs heard lately).
+  explicit CommsRig(bool imu_ok = true, hal::Endpoint ground = {})
+      : link(udp, mac, commands, telemetry, requests, replies, link_settings(ground)),
+        task(CommsTaskPorts{link, service, nullptr, &board, nullptr, board, board, board, console},
              settings(imu_ok)) {
     table.start();
     control.publish(table);
     set_state(FlightState::kDisarmed);
+  }
+  static link::DroneLinkSettings link_settings(hal::Endpoint ground) {
+    link::DroneLinkSettings s;
+    s.ground = ground;
+    return s;
   }
   static CommsTaskSettings settings(bool imu_ok) {
     CommsTaskSettings s;
@@ -159,6 +166,45 @@ TEST(CommsTask, ReadsTheBatteryAtTenHertzIntoTheTelemetry) {
   EXPECT_LE(r.board.battery_reads, 11);
   EXPECT_NEAR(r.task.battery().volts(), 8.0f, 1e-4f);
   EXPECT_EQ(r.task.battery().cells(), 2);
+}
+
+// The pilot hears of a low and then a critical pack in the snapshots the ground receives.
+TEST(CommsTask, SendsTheBatteryLevelInEveryTelemetrySnapshot) {
+  CommsRig r(true, hal::Endpoint{0x7f000001, 14551});
+  const auto last_port = [&r] {
+    const auto sent =
+        testing::sent_of<link::TelemetryMessage>(r.udp.sent, link::MessageType::kTelemetry);
+    return sent.empty() ? link::PortReadings{} : sent.back().port;
+  };
+  r.board.pin_mv = 7600.0f;  // 2S at 3.8 V per cell
+  r.run_ms(500);
+  EXPECT_EQ(last_port().battery_cells, 2);
+  EXPECT_EQ(last_port().battery_level, BatteryLevel::kOk);
+  r.board.pin_mv = 6900.0f;  // 3.45 V per cell: low once the 1 s filter has followed
+  r.run_ms(5000);
+  EXPECT_NEAR(last_port().battery_v, 6.9f, 0.01f);
+  EXPECT_EQ(last_port().battery_level, BatteryLevel::kLow);
+  r.board.pin_mv = 6400.0f;  // 3.2 V per cell
+  r.run_ms(5000);
+  EXPECT_EQ(last_port().battery_level, BatteryLevel::kCritical);
+  r.board.pin_mv = 8400.0f;  // a fresh pack
+  r.run_ms(5000);
+  EXPECT_EQ(last_port().battery_level, BatteryLevel::kOk);
+  // Each change said once, to the ground and the log, in the words the page shows.
+  std::vector<std::string> said;
+  for (const link::StatusTextMessage& m :
+       testing::sent_of<link::StatusTextMessage>(r.udp.sent, link::MessageType::kStatusText)) {
+    if (std::string(m.text).rfind("battery", 0) == 0) {
+      said.push_back(std::to_string(m.severity) + " " + m.text);
+    }
+  }
+  // Down: low, then critical; the new pack's filtered voltage comes back up through low.
+  ASSERT_EQ(said.size(), 4u);
+  EXPECT_EQ(said[0], "4 battery low: 3.50 V per cell (2S) - land soon");  // 3.4998, rounded
+  EXPECT_EQ(said[1], "2 battery critical: 3.30 V per cell (2S) - land now");
+  EXPECT_EQ(said[2].substr(0, 15), "4 battery low: ") << said[2];
+  EXPECT_EQ(said[3].substr(0, 14), "6 battery ok: ") << said[3];
+  EXPECT_TRUE(r.logged("battery low: "));
 }
 
 TEST(CommsTask, SavesAChangeOnceStillForThreeSecondsAndOnlyDisarmed) {

@@ -289,7 +289,7 @@ LinkError decode(const std::uint8_t* p, std::size_t size, ParamValueMessage& m) 
 // Units on the wire (docs/protocol.md): quaternion 1/32767; rates and rate set-points 0.1 deg/s;
 // angle set-points 0.1 deg (angle mode) or 0.1 deg/s (rate mode); PID terms of the loop feeding
 // the mixer 1e-4 torque; angle-loop terms 0.1 deg/s; throttle, motors, S(e), hover 1/65535;
-// loop rate 0.1 Hz; jitter and execution time us; battery mV; height cm.
+// loop rate 0.1 Hz; jitter and execution time us; battery mV, then its cells and level; height cm.
 
 namespace {
 constexpr std::uint8_t kTlmLinkFresh = 0x01, kTlmImuHealthy = 0x02, kTlmEstimatorReady = 0x04,
@@ -301,6 +301,22 @@ std::uint16_t age_field(bool known, std::uint32_t us) {
                            : static_cast<std::uint16_t>(us);
 }
 constexpr std::int16_t kNoHeight = -32768;  // height field: the drone has no height sensor
+// Battery byte: cells in the low nibble (0: none sensed), the level (BatteryLevel) in bits 4-5.
+constexpr unsigned kBatteryLevelShift = 4;
+std::uint8_t battery_byte(const PortReadings& p) {
+  const unsigned cells = p.battery_cells > 15 ? 15u : p.battery_cells;
+  const unsigned level = cells == 0 ? 0u : static_cast<unsigned>(p.battery_level);
+  return static_cast<std::uint8_t>(cells | (level << kBatteryLevelShift));
+}
+bool read_battery_byte(std::uint8_t b, PortReadings& p) {
+  const unsigned cells = b & 0x0Fu, level = b >> kBatteryLevelShift;
+  if (level > static_cast<unsigned>(BatteryLevel::kCritical) || (cells == 0 && level != 0)) {
+    return false;
+  }
+  p.battery_cells = static_cast<std::uint8_t>(cells);
+  p.battery_level = static_cast<BatteryLevel>(level);
+  return true;
+}
 }  // namespace
 
 std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t capacity) {
@@ -347,6 +363,7 @@ std::size_t encode(const TelemetryMessage& m, std::uint8_t* out, std::size_t cap
   w.u32(f.param_version);
   w.u32(f.command_sequence);
   w.u16(to_u16(m.port.battery_v, 1000.0f));
+  w.u8(battery_byte(m.port));
   w.i16(m.has_height() ? to_i16(m.port.height_m, 100.0f) : kNoHeight);
   w.u32(m.link.received);
   w.u32(m.link.rejected);
@@ -408,6 +425,7 @@ LinkError decode(const std::uint8_t* p, std::size_t size, TelemetryMessage& m) {
   f.param_version = r.u32();
   f.command_sequence = r.u32();
   t.port.battery_v = r.u16() * 1e-3f;
+  if (!read_battery_byte(r.u8(), t.port)) return LinkError::kOutOfRange;
   const std::int16_t height_cm = r.i16();
   t.port.height_m =
       height_cm == kNoHeight ? std::numeric_limits<float>::quiet_NaN() : height_cm * 0.01f;

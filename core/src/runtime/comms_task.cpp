@@ -18,6 +18,30 @@ void CommsTask::read_battery(std::uint64_t now_us) {
   float mv = 0.0f;
   if (p_.battery->read_mv(mv)) battery_.update(mv, static_cast<float>(kBatteryPeriodUs) * 1e-6f);
   next_battery_us_ = now_us + kBatteryPeriodUs;
+  announce_battery_level(now_us);
+}
+
+// Said once per change: the level itself is in every snapshot, so a text lost on the way costs
+// only the words, not the warning.
+void CommsTask::announce_battery_level(std::uint64_t now_us) {
+  const BatteryLevel level = battery_.level();
+  if (level == announced_level_) return;
+  announced_level_ = level;
+  char text[link::kMaxStatusText + 1];
+  TextWriter w(text, sizeof text);
+  const char* what = level == BatteryLevel::kCritical ? "battery critical: "
+                     : level == BatteryLevel::kLow    ? "battery low: "
+                                                      : "battery ok: ";
+  w.put(what).put_fixed(battery_.cell_volts(), 2).put(" V per cell (");
+  w.put_uint(static_cast<std::uint32_t>(battery_.cells())).put("S)");
+  if (level == BatteryLevel::kCritical) w.put(" - land now");
+  if (level == BatteryLevel::kLow) w.put(" - land soon");
+  // syslog severities: 2 critical, 4 warning, 6 info
+  const std::uint8_t severity = level == BatteryLevel::kCritical ? 2
+                                : level == BatteryLevel::kLow    ? 4
+                                                                 : 6;
+  p_.link.announce(severity, text, now_us);
+  p_.system.log(level == BatteryLevel::kOk ? hal::LogLevel::kInfo : hal::LogLevel::kWarning, text);
 }
 
 void CommsTask::stream_video(std::uint64_t now_us) {
@@ -144,6 +168,8 @@ void CommsTask::step(std::uint64_t now_us) {
   read_battery(now_us);
   link::PortReadings port;
   port.battery_v = battery_.volts();
+  port.battery_cells = static_cast<std::uint8_t>(battery_.cells());
+  port.battery_level = battery_.level();
   float height = NAN;
   if (p_.height == nullptr || !p_.height->read_m(height)) height = NAN;
   port.height_m = height;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "swiftlet/drivers/battery_level.h"
 #include "swiftlet/flight/flight_telemetry.h"
 #include "swiftlet/flight/pilot_command.h"
 #include "swiftlet/link/framing.h"
@@ -85,12 +86,14 @@ struct LinkStats {
 // What the drone's port measures beside the flight core (battery ADC; a height sensor if fitted).
 struct PortReadings {
   float battery_v = 0.0f;
+  std::uint8_t battery_cells = 0;  // 0: no battery sensed (then the level is kOk); at most 15
+  BatteryLevel battery_level = BatteryLevel::kOk;
   // Height above take-off, m, up positive; NaN when the drone has none (an MPU6050 alone gives
   // no height). The simulator reports its model's true height, as a perfect rangefinder would.
   float height_m = std::numeric_limits<float>::quiet_NaN();
 };
 
-// Drone -> ground: one complete snapshot (205 bytes on the wire with header and auth).
+// Drone -> ground: one complete snapshot (210 bytes on the wire with header and auth).
 struct TelemetryMessage {
   FlightTelemetry flight;
   PortReadings port;
@@ -120,6 +123,6 @@ LinkError decode(const std::uint8_t* payload, std::size_t size, ParamValueMessag
 LinkError decode(const std::uint8_t* payload, std::size_t size, TelemetryMessage& m);
 
 inline constexpr std::size_t kCommandPayloadSize = 10;
-inline constexpr std::size_t kTelemetryPayloadSize = 169;
+inline constexpr std::size_t kTelemetryPayloadSize = 170;
 
 }  // namespace swiftlet::link

@@ -2,7 +2,8 @@
 // (firmware/esp32s3/main/comms_task.cpp), the comms thread of `swiftlet sim`. The platform calls
 // step() about every millisecond; one step:
 //
-//   battery     read the pin at 10 Hz, filtered by BatteryMonitor
+//   battery     read the pin at 10 Hz, filtered by BatteryMonitor; its level goes out in every
+//               telemetry snapshot, and a change of level is announced to every ground program
 //   link        DroneLink::poll: commands in, telemetry out at its rate, heartbeats, texts
 //   parameters  ParameterService::poll: answers, names resolved, writes forwarded to control
 //   video       VideoStreamer::poll towards the ground station (a bounded number of chunks)
@@ -63,6 +64,7 @@ class CommsTask {
 
  private:
   void read_battery(std::uint64_t now_us);
+  void announce_battery_level(std::uint64_t now_us);
   void stream_video(std::uint64_t now_us);
   void follow_parameters(std::uint64_t now_us);
   void handle(const link::ConsoleLine& line);
@@ -74,6 +76,7 @@ class CommsTask {
   CommsTaskSettings s_;
   BatteryMonitor battery_;
   std::uint64_t next_battery_us_ = 0;
+  BatteryLevel announced_level_ = BatteryLevel::kOk;
   bool seen_table_ = false;
   std::uint32_t table_version_ = 0;
   bool unsaved_ = false;
