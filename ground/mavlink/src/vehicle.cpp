@@ -472,7 +472,8 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       const std::uint32_t flying = kSensorRateControl | kSensorAttitude | kSensorMotors;
       st.sensors_present = always | flying;
       st.sensors_enabled = always | (armed ? flying : 0);
-      st.sensors_health = flying | kSensorBattery;
+      st.sensors_health = flying;
+      if (t.port.battery_level != BatteryLevel::kCritical) st.sensors_health |= kSensorBattery;
       if (f.imu_healthy) st.sensors_health |= kSensorGyro | kSensorAccel;
       if (f.estimator_ready) st.sensors_health |= kSensorAhrs;
       if (armed || f.arm_refusal == ArmRefusal::kNone) st.sensors_health |= kSensorPrearm;
@@ -543,6 +544,10 @@ bool MavlinkVehicle::send_message_now(const hal::Endpoint* to, std::uint32_t msg
       b.voltages[0] =
           static_cast<std::uint16_t>(std::clamp(t.port.battery_v * 1000.0f, 0.0f, 65534.0f));
       b.battery_function = 1;  // MAV_BATTERY_FUNCTION_ALL
+      // MAV_BATTERY_CHARGE_STATE: 0 undefined (no battery sensed), 1 ok, 2 low, 3 critical
+      b.charge_state = t.port.battery_cells == 0
+                           ? 0
+                           : static_cast<std::uint8_t>(1 + static_cast<int>(t.port.battery_level));
       out(b);
       return true;
     }

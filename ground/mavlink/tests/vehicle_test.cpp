@@ -43,6 +43,8 @@ class VehicleTest : public ::testing::Test {
     link::TelemetryMessage t;
     t.flight = flight_;
     t.port.battery_v = 7.9f;
+    t.port.battery_cells = battery_cells_;
+    t.port.battery_level = battery_level_;
     t.port.height_m = height_;
     from_drone(link::MessageType::kTelemetry, t);
   }
@@ -124,6 +126,8 @@ class VehicleTest : public ::testing::Test {
   bool drone_on_ = true;
   FlightTelemetry flight_;
   float height_ = std::numeric_limits<float>::quiet_NaN();
+  std::uint8_t battery_cells_ = 2;
+  BatteryLevel battery_level_ = BatteryLevel::kOk;
   testing::ToyMac mac_{9};
   FakeUdp udp_;
   ground::GroundLink link_{udp_, mac_, kDroneAt, 0};
@@ -455,6 +459,32 @@ TEST_F(VehicleTest, SysStatusSaysThePrearmCheckAndTheSensors) {
   st = take<SysStatus>();
   ASSERT_FALSE(st.empty());
   EXPECT_TRUE(st.back().sensors_health & kPrearm);
+}
+
+// The drone's battery level as MAVLink's charge state, and a critical pack as an unhealthy
+// battery sensor, which QGroundControl shows in its status and warns of.
+TEST_F(VehicleTest, BatteryStatusCarriesTheDronesChargeState) {
+  constexpr std::uint32_t kBatterySensor = 0x2000000;  // MAV_SYS_STATUS_SENSOR_BATTERY
+  const auto seen = [this] {
+    out_.clear();
+    run_ms(1100);
+    const auto b = take<BatteryStatus>();
+    const auto st = take<SysStatus>();
+    EXPECT_FALSE(b.empty());
+    EXPECT_FALSE(st.empty());
+    if (b.empty() || st.empty()) return std::pair<int, bool>{-1, false};
+    EXPECT_EQ(b.back().voltages[0], 7900);
+    return std::pair<int, bool>{b.back().charge_state,
+                                (st.back().sensors_health & kBatterySensor) != 0};
+  };
+  EXPECT_EQ(seen(), (std::pair<int, bool>{1, true}));  // MAV_BATTERY_CHARGE_STATE_OK
+  battery_level_ = BatteryLevel::kLow;
+  EXPECT_EQ(seen(), (std::pair<int, bool>{2, true}));  // _LOW: warn, still healthy
+  battery_level_ = BatteryLevel::kCritical;
+  EXPECT_EQ(seen(), (std::pair<int, bool>{3, false}));  // _CRITICAL
+  battery_cells_ = 0;
+  battery_level_ = BatteryLevel::kOk;
+  EXPECT_EQ(seen(), (std::pair<int, bool>{0, true}));  // _UNDEFINED: no battery sensed
 }
 
 TEST_F(VehicleTest, ThePageFlyingRefusesMavlinksSticksUntilItLetsGo) {

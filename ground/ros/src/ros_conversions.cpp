@@ -1,5 +1,6 @@
 #include "swiftlet/ros/ros_conversions.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -103,7 +104,9 @@ sensor_msgs::BatteryState to_battery(const Snapshot& s, const ros::Time& stamp,
   m.power_supply_status = sensor_msgs::BatteryState::POWER_SUPPLY_STATUS_DISCHARGING;
   m.power_supply_health = sensor_msgs::BatteryState::POWER_SUPPLY_HEALTH_UNKNOWN;
   m.power_supply_technology = sensor_msgs::BatteryState::POWER_SUPPLY_TECHNOLOGY_LIPO;
-  m.present = s.battery_v > 0.5;
+  m.present = s.battery_cells > 0;
+  // The drone measures the pack, not each cell: one NaN per cell, as BatteryState asks.
+  m.cell_voltage.assign(static_cast<std::size_t>(std::max(0, s.battery_cells)), nan);
   return m;
 }
 
@@ -125,10 +128,13 @@ diagnostic_msgs::DiagnosticArray to_diagnostics(const Snapshot& s, const VideoFi
   diagnostic_msgs::DiagnosticStatus flight;
   flight.name = "swiftlet: flight";
   flight.hardware_id = "swiftlet";
-  flight.level = !s.imu_healthy ? diagnostic_msgs::DiagnosticStatus::ERROR
-                 : s.failsafe   ? diagnostic_msgs::DiagnosticStatus::WARN
-                                : diagnostic_msgs::DiagnosticStatus::OK;
+  const bool battery_critical = s.battery_level == "critical";
+  flight.level = !s.imu_healthy || battery_critical       ? diagnostic_msgs::DiagnosticStatus::ERROR
+                 : s.failsafe || s.battery_level == "low" ? diagnostic_msgs::DiagnosticStatus::WARN
+                                                          : diagnostic_msgs::DiagnosticStatus::OK;
   flight.message = s.state + (s.disarmed ? ", arming: " + s.arm_refusal : std::string());
+  if (s.battery_level == "low") flight.message += ", battery low: land soon";
+  if (battery_critical) flight.message += ", battery critical: land now";
   flight.values = {kv("state", s.state),
                    kv("failsafe", s.failsafe_phase),
                    kv("arm_refusal", s.arm_refusal),
@@ -138,6 +144,8 @@ diagnostic_msgs::DiagnosticArray to_diagnostics(const Snapshot& s, const VideoFi
                    kv("overruns", number(s.overruns)),
                    kv("imu_errors", number(s.imu_errors)),
                    kv("battery_v", number(s.battery_v)),
+                   kv("battery_cells", number(s.battery_cells)),
+                   kv("battery_level", s.battery_level),
                    kv("drone_received", number(s.drone_received)),
                    kv("drone_rejected", number(s.drone_rejected)),
                    kv("command_age_ms", s.command_age_ms < 0 ? "none" : number(s.command_age_ms)),

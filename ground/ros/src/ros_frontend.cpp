@@ -51,6 +51,8 @@ ros_node::Snapshot to_snapshot(const link::TelemetryMessage& t,
   s.has_height = t.has_height();
   s.height_m = s.has_height ? t.port.height_m : 0.0;
   s.battery_v = t.port.battery_v;
+  s.battery_cells = t.port.battery_cells;
+  s.battery_level = t.port.battery_cells == 0 ? "none" : to_string(t.port.battery_level);
   s.imu_healthy = f.imu_healthy;
   s.failsafe = f.state == FlightState::kFailsafe;
   s.disarmed = f.state == FlightState::kDisarmed;

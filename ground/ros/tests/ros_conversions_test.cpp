@@ -95,6 +95,12 @@ TEST(RosConversions, CameraInfoOfTheSimulatedCamera) {
   EXPECT_EQ(c.distortion_model, "plumb_bob");
 }
 
+std::string value_of(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
+  for (const auto& kv : s.values)
+    if (kv.key == key) return kv.value;
+  return "(missing)";
+}
+
 TEST(RosConversions, DiagnosticsSayTheStateAndTheRefusal) {
   Snapshot t;
   t.imu_healthy = true;
@@ -113,10 +119,32 @@ TEST(RosConversions, DiagnosticsSayTheStateAndTheRefusal) {
             diagnostic_msgs::DiagnosticStatus::WARN);
 }
 
-std::string value_of(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
-  for (const auto& kv : s.values)
-    if (kv.key == key) return kv.value;
-  return "(missing)";
+// The drone's battery grading: a warning when low, an error when critical, and the pack's cells.
+TEST(RosConversions, TheBatteryLevelIsADiagnosticAndTheCellsAreInBatteryState) {
+  Snapshot t;
+  t.imu_healthy = true;
+  t.state = "ARMED";
+  t.battery_v = 7.0;
+  t.battery_cells = 2;
+  t.battery_level = "ok";
+  EXPECT_EQ(to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0].level,
+            diagnostic_msgs::DiagnosticStatus::OK);
+  t.battery_level = "low";
+  auto d = to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0];
+  EXPECT_EQ(d.level, diagnostic_msgs::DiagnosticStatus::WARN);
+  EXPECT_NE(d.message.find("battery low: land soon"), std::string::npos) << d.message;
+  EXPECT_EQ(value_of(d, "battery_level"), "low");
+  t.battery_level = "critical";
+  d = to_diagnostics(t, VideoFigures{}, ros::Time(1, 0)).status[0];
+  EXPECT_EQ(d.level, diagnostic_msgs::DiagnosticStatus::ERROR);
+  EXPECT_NE(d.message.find("land now"), std::string::npos) << d.message;
+  const auto b = to_battery(t, ros::Time(1, 0), NodeSettings{});
+  EXPECT_TRUE(b.present);
+  ASSERT_EQ(b.cell_voltage.size(), 2u);
+  EXPECT_TRUE(std::isnan(b.cell_voltage[0]));
+  t.battery_cells = 0;
+  t.battery_level = "none";
+  EXPECT_FALSE(to_battery(t, ros::Time(1, 0), NodeSettings{}).present);
 }
 
 TEST(RosConversions, ParamValueReadsBackAsTheSameFloat) {

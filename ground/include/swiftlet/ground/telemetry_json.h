@@ -52,6 +52,9 @@ inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
           {"sample_age_p99_us", f.loop.sample_age_known ? nlohmann::json(f.loop.sample_age_p99_us)
                                                         : nlohmann::json(nullptr)},
           {"battery_v", t.port.battery_v},
+          {"battery_cells", t.port.battery_cells},
+          // "none" when the drone senses no battery (no divider wired)
+          {"battery_level", t.port.battery_cells == 0 ? "none" : to_string(t.port.battery_level)},
           {"height_m", t.has_height() ? nlohmann::json(t.port.height_m) : nlohmann::json(nullptr)},
           {"link_rejected", t.link.rejected},
           {"command_age_ms", t.link.command_age_ms}};

@@ -24,6 +24,8 @@ struct Snapshot {
   bool has_height = false;
   double height_m = 0.0;
   double battery_v = 0.0;
+  int battery_cells = 0;               // 0: the drone senses no battery
+  std::string battery_level = "none";  // the drone's grading: none, ok, low, critical
   bool imu_healthy = false, failsafe = false, disarmed = true;
   std::string state, failsafe_phase, arm_refusal, last_disarm;
   double loop_rate_hz = 0.0;
