@@ -81,6 +81,10 @@ if(SWIFTLET_BUILD_TESTS)
            COMMAND sh ${CMAKE_SOURCE_DIR}/web/tests/page_e2e.sh $<TARGET_FILE:swiftlet>
                    ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web-artifacts)
   set_tests_properties(web.page_e2e PROPERTIES TIMEOUT 300 RUN_SERIAL ON)
+  add_test(NAME web.battery_e2e
+           COMMAND sh ${CMAKE_SOURCE_DIR}/web/tests/battery_e2e.sh $<TARGET_FILE:swiftlet>
+                   ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web-artifacts)
+  set_tests_properties(web.battery_e2e PROPERTIES TIMEOUT 120 RUN_SERIAL ON)
   add_test(NAME web.units COMMAND node ${CMAKE_SOURCE_DIR}/web/tests/units.test.mjs)
   add_test(NAME demo.script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/demo_script.sh $<TARGET_FILE:swiftlet>
                                          ${CMAKE_SOURCE_DIR}/scripts/demo.sh)
@@ -120,7 +124,7 @@ endif()
 if(SWIFTLET_BUILD_TESTS)
   get_property(_tests DIRECTORY PROPERTY TESTS)
   foreach(_t ${_tests})
-    if(_t MATCHES "loopback|web.page_e2e|demo.script|gcs.token")
+    if(_t MATCHES "loopback|web.page_e2e|web.battery_e2e|demo.script|gcs.token")
       set_tests_properties(${_t} PROPERTIES LABELS e2e)
     elseif(_t STREQUAL "web.units")
       set_tests_properties(${_t} PROPERTIES LABELS web)

@@ -2,6 +2,7 @@
 import assert from 'node:assert/strict';
 import { headingLabel } from '../js/horizon.js';
 import { armingStatus } from '../js/arming.js';
+import { batteryStatus } from '../js/battery.js';
 import { formatNumber, groupOf, isChanged, isGain, sliderStep } from '../js/param_format.js';
 import { parseMultipart } from '../js/multipart.js';
 import { ClockEstimate } from '../js/clock.js';
@@ -71,4 +72,14 @@ assert.ok(!isChanged(0.0024999999441206455, 0.0025) && isChanged(0.003, 0.0025))
   c.add(500, NaN, 501);  // a malformed answer changes nothing
   assert.equal(c.rttMs, 10);
 }
+// The battery as the drone grades it: the header warns only when low or critical, in the pack's
+// own cells' terms.
+assert.deepEqual(batteryStatus({ battery_v: 7.62, battery_cells: 2, battery_level: 'ok' }),
+                 { text: '7.62 V (2S, 3.81 V/cell)', level: 'ok', warning: '' });
+assert.deepEqual(batteryStatus({ battery_v: 3.45, battery_cells: 1, battery_level: 'low' }),
+                 { text: '3.45 V (1S, 3.45 V/cell)', level: 'low', warning: 'battery low 3.45 V/cell — land soon' });
+assert.equal(batteryStatus({ battery_v: 9.7, battery_cells: 3, battery_level: 'critical' }).warning,
+             'battery critical 3.23 V/cell — land now');
+assert.deepEqual(batteryStatus({ battery_v: 0.1, battery_cells: 0, battery_level: 'none' }),
+                 { text: 'not measured', level: 'none', warning: '' });
 console.log('web units: ok');
