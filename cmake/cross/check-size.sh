@@ -6,11 +6,13 @@
 # since the task bodies moved in from the firmware (runtime/, the parameter service and
 # TextWriter: 4.7 KB on the LX106, code the firmware no longer has); 90 KiB since the inertial
 # AHRS's thrust rejection (+1.4 KB on the LX106, whose float arithmetic is library calls), the
-# report-frame Madgwick and the video header copy (+2.2 KB in all: 86 611 -> 88 802 bytes). The
-# control path itself is ~50 KB (docs/firmware.md has the breakdown).
+# report-frame Madgwick and the video header copy (+2.2 KB in all: 86 611 -> 88 802 bytes); 93 KiB
+# after issues 20 and 21 (the scanner's skip loop; reciprocals and an arctangent of the core's own,
+# with Newton steps inline where divides were: 91 894 bytes at 76d5cfd) and the battery's grading
+# and announcements (+702: 92 596). The control path itself is ~50 KB (docs/firmware.md has the breakdown).
 # usage: check-size.sh CORE-SIZE.TXT [TEXT_BUDGET_BYTES]
 file=$1
-budget=${2:-92160}
+budget=${2:-95232}
 [ -f "$file" ] || { echo "error: $file missing (cross build did not run)" >&2; exit 1; }
 totals=$(tail -n 1 "$file")
 text=$(echo "$totals" | awk '{print $1}')
