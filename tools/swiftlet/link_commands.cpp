@@ -101,13 +101,19 @@ void print_status(const link::TelemetryMessage& t, bool json) {
     std::cout << ground::json_text(ground::telemetry_to_json(t)) << "\n";
     return;
   }
+  char battery[48] = "not measured";
+  if (t.port.battery_cells > 0) {
+    std::snprintf(battery, sizeof battery, "%.2f V (%uS, %s)",
+                  static_cast<double>(t.port.battery_v), t.port.battery_cells,
+                  to_string(t.port.battery_level));
+  }
   std::printf(
       "%s%s%s  roll %.1f  pitch %.1f  yaw %.1f deg  loop %.1f Hz (jitter p99 %u us)  "
-      "battery %.2f V  rejected %u\n",
+      "battery %s  rejected %u\n",
       to_string(f.state), f.state == FlightState::kDisarmed ? ", refusal: " : "",
       f.state == FlightState::kDisarmed ? to_string(f.arm_refusal) : "", rad_to_deg(e.roll),
-      rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.loop.rate_hz, f.loop.jitter_p99_us,
-      t.port.battery_v, t.link.rejected);
+      rad_to_deg(e.pitch), rad_to_deg(e.yaw), f.loop.rate_hz, f.loop.jitter_p99_us, battery,
+      t.link.rejected);
 }
 
 void run_status(const LinkOptions& o) {

@@ -19,7 +19,9 @@ for i in 1 2 3 4 5 6 7 8 9 10; do [ -f "$dir/key" ] && break; sleep 0.2; done
 sleep 0.5
 A="--address $addr --key $dir/key"
 
-"$bin" link status $A | grep -q "DISARMED" || fail "status"
+"$bin" link status $A > "$dir/status" || fail "status"
+grep -q "DISARMED" "$dir/status" || fail "status: $(cat "$dir/status")"
+grep -q "battery 4\.[0-9][0-9] V (1S, ok)" "$dir/status" || fail "status battery: $(cat "$dir/status")"
 "$bin" link param set ang.roll.kp 4.25 $A | grep -q "4.25" || fail "param set"
 "$bin" link param get ang.roll.kp $A | grep -q "4.25" || fail "param read-back"
 if "$bin" link param set mix.idle 0.9 $A > "$dir/refused" 2>&1; then fail "out-of-range set accepted"; fi
