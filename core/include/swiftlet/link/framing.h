@@ -18,7 +18,7 @@ namespace swiftlet::link {
 inline constexpr std::uint16_t kMagic = 0x5753;  // bytes 'S' 'W'
 // 5: boot-only parameters, wake source and sample age; 4: specific force; 3: sender, session,
 // direction; 2: height
-inline constexpr std::uint8_t kVersion = 5;
+inline constexpr std::uint8_t kVersion = 6;
 inline constexpr std::size_t kHeaderSize = 24;
 inline constexpr std::size_t kAuthSize = 16;  // 64-bit counter + 8-byte truncated HMAC
 inline constexpr std::size_t kTagSize = 8;
