@@ -28,6 +28,7 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <diagnostic_msgs/DiagnosticStatus.h>
 #include <diagnostic_msgs/KeyValue.h>
 #include <jpeglib.h>
@@ -102,6 +103,13 @@ struct Watch {
   int images = 0, bad_images = 0, non_monotonic = 0, imus = 0, infos = 0, bad_quaternions = 0;
   double last_image_stamp = 0.0;
   std::vector<double> image_latency_ms, tilt_deg, accel_z, heading_enu_deg;
+  // The station's frames_shown (its 1 Hz video diagnostics) and the images received here when
+  // each arrived, from the first and the newest in the window: ROS is checked against what the
+  // station showed over the same span, not a rate read before (a sanitizer build's simulator
+  // renders at whatever rate the machine's load leaves it).
+  bool counting = false;
+  double shown_first = -1.0, shown_last = -1.0;
+  int images_at_first = 0, images_at_last = 0;
 };
 
 double tilt_of(const geometry_msgs::Quaternion& q) {
@@ -151,6 +159,25 @@ int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_
         std::lock_guard lock(w.m);
         ++(m->message == "as received" ? w.as_received : w.concealed);
       });
+  auto diagnostics =
+      nh.subscribe<diagnostic_msgs::DiagnosticArray>("diagnostics", 10, [&](const auto& m) {
+        for (const auto& status : m->status) {
+          if (status.name != "swiftlet: video") continue;
+          for (const auto& kv : status.values) {
+            if (kv.key != "frames_shown") continue;
+            std::lock_guard lock(w.m);
+            if (!w.counting) return;
+            const double shown = std::atof(kv.value.c_str());
+            if (w.shown_first < 0.0) {
+              w.shown_first = shown;
+              w.images_at_first = w.images;
+            } else {
+              w.shown_last = shown;
+              w.images_at_last = w.images;
+            }
+          }
+        }
+      });
   auto info = nh.subscribe<sensor_msgs::CameraInfo>("camera/camera_info", 10, [&](const auto& m) {
     std::lock_guard lock(w.m);
     if (m->width == 640 && m->K[0] > 0.0) ++w.infos;
@@ -162,6 +189,7 @@ int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_
     images0 = w.images;
     imus0 = w.imus;
     w.image_latency_ms.clear();
+    w.counting = true;
   }
   ros::Duration(seconds).sleep();
   std::lock_guard lock(w.m);
@@ -176,8 +204,19 @@ int watch(ros::NodeHandle& nh, double seconds, double fps, double telemetry_yaw_
       image_hz, fps, w.bad_images, w.non_monotonic, percentile(w.image_latency_ms, 0.5),
       percentile(w.image_latency_ms, 0.99), imu_hz, percentile(w.tilt_deg, 0.5),
       percentile(w.accel_z, 0.5), w.infos, w.raw, w.bad_raw, w.as_received, w.concealed);
-  if (std::fabs(image_hz - fps) > 0.1 * fps)
-    fail("image rate " + std::to_string(image_hz) + " not the camera's");
+  // Every frame the station shows is published: the two counts over the same diagnostics span
+  // agree to a frame or two in flight (or 10 %).
+  if (w.shown_last <= w.shown_first) fail("no two video diagnostics with frames in the window");
+  const double station_frames = w.shown_last - w.shown_first;
+  const double ros_frames = w.images_at_last - w.images_at_first;
+  std::printf("watch: between two video diagnostics the station showed %.0f frames, ROS got %.0f\n",
+              station_frames, ros_frames);
+  if (std::fabs(ros_frames - station_frames) > std::max(2.0, 0.1 * station_frames))
+    fail("ROS received " + std::to_string(ros_frames) + " images while the station showed " +
+         std::to_string(station_frames));
+  // And the drone's rate, read before the window, bounds it loosely (a machine's load moves it).
+  if (image_hz < 0.5 * fps || image_hz > 2.0 * fps)
+    fail("image rate " + std::to_string(image_hz) + " far from the camera's");
   if (w.bad_images > 0 || w.non_monotonic > 0) fail("undecodable or out-of-order images");
   if (!(fps > 1.0 && telemetry_hz > 1.0)) fail("the station reports no camera or telemetry rate");
   if (std::fabs(imu_hz - telemetry_hz) > 0.1 * telemetry_hz)
