@@ -52,7 +52,7 @@ ros_node::Snapshot to_snapshot(const link::TelemetryMessage& t,
   s.height_m = s.has_height ? t.port.height_m : 0.0;
   s.battery_v = t.port.battery_v;
   s.battery_cells = t.port.battery_cells;
-  s.battery_level = t.port.battery_cells == 0 ? "none" : to_string(t.port.battery_level);
+  s.battery_level = link::battery_grade(t.port);
   s.imu_healthy = f.imu_healthy;
   s.failsafe = f.state == FlightState::kFailsafe;
   s.disarmed = f.state == FlightState::kDisarmed;

@@ -93,6 +93,11 @@ struct PortReadings {
   float height_m = std::numeric_limits<float>::quiet_NaN();
 };
 
+// The battery's grade as the front ends name it: "none" when no battery is sensed.
+inline const char* battery_grade(const PortReadings& p) {
+  return p.battery_cells == 0 ? "none" : to_string(p.battery_level);
+}
+
 // Drone -> ground: one complete snapshot (210 bytes on the wire with header and auth).
 struct TelemetryMessage {
   FlightTelemetry flight;

@@ -53,8 +53,7 @@ inline nlohmann::json telemetry_to_json(const link::TelemetryMessage& t) {
                                                         : nlohmann::json(nullptr)},
           {"battery_v", t.port.battery_v},
           {"battery_cells", t.port.battery_cells},
-          // "none" when the drone senses no battery (no divider wired)
-          {"battery_level", t.port.battery_cells == 0 ? "none" : to_string(t.port.battery_level)},
+          {"battery_level", link::battery_grade(t.port)},
           {"height_m", t.has_height() ? nlohmann::json(t.port.height_m) : nlohmann::json(nullptr)},
           {"link_rejected", t.link.rejected},
           {"command_age_ms", t.link.command_age_ms}};
